@@ -1,0 +1,22 @@
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/app/version.h @ONLY)
+
+# The command line: Qt-free, so batch runs need no display.
+file(GLOB SWARMTRACK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+list(FILTER SWARMTRACK_CLI_SOURCES EXCLUDE REGEX "_test\\.cc$")
+add_library(swarmtrack_cli STATIC ${SWARMTRACK_CLI_SOURCES})
+swarmtrack_set_compile_options(swarmtrack_cli)
+target_link_libraries(swarmtrack_cli PUBLIC SwarmTrack::core)
+
+if(SWARMTRACK_BUILD_GUI)
+  set(CMAKE_AUTOMOC ON)
+  add_library(swarmtrack_app STATIC main_window.cc gui_main.cc)
+  swarmtrack_set_compile_options(swarmtrack_app)
+  target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli)
+  vtk_module_autoinit(TARGETS swarmtrack_app MODULES ${VTK_LIBRARIES})
+
+  add_executable(swarmtrack main.cc)
+  swarmtrack_set_compile_options(swarmtrack)
+  target_link_libraries(swarmtrack PRIVATE swarmtrack_app)
+  vtk_module_autoinit(TARGETS swarmtrack MODULES ${VTK_LIBRARIES})
+  install(TARGETS swarmtrack RUNTIME DESTINATION bin)
+endif()

@@ -1,0 +1,44 @@
+#include "app/cli/commands.h"
+
+#include <iostream>
+
+#include "core/io/error.h"
+
+namespace swarmtrack::cli {
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> commands = {
+      {"version", "print the versions of SwarmTrack and its libraries", &RunVersionCommand},
+  };
+  return commands;
+}
+
+const Command* FindCommand(const std::string& name) {
+  for (const Command& command : Commands()) {
+    if (name == command.name) return &command;
+  }
+  return nullptr;
+}
+
+int RunCommand(const Command& command, int argc, char** argv) {
+  try {
+    return command.run(argc, argv);
+  } catch (const Error& error) {
+    std::cerr << "swarmtrack " << command.name << ": error: " << error.what() << "\n";
+    switch (error.code()) {
+      case ErrorCode::kInvalidArgument:
+      case ErrorCode::kFileNotFound:
+      case ErrorCode::kParse:
+      case ErrorCode::kValidation:
+      case ErrorCode::kUnsupportedVersion:
+        return 2;
+      default:
+        return 1;
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "swarmtrack " << command.name << ": error: " << error.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace swarmtrack::cli

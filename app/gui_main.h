@@ -1,0 +1,10 @@
+#pragma once
+
+namespace swarmtrack {
+
+// Starts the GUI. Handles the GUI-only options: --exit-after MS (close the
+// window after MS milliseconds; used by tests) and --screenshot FILE (save
+// the window as a PNG once shown, then quit).
+int RunGui(int argc, char** argv);
+
+}  // namespace swarmtrack

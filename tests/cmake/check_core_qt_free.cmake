@@ -1,0 +1,16 @@
+# Fails when a file under core/ includes a Qt header. The build already
+# cannot find Qt headers from core targets; this names the offending line.
+file(GLOB_RECURSE sources "${SOURCE_DIR}/core/*.h" "${SOURCE_DIR}/core/*.cc")
+set(violations "")
+foreach(source IN LISTS sources)
+  file(STRINGS "${source}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](Q[A-Za-z]|Qt[A-Za-z]*/)")
+  foreach(line IN LISTS lines)
+    list(APPEND violations "${source}: ${line}")
+  endforeach()
+endforeach()
+if(violations)
+  list(JOIN violations "\n" text)
+  message(FATAL_ERROR "core/ must not include Qt:\n${text}")
+endif()
+list(LENGTH sources count)
+message(STATUS "core/ is Qt-free (${count} files checked)")

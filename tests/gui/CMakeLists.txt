@@ -1,0 +1,14 @@
+if(NOT SWARMTRACK_BUILD_GUI)
+  return()
+endif()
+set(CMAKE_AUTOMOC ON)
+
+swarmtrack_add_test(main_window_test.cc GL LIBS swarmtrack_app)
+vtk_module_autoinit(TARGETS gui_main_window_test MODULES ${VTK_LIBRARIES})
+
+# The application opens its window and exits cleanly on its own.
+swarmtrack_gl_test_command(exit_command $<TARGET_FILE:swarmtrack> --exit-after 1500)
+add_test(NAME gui.app_exits_cleanly COMMAND ${exit_command})
+set_tests_properties(gui.app_exits_cleanly PROPERTIES
+  TIMEOUT 60 RESOURCE_LOCK xserver LABELS gui
+  FAIL_REGULAR_EXPRESSION "ERROR: (Address|Leak|Undefined)Sanitizer|runtime error:|QOpenGLWidget: Failed")

@@ -1,0 +1,123 @@
+// Starts the main window under X, grabs the 3D view and checks that the unit
+// cube and the axes are drawn: the picture is neither black nor uniform.
+#include <QApplication>
+#include <QDockWidget>
+#include <QImage>
+#include <QMenuBar>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include "app/main_window.h"
+#include "widgets/scene_view.h"
+#include "widgets/vtk_view_widget.h"
+
+namespace swarmtrack {
+namespace {
+
+struct ImageStats {
+  int distinct_colors = 0;
+  double mean_luma = 0;
+  double bright_fraction = 0;  // pixels much lighter than the background
+};
+
+ImageStats Measure(const QImage& image) {
+  ImageStats stats;
+  QSet<QRgb> colors;
+  double luma_sum = 0;
+  int bright = 0;
+  const int n = image.width() * image.height();
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb c = image.pixel(x, y);
+      if (colors.size() < 10000) colors.insert(c);
+      const double luma = 0.299 * qRed(c) + 0.587 * qGreen(c) + 0.114 * qBlue(c);
+      luma_sum += luma;
+      if (luma > 150) ++bright;
+    }
+  }
+  stats.distinct_colors = colors.size();
+  stats.mean_luma = n ? luma_sum / n : 0;
+  stats.bright_fraction = n ? static_cast<double>(bright) / n : 0;
+  return stats;
+}
+
+QImage GrabRendered(VtkViewWidget* view) {
+  view->requestRender();
+  for (int i = 0; i < 20; ++i) QTest::qWait(25);
+  return view->grabFramebuffer();
+}
+
+TEST(MainWindow, SceneViewDrawsCubeAndAxes) {
+  MainWindow window;
+  window.resize(900, 700);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  const QImage image = GrabRendered(window.sceneView());
+  ASSERT_FALSE(image.isNull());
+  EXPECT_GT(image.width(), 100);
+  const ImageStats stats = Measure(image);
+  EXPECT_GT(stats.distinct_colors, 50) << "the view is uniform";
+  EXPECT_GT(stats.mean_luma, 10) << "the view is black";
+  // The cube's light edges and the coloured axes occupy some pixels, but few.
+  EXPECT_GT(stats.bright_fraction, 0.0005);
+  EXPECT_LT(stats.bright_fraction, 0.3);
+}
+
+TEST(MainWindow, HasTheStandardMenus) {
+  MainWindow window;
+  QStringList titles;
+  for (QAction* action : window.menuBar()->actions()) titles << action->text();
+  EXPECT_EQ(titles, (QStringList{"&File", "&Edit", "&View", "&Tools", "&Help"}));
+  EXPECT_TRUE(MainWindow::versionReport().contains("VTK 9."));
+  EXPECT_TRUE(MainWindow::versionReport().contains("OpenCV 4."));
+}
+
+TEST(VtkViewWidget, SurvivesFloatingDockAndResize) {
+  QMainWindow window;
+  window.resize(800, 600);
+  auto* dock = new QDockWidget("3D", &window);
+  auto* view = new SceneView(dock);
+  dock->setWidget(view);
+  window.addDockWidget(Qt::LeftDockWidgetArea, dock);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  EXPECT_GT(Measure(GrabRendered(view)).distinct_colors, 50);
+
+  dock->setFloating(true);
+  dock->move(window.geometry().right() + 20, window.geometry().top());
+  dock->resize(400, 300);
+  QTest::qWait(200);
+  const QImage floating = GrabRendered(view);
+  EXPECT_EQ(floating.width(), static_cast<int>(view->width() * view->devicePixelRatioF()));
+  EXPECT_GT(Measure(floating).distinct_colors, 50) << "black after floating";
+
+  dock->setFloating(false);
+  QTest::qWait(200);
+  EXPECT_GT(Measure(GrabRendered(view)).distinct_colors, 50) << "black after docking back";
+}
+
+TEST(VtkViewWidget, ClickWithoutDragEmitsClicked) {
+  SceneView view;
+  view.resize(400, 300);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  QSignalSpy spy(&view, &VtkViewWidget::clicked);
+  QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, QPoint(100, 50));
+  ASSERT_EQ(spy.count(), 1);
+  const qreal dpr = view.devicePixelRatioF();
+  EXPECT_EQ(spy.at(0).at(0).toInt(), static_cast<int>(100 * dpr));
+  EXPECT_EQ(spy.at(0).at(1).toInt(), static_cast<int>((300 - 50) * dpr - 1));
+}
+
+}  // namespace
+}  // namespace swarmtrack
+
+int main(int argc, char** argv) {
+  swarmtrack::VtkViewWidget::SetUpDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("SwarmTrackTests");
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

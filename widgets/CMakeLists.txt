@@ -1,0 +1,13 @@
+set(CMAKE_AUTOMOC ON)
+
+add_library(swarmtrack_widgets STATIC
+  vtk_view_widget.cc
+  vtk_gl_bridge.cc
+  scene_view.cc)
+add_library(SwarmTrack::widgets ALIAS swarmtrack_widgets)
+swarmtrack_set_compile_options(swarmtrack_widgets)
+target_link_libraries(swarmtrack_widgets PUBLIC
+  SwarmTrack::core
+  Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS swarmtrack_widgets MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <QOpenGLWidget>
+#include <QPoint>
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkRenderer;
+class vtkObject;
+class vtkInteractorObserver;
+
+namespace swarmtrack {
+
+// Hosts VTK rendering in a QOpenGLWidget. Debian's VTK Qt module is Qt5-only,
+// so this follows docs/qt6-vtk-widget.md: one vtkGenericOpenGLRenderWindow
+// drawn into Qt's framebuffer, with a trackball camera and click picking.
+class VtkViewWidget : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit VtkViewWidget(QWidget* parent = nullptr);
+  ~VtkViewWidget() override;
+
+  // Call once in main() before QApplication is constructed.
+  static void SetUpDefaultSurfaceFormat();
+
+  vtkRenderer* renderer() const;
+  vtkGenericOpenGLRenderWindow* renderWindow() const;
+  vtkGenericRenderWindowInteractor* interactor() const;
+  void setInteractorStyle(vtkInteractorObserver* style);
+
+  // Schedules one VTK render on the next paint. Cheap; batch freely.
+  void requestRender();
+
+ signals:
+  // A left click without a drag, in VTK display coordinates (pixels, y up,
+  // device pixels) and in widget coordinates.
+  void clicked(int display_x, int display_y, QPoint widget_position);
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void keyReleaseEvent(QKeyEvent* event) override;
+  void enterEvent(QEnterEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  void cleanupGL();
+  void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers,
+                        int repeat = 0);
+  static void OnRenderWindowEvent(vtkObject* caller, unsigned long event_id, void* client_data,
+                                  void* call_data);
+
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> render_window_;
+  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  QMetaObject::Connection context_destroyed_connection_;
+  unsigned long make_current_observer_ = 0;
+  unsigned long is_current_observer_ = 0;
+  unsigned long frame_observer_ = 0;
+  unsigned long render_observer_ = 0;
+  bool needs_render_ = true;
+  bool in_paint_ = false;
+  bool press_without_drag_ = false;
+  QPoint press_position_;
+};
+
+}  // namespace swarmtrack
