@@ -4,7 +4,9 @@
 #include <string>
 
 #include "app/cli/commands.h"
+#ifndef SWARMTRACK_WITHOUT_GUI
 #include "app/gui_main.h"
+#endif
 #include "app/version.h"
 
 namespace {
@@ -45,5 +47,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+#ifdef SWARMTRACK_WITHOUT_GUI
+  std::cerr << "swarmtrack: this build has no GUI; use a command (swarmtrack --help).\n";
+  return 2;
+#else
   return swarmtrack::RunGui(argc, argv);
+#endif
 }
