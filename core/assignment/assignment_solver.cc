@@ -1,0 +1,307 @@
+#include "core/assignment/assignment_problem.h"
+#include "core/assignment/murty_ranker.h"
+#include "core/io/error.h"
+
+#include <queue>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+namespace swarmtrack {
+namespace {
+
+constexpr double kInf = AssignmentProblem::kInfinity;
+constexpr double kCapTolerance = 1e-9;  // relative
+
+int FindRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+}  // namespace
+
+struct AssignmentSolver::Impl {
+  MurtyRanker ranker;
+  AssignmentProblem finalized;  // copy used when the caller did not finalize
+
+  // Components: union-find over rows [0, n) and columns [n, n + m).
+  std::vector<int> parent;
+  std::vector<int> component_of_root;
+  std::vector<int> component_start;  // rows of component c: component_rows[start[c], start[c+1])
+  std::vector<int> component_rows;
+  std::vector<int> local_col;    // global column -> local column of the current component
+  std::vector<int> global_cols;  // per component, local column -> global column (flat)
+  std::vector<int> global_cols_start;
+  std::vector<AssignmentProblem> subproblems;
+
+  // Per component, its ranked solutions: costs and local row_to_col (flat).
+  std::vector<std::vector<double>> solution_costs;
+  std::vector<std::vector<int>> solutions;
+
+  // Lazy merge: the running list of the K best cost offsets, and for each
+  // merge step which component entry (a) and previous entry (b) made it.
+  std::vector<double> merged;
+  std::vector<double> next_merged;
+  std::vector<std::vector<int>> pick_a;
+  std::vector<std::vector<int>> pick_b;
+  std::vector<int> row_cols;
+
+  const AssignmentProblem& Finalized(const AssignmentProblem& problem) {
+    if (problem.finalized()) return problem;
+    finalized = problem;
+    finalized.Finalize();
+    return finalized;
+  }
+
+  std::vector<Assignment> RankWhole(const AssignmentProblem& problem, int k,
+                                    const RankOptions& options);
+  std::vector<Assignment> RankByComponents(const AssignmentProblem& problem, int k,
+                                           const RankOptions& options);
+  // Extends component c's list to hold entry `index`; false if it cannot.
+  bool Extend(int c, int index);
+};
+
+bool AssignmentSolver::Impl::Extend(int c, int index) {
+  std::vector<double>& costs = solution_costs[c];
+  while (static_cast<int>(costs.size()) <= index) {
+    double cost;
+    if (!ranker.Next(&cost, &row_cols)) return false;
+    costs.push_back(cost);
+    solutions[c].insert(solutions[c].end(), row_cols.begin(), row_cols.end());
+  }
+  return true;
+}
+
+std::vector<Assignment> AssignmentSolver::Impl::RankWhole(const AssignmentProblem& problem, int k,
+                                                          const RankOptions& options) {
+  std::vector<Assignment> result;
+  if (!ranker.Start(problem, k, options, options.max_cost)) return result;
+  Assignment assignment;
+  while (ranker.Next(&assignment.cost, &assignment.row_to_col)) result.push_back(assignment);
+  return result;
+}
+
+std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const AssignmentProblem& problem,
+                                                                 int k,
+                                                                 const RankOptions& options) {
+  const int n = problem.num_rows();
+  const int m = problem.num_cols();
+  std::vector<Assignment> result;
+
+  parent.resize(n + m);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int row = 0; row < n; ++row) {
+    for (int index = problem.row_begin(row); index < problem.row_end(row); ++index) {
+      const int a = FindRoot(parent, row);
+      const int b = FindRoot(parent, n + problem.candidate_col(index));
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  // Components in order of their first row; rows without candidates can only
+  // miss and are settled here.
+  component_of_root.assign(n + m, -1);
+  std::vector<int>& counts = component_start;
+  counts.clear();
+  int num_components = 0;
+  std::vector<int> row_component(n, -1);
+  for (int row = 0; row < n; ++row) {
+    if (problem.row_begin(row) == problem.row_end(row)) {
+      if (!problem.has_miss(row)) return result;
+      continue;
+    }
+    const int root = FindRoot(parent, row);
+    if (component_of_root[root] < 0) {
+      component_of_root[root] = num_components++;
+      counts.push_back(0);
+    }
+    row_component[row] = component_of_root[root];
+    ++counts[row_component[row]];
+  }
+  // Counts -> offsets.
+  component_start.insert(component_start.begin(), 0);
+  for (int c = 0; c < num_components; ++c) component_start[c + 1] += component_start[c];
+  component_rows.resize(component_start.back());
+  {
+    std::vector<int> fill(component_start.begin(), component_start.end() - 1);
+    for (int row = 0; row < n; ++row) {
+      if (row_component[row] >= 0) component_rows[fill[row_component[row]]++] = row;
+    }
+  }
+
+  if (static_cast<int>(subproblems.size()) < num_components) subproblems.resize(num_components);
+  local_col.assign(m, -1);
+  global_cols.clear();
+  global_cols_start.assign(1, 0);
+  for (int c = 0; c < num_components; ++c) {
+    const int begin = component_start[c];
+    const int end = component_start[c + 1];
+    const int first_col = static_cast<int>(global_cols.size());
+    for (int i = begin; i < end; ++i) {
+      const int row = component_rows[i];
+      for (int index = problem.row_begin(row); index < problem.row_end(row); ++index) {
+        const int col = problem.candidate_col(index);
+        if (local_col[col] < 0) {
+          local_col[col] = static_cast<int>(global_cols.size()) - first_col;
+          global_cols.push_back(col);
+        }
+      }
+    }
+    AssignmentProblem& sub = subproblems[c];
+    sub.Reset(end - begin, static_cast<int>(global_cols.size()) - first_col);
+    for (int i = begin; i < end; ++i) {
+      const int row = component_rows[i];
+      for (int index = problem.row_begin(row); index < problem.row_end(row); ++index) {
+        sub.AddCandidate(i - begin, local_col[problem.candidate_col(index)],
+                         problem.candidate_cost(index));
+      }
+      sub.SetMissCost(i - begin, problem.miss_cost(row));
+    }
+    sub.Finalize();
+    global_cols_start.push_back(static_cast<int>(global_cols.size()));
+  }
+
+  RankOptions component_options = options;
+  component_options.use_components = false;
+  component_options.max_cost = kInf;
+
+  // With a cost cap each component may only exceed its own optimum by the
+  // cap's slack over the sum of all optima.
+  double cap_slack = kInf;
+  if (options.max_cost < kInf) {
+    double best_total = 0;
+    for (int row = 0; row < n; ++row) {
+      if (row_component[row] < 0) best_total += problem.miss_cost(row);
+    }
+    for (int c = 0; c < num_components; ++c) {
+      double cost;
+      if (!ranker.Start(subproblems[c], 1, component_options, kInf) ||
+          !ranker.Next(&cost, &row_cols)) {
+        return result;
+      }
+      best_total += cost;
+    }
+    if (best_total > options.max_cost) return result;
+    cap_slack = options.max_cost - best_total;
+  }
+
+  solution_costs.resize(std::max<size_t>(solution_costs.size(), num_components));
+  solutions.resize(std::max<size_t>(solutions.size(), num_components));
+  pick_a.resize(std::max<size_t>(pick_a.size(), num_components));
+  pick_b.resize(std::max<size_t>(pick_b.size(), num_components));
+  merged.assign(1, 0.0);
+  using Frontier = std::tuple<double, int, int>;  // (offset, a, b)
+  std::priority_queue<Frontier, std::vector<Frontier>, std::greater<Frontier>> frontier;
+  for (int c = 0; c < num_components; ++c) {
+    solution_costs[c].clear();
+    solutions[c].clear();
+    pick_a[c].clear();
+    pick_b[c].clear();
+    // Entries of this component that cost more than the current K-th offset
+    // can never enter the top K (every earlier combination with its best beats them).
+    double bound = cap_slack;
+    if (static_cast<int>(merged.size()) == k) bound = std::min(bound, merged.back());
+    if (!ranker.Start(subproblems[c], k, component_options, kInf) || !Extend(c, 0)) return {};
+    ranker.SetMaxCost(solution_costs[c][0] + bound);
+
+    const std::vector<double>& costs = solution_costs[c];
+    next_merged.clear();
+    frontier = {};
+    frontier.emplace(0.0, 0, 0);
+    while (!frontier.empty() && static_cast<int>(next_merged.size()) < k) {
+      const auto [offset, a, b] = frontier.top();
+      frontier.pop();
+      next_merged.push_back(offset);
+      pick_a[c].push_back(a);
+      pick_b[c].push_back(b);
+      const double a_offset = costs[a] - costs[0];
+      if (b + 1 < static_cast<int>(merged.size()) && a_offset + merged[b + 1] <= cap_slack) {
+        frontier.emplace(a_offset + merged[b + 1], a, b + 1);
+      }
+      if (b == 0 && Extend(c, a + 1)) {
+        const double next_offset = costs[a + 1] - costs[0];
+        if (next_offset <= cap_slack) frontier.emplace(next_offset, a + 1, 0);
+      }
+    }
+    merged.swap(next_merged);
+  }
+
+  result.resize(merged.size());
+  for (int t = 0; t < static_cast<int>(merged.size()); ++t) {
+    Assignment& assignment = result[t];
+    assignment.row_to_col.assign(n, -1);
+    int entry = t;
+    for (int c = num_components - 1; c >= 0; --c) {
+      const int a = pick_a[c][entry];
+      const int begin = component_start[c];
+      const int size = component_start[c + 1] - begin;
+      const int* local = &solutions[c][static_cast<size_t>(a) * size];
+      for (int i = 0; i < size; ++i) {
+        assignment.row_to_col[component_rows[begin + i]] =
+            local[i] < 0 ? -1 : global_cols[global_cols_start[c] + local[i]];
+      }
+      entry = pick_b[c][entry];
+    }
+    // Row-order sum, like the whole-problem ranker.
+    const std::optional<double> cost = EvaluateAssignment(problem, assignment.row_to_col);
+    ST_CHECK(cost.has_value(), "merged component solutions must form a feasible assignment");
+    assignment.cost = *cost;
+  }
+  return result;
+}
+
+AssignmentSolver::AssignmentSolver() : impl_(std::make_unique<Impl>()) {}
+AssignmentSolver::~AssignmentSolver() = default;
+AssignmentSolver::AssignmentSolver(AssignmentSolver&&) noexcept = default;
+AssignmentSolver& AssignmentSolver::operator=(AssignmentSolver&&) noexcept = default;
+
+std::optional<Assignment> AssignmentSolver::Solve(const AssignmentProblem& problem) {
+  const AssignmentProblem& finalized = impl_->Finalized(problem);
+  RankOptions options;
+  options.use_components = false;
+  Assignment assignment;
+  if (!impl_->ranker.Start(finalized, 1, options, kInf) ||
+      !impl_->ranker.Next(&assignment.cost, &assignment.row_to_col)) {
+    return std::nullopt;
+  }
+  return assignment;
+}
+
+std::vector<Assignment> AssignmentSolver::Rank(const AssignmentProblem& problem, int k,
+                                               const RankOptions& options) {
+  const std::vector<std::string> problems = options.Validate();
+  if (!problems.empty()) {
+    throw Error(ErrorCode::kInvalidArgument, "invalid ranking options: " + problems.front());
+  }
+  if (k < 0) {
+    throw Error(ErrorCode::kInvalidArgument,
+                "the number of assignments to rank must be >= 0, got " + std::to_string(k));
+  }
+  if (k == 0) return {};
+  const AssignmentProblem& finalized = impl_->Finalized(problem);
+  // Sums in different orders round differently: a solution costing exactly
+  // max_cost must not be lost to the last bit.
+  RankOptions capped = options;
+  if (capped.max_cost < kInf) {
+    capped.max_cost += kCapTolerance * std::max(1.0, std::abs(capped.max_cost));
+  }
+  if (!options.use_components) return impl_->RankWhole(finalized, k, capped);
+  return impl_->RankByComponents(finalized, k, capped);
+}
+
+std::optional<Assignment> SolveAssignment(const AssignmentProblem& problem) {
+  AssignmentSolver solver;
+  return solver.Solve(problem);
+}
+
+std::vector<Assignment> RankAssignments(const AssignmentProblem& problem, int k,
+                                        const RankOptions& options) {
+  AssignmentSolver solver;
+  return solver.Rank(problem, k, options);
+}
+
+}  // namespace swarmtrack
