@@ -1,0 +1,287 @@
+#include "core/detection/blob_detector.h"
+
+#include "core/io/csv.h"
+#include "core/io/error.h"
+
+#include <opencv2/imgproc.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace swarmtrack {
+namespace {
+
+bool IsFiniteAndPositive(double value) { return std::isfinite(value) && value > 0; }
+
+template <typename Pixel>
+void MedianOfFrames(const std::vector<cv::Mat>& frames, cv::Mat* median) {
+  const int rows = frames.front().rows;
+  const int cols = frames.front().cols;
+  const size_t count = frames.size();
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& range) {
+    std::vector<Pixel> values(count);
+    std::vector<const Pixel*> inputs(count);
+    for (int y = range.begin(); y != range.end(); ++y) {
+      for (size_t k = 0; k < count; ++k) inputs[k] = frames[k].ptr<Pixel>(y);
+      Pixel* out = median->ptr<Pixel>(y);
+      for (int x = 0; x < cols; ++x) {
+        for (size_t k = 0; k < count; ++k) values[k] = inputs[k][x];
+        auto middle = values.begin() + count / 2;
+        std::nth_element(values.begin(), middle, values.end());
+        out[x] = *middle;
+      }
+    }
+  });
+}
+
+template <typename Pixel>
+void AccumulateAbsoluteDifferences(const cv::Mat& frame, const cv::Mat& background,
+                                   std::vector<int64_t>* histogram) {
+  // Every second pixel of every second row is plenty for a noise estimate.
+  for (int y = 0; y < frame.rows; y += 2) {
+    const Pixel* a = frame.ptr<Pixel>(y);
+    const Pixel* b = background.ptr<Pixel>(y);
+    for (int x = 0; x < frame.cols; x += 2) {
+      const int difference = static_cast<int>(a[x]) - static_cast<int>(b[x]);
+      ++(*histogram)[difference < 0 ? -difference : difference];
+    }
+  }
+}
+
+template <typename Pixel>
+void CollectBlobs(const cv::Mat& difference, const cv::Mat& labels, const cv::Mat& stats,
+                  const DetectionOptions& options, double full_scale,
+                  std::vector<Detection>* detections) {
+  const int label_count = stats.rows;
+  for (int label = 1; label < label_count; ++label) {
+    const int* stat = stats.ptr<int>(label);
+    const int area = stat[cv::CC_STAT_AREA];
+    if (area < options.min_area || area > options.max_area) continue;
+    const int left = stat[cv::CC_STAT_LEFT];
+    const int top = stat[cv::CC_STAT_TOP];
+    const int right = left + stat[cv::CC_STAT_WIDTH];
+    const int bottom = top + stat[cv::CC_STAT_HEIGHT];
+    double weight_sum = 0;
+    double weighted_x = 0;
+    double weighted_y = 0;
+    for (int y = top; y < bottom; ++y) {
+      const int* label_row = labels.ptr<int>(y);
+      const Pixel* difference_row = difference.ptr<Pixel>(y);
+      double row_weight = 0;
+      double row_weighted_x = 0;
+      for (int x = left; x < right; ++x) {
+        if (label_row[x] != label) continue;
+        const double weight = difference_row[x];
+        row_weight += weight;
+        row_weighted_x += weight * x;
+      }
+      weight_sum += row_weight;
+      weighted_x += row_weighted_x;
+      weighted_y += row_weight * y;
+    }
+    // Every pixel of a blob exceeds the threshold (>= 1), so weight_sum > 0.
+    Detection detection;
+    detection.x = weighted_x / weight_sum;
+    detection.y = weighted_y / weight_sum;
+    detection.area = area;
+    detection.intensity = std::min(1.0, weight_sum / area / full_scale);
+    detections->push_back(detection);
+  }
+}
+
+}  // namespace
+
+const char* PolarityName(Polarity polarity) {
+  switch (polarity) {
+    case Polarity::kDarkOnBright:
+      return "dark";
+    case Polarity::kBrightOnDark:
+      return "bright";
+  }
+  return "unknown";
+}
+
+const char* ThresholdModeName(ThresholdMode mode) {
+  switch (mode) {
+    case ThresholdMode::kAutomatic:
+      return "auto";
+    case ThresholdMode::kAbsolute:
+      return "absolute";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> DetectionOptions::Validate() const {
+  std::vector<std::string> problems;
+  if (background_frames < 1 || background_frames > 1000) {
+    problems.push_back("background frames must be in 1..1000, got " +
+                       std::to_string(background_frames));
+  }
+  if (threshold_mode == ThresholdMode::kAbsolute &&
+      !(IsFiniteAndPositive(threshold) && threshold < 65535)) {
+    problems.push_back("the absolute threshold must be in (0, 65535) grey levels, got " +
+                       FormatDouble(threshold));
+  }
+  if (threshold_mode == ThresholdMode::kAutomatic && !IsFiniteAndPositive(noise_factor)) {
+    problems.push_back("the noise factor must be > 0, got " + FormatDouble(noise_factor));
+  }
+  if (opening_radius < 0 || opening_radius > 10) {
+    problems.push_back("the opening radius must be in 0..10 pixels, got " +
+                       std::to_string(opening_radius));
+  }
+  if (min_area < 1)
+    problems.push_back("the minimum area must be >= 1 pixel, got " + std::to_string(min_area));
+  if (max_area < min_area) {
+    problems.push_back("the maximum area (" + std::to_string(max_area) +
+                       ") must be >= the minimum area (" + std::to_string(min_area) + ")");
+  }
+  if (!(std::isfinite(merged_area_factor) && merged_area_factor > 1)) {
+    problems.push_back("the merged area factor must be > 1, got " +
+                       FormatDouble(merged_area_factor));
+  }
+  if (!(std::isfinite(typical_area) && typical_area >= 0)) {
+    problems.push_back("the typical area must be >= 0 (0 = automatic), got " +
+                       FormatDouble(typical_area));
+  }
+  if (first_frame < 0) {
+    problems.push_back("the first frame must be >= 0, got " + std::to_string(first_frame));
+  }
+  if (last_frame < -1 || (last_frame >= 0 && last_frame < first_frame)) {
+    problems.push_back("the last frame must be -1 (the end) or >= the first frame (" +
+                       std::to_string(first_frame) + "), got " + std::to_string(last_frame));
+  }
+  return problems;
+}
+
+std::vector<cv::Mat> SampleFrames(FrameSource& source, int sample_count, const StopToken& stop,
+                                  const ProgressCallback& progress) {
+  ST_CHECK(sample_count >= 1, "sampling needs at least one frame");
+  const int frame_count = source.FrameCount();
+  const int count = std::min(sample_count, frame_count);
+  std::vector<cv::Mat> frames;
+  frames.reserve(count);
+  for (int k = 0; k < count; ++k) {
+    if (stop.StopRequested()) break;
+    const int index = count == 1 ? frame_count / 2
+                                 : static_cast<int>(std::lround(static_cast<double>(k) *
+                                                                (frame_count - 1) / (count - 1)));
+    frames.push_back(source.Frame(index));
+    if (progress) progress({"background", k + 1, count, source.path()});
+  }
+  return frames;
+}
+
+cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
+  ST_CHECK(!frames.empty(), "the median needs at least one frame");
+  for (const cv::Mat& frame : frames) {
+    ST_CHECK(frame.size() == frames.front().size() && frame.type() == frames.front().type() &&
+                 frame.channels() == 1,
+             "median frames must share size and type");
+  }
+  cv::Mat median(frames.front().size(), frames.front().type());
+  if (median.depth() == CV_8U) {
+    MedianOfFrames<uint8_t>(frames, &median);
+  } else {
+    ST_CHECK(median.depth() == CV_16U, "frames must be 8- or 16-bit");
+    MedianOfFrames<uint16_t>(frames, &median);
+  }
+  return median;
+}
+
+double EstimateNoiseSigma(const std::vector<cv::Mat>& frames) {
+  ST_CHECK(frames.size() >= 2, "the noise estimate needs two frames");
+  std::vector<int64_t> histogram(static_cast<size_t>(FullScale(frames.front().depth())) + 1, 0);
+  for (size_t k = 1; k < frames.size(); ++k) {
+    const cv::Mat& frame = frames[k];
+    const cv::Mat& previous = frames[k - 1];
+    ST_CHECK(frame.size() == previous.size() && frame.type() == previous.type(),
+             "noise frames must share size and type");
+    if (frame.depth() == CV_8U) {
+      AccumulateAbsoluteDifferences<uint8_t>(frame, previous, &histogram);
+    } else {
+      AccumulateAbsoluteDifferences<uint16_t>(frame, previous, &histogram);
+    }
+  }
+  int64_t total = 0;
+  for (int64_t count : histogram) total += count;
+  const double half = total / 2.0;
+  double cumulative = 0;
+  double median = 0;
+  for (size_t value = 0; value < histogram.size(); ++value) {
+    if (histogram[value] == 0) continue;
+    if (cumulative + histogram[value] >= half) {
+      // |d| = 0 covers [0, 0.5); |d| = v covers [v - 0.5, v + 0.5).
+      const double lower = value == 0 ? 0.0 : value - 0.5;
+      const double width = value == 0 ? 0.5 : 1.0;
+      median = lower + (half - cumulative) / histogram[value] * width;
+      break;
+    }
+    cumulative += histogram[value];
+  }
+  return 1.4826 * median / std::sqrt(2.0);
+}
+
+double FullScale(int depth) { return depth == CV_16U ? 65535.0 : 255.0; }
+
+BlobDetector::BlobDetector(const DetectionOptions& options, cv::Mat background, double threshold)
+    : options_(options), background_(std::move(background)), threshold_(threshold) {
+  ST_CHECK(background_.channels() == 1 &&
+               (background_.depth() == CV_8U || background_.depth() == CV_16U),
+           "the background must be 8- or 16-bit gray");
+  ST_CHECK(std::isfinite(threshold_) && threshold_ > 0, "the threshold must be positive");
+}
+
+std::vector<Detection> BlobDetector::Detect(const cv::Mat& frame,
+                                            DetectionWorkspace* workspace) const {
+  ST_CHECK(frame.size() == background_.size() && frame.type() == background_.type(),
+           "a frame must match the background's size and type");
+  // Saturating subtraction keeps only the polarity's side of the difference.
+  if (options_.polarity == Polarity::kDarkOnBright) {
+    cv::subtract(background_, frame, workspace->difference);
+  } else {
+    cv::subtract(frame, background_, workspace->difference);
+  }
+  // Differences are integers: d > t exactly when d > floor(t).
+  cv::compare(workspace->difference, std::floor(threshold_), workspace->mask, cv::CMP_GT);
+  if (options_.opening_radius > 0) {
+    const int size = 2 * options_.opening_radius + 1;
+    if (workspace->opening_kernel.rows != size) {
+      workspace->opening_kernel = cv::getStructuringElement(cv::MORPH_RECT, {size, size});
+    }
+    cv::morphologyEx(workspace->mask, workspace->mask, cv::MORPH_OPEN, workspace->opening_kernel);
+  }
+  cv::connectedComponentsWithStats(workspace->mask, workspace->labels, workspace->stats,
+                                   workspace->centroids, 8, CV_32S);
+  std::vector<Detection> detections;
+  const double full_scale = FullScale(frame.depth());
+  if (frame.depth() == CV_8U) {
+    CollectBlobs<uint8_t>(workspace->difference, workspace->labels, workspace->stats, options_,
+                          full_scale, &detections);
+  } else {
+    CollectBlobs<uint16_t>(workspace->difference, workspace->labels, workspace->stats, options_,
+                           full_scale, &detections);
+  }
+  return detections;
+}
+
+double MarkMergedDetections(DetectionSequence* detections, double factor, double typical_area) {
+  if (typical_area <= 0) {
+    std::vector<double> areas;
+    for (const auto& frame : detections->frames) {
+      for (const Detection& detection : frame) areas.push_back(detection.area);
+    }
+    if (areas.empty()) return 0;
+    auto middle = areas.begin() + areas.size() / 2;
+    std::nth_element(areas.begin(), middle, areas.end());
+    typical_area = *middle;
+  }
+  for (auto& frame : detections->frames) {
+    for (Detection& detection : frame) detection.merged = detection.area >= factor * typical_area;
+  }
+  return typical_area;
+}
+
+}  // namespace swarmtrack

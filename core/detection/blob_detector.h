@@ -1,0 +1,118 @@
+#pragma once
+
+#include "core/io/detections.h"
+#include "core/io/progress.h"
+#include "core/io/video_source.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace swarmtrack {
+
+// Which way objects differ from the background.
+enum class Polarity {
+  kDarkOnBright,  // objects darker than the background (backlit flies)
+  kBrightOnDark,  // objects brighter than the background (lit birds at dusk)
+};
+
+enum class ThresholdMode {
+  kAutomatic,  // noise_factor x robust noise sigma of the difference image
+  kAbsolute,   // the fixed `threshold` in grey levels
+};
+
+const char* PolarityName(Polarity polarity);
+const char* ThresholdModeName(ThresholdMode mode);
+
+struct DetectionOptions {
+  // Objects darker or brighter than the background.
+  Polarity polarity = Polarity::kDarkOnBright;
+  // Frames sampled evenly over the whole sequence for the median background.
+  int background_frames = 25;
+  // Automatic (noise based) or absolute threshold.
+  ThresholdMode threshold_mode = ThresholdMode::kAutomatic;
+  // Absolute threshold in grey levels of the image depth (0..255 or 0..65535).
+  double threshold = 20;
+  // Automatic threshold = noise_factor x noise sigma (1.4826 x MAD), at least 1 grey level.
+  double noise_factor = 6;
+  // Radius of the square structuring element of the morphological opening; 0 = no opening.
+  int opening_radius = 0;
+  // Smallest blob kept, in pixels.
+  int min_area = 3;
+  // Largest blob kept, in pixels.
+  int max_area = 5000;
+  // Mark blobs much larger than the typical blob as merged.
+  bool mark_merged = true;
+  // A blob is merged when its area >= merged_area_factor x the typical area. Two
+  // touching 5 px discs cover only ~1.85x one disc's thresholded area (their
+  // anti-aliased rims overlap), so 1.8 would miss half of them.
+  double merged_area_factor = 1.6;
+  // Typical blob area in pixels; 0 = the median area of all blobs of the camera.
+  double typical_area = 0;
+  // First frame to process (synchronized index).
+  int first_frame = 0;
+  // Last frame to process, inclusive; -1 = the last frame of the source.
+  int last_frame = -1;
+
+  std::vector<std::string> Validate() const;
+};
+
+// Up to `sample_count` frames spread evenly over the whole source, both ends
+// included (all frames if it has fewer). Checks the stop token per frame and
+// returns what it has read so far when stopped.
+std::vector<cv::Mat> SampleFrames(FrameSource& source, int sample_count,
+                                  const StopToken& stop = StopToken(),
+                                  const ProgressCallback& progress = nullptr);
+
+// Per-pixel median (the upper one for an even count): objects that move
+// vanish from it. Frames share size and depth.
+cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);
+
+// Robust noise sigma of single pixels, in grey levels, from the differences of
+// consecutive frames: 1.4826 x median |f[k+1] - f[k]| / sqrt(2). A static
+// background cancels and moving objects are outliers the median ignores.
+// Quantized differences are interpolated within their histogram bin, so
+// sigmas below one grey level are still resolved. Needs >= 2 frames.
+double EstimateNoiseSigma(const std::vector<cv::Mat>& frames);
+
+// 255 for 8-bit images, 65535 for 16-bit: contrast is a fraction of it.
+double FullScale(int depth);
+
+// Reusable per-thread buffers, so detecting a frame allocates nothing after
+// the first frame of a given size.
+struct DetectionWorkspace {
+  cv::Mat difference;  // polarity-signed foreground difference, saturated at 0
+  cv::Mat mask;        // difference > threshold
+  cv::Mat labels;      // connected component labels
+  cv::Mat stats;       // per component statistics
+  cv::Mat centroids;   // per component centroid (unused: ours is weighted)
+  cv::Mat opening_kernel;
+};
+
+// Finds the blobs of one frame against a fixed background. Thread-safe for
+// concurrent Detect calls, each with its own workspace.
+class BlobDetector {
+ public:
+  // `threshold` in grey levels; `background` has the frames' size and depth.
+  BlobDetector(const DetectionOptions& options, cv::Mat background, double threshold);
+
+  // Detections in raster order of each blob's first pixel, with area (pixels),
+  // intensity = mean difference / FullScale, centroid weighted by the difference.
+  std::vector<Detection> Detect(const cv::Mat& frame, DetectionWorkspace* workspace) const;
+
+  double threshold() const { return threshold_; }
+  const cv::Mat& background() const { return background_; }
+
+ private:
+  DetectionOptions options_;
+  cv::Mat background_;
+  double threshold_;
+};
+
+// Marks detections with area >= factor x typical area as merged. typical_area
+// <= 0 uses the median area over the whole sequence. Returns the typical area
+// used (0 when there are no detections).
+double MarkMergedDetections(DetectionSequence* detections, double factor, double typical_area);
+
+}  // namespace swarmtrack

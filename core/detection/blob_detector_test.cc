@@ -1,0 +1,212 @@
+#include "core/detection/blob_detector.h"
+
+#include "core/detection/detection_test_util.h"
+#include "core/detection/synthetic_blobs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace swarmtrack {
+namespace {
+
+using testing::Images;
+using testing::ScoreDetections;
+
+TEST(DiscCoverageTest, MatchesTheDiscArea) {
+  const double radius = 2.5;
+  double total = 0;
+  for (int y = -4; y <= 4; ++y) {
+    for (int x = -4; x <= 4; ++x) total += DiscCoverage(x, y, 0.3, -0.2, radius, 64);
+  }
+  EXPECT_NEAR(total, M_PI * radius * radius, 0.01);
+  EXPECT_EQ(DiscCoverage(0, 0, 0, 0, radius, 16), 1.0);
+  EXPECT_EQ(DiscCoverage(4, 0, 0, 0, radius, 16), 0.0);
+}
+
+TEST(SyntheticBlobsTest, SameSeedSameFrameAndIsolationIsComputed) {
+  SyntheticFrameOptions options;
+  options.size = {200, 150};
+  options.blob_count = 30;
+  const SyntheticFrame a = RenderSyntheticFrame(options, 5);
+  const SyntheticFrame b = RenderSyntheticFrame(options, 5);
+  EXPECT_EQ(cv::norm(a.image, b.image, cv::NORM_INF), 0);
+  ASSERT_EQ(a.blobs.size(), 30u);
+  int isolated = 0;
+  for (const SyntheticBlob& blob : a.blobs) isolated += blob.isolated ? 1 : 0;
+  EXPECT_GT(isolated, 5);
+  EXPECT_LT(isolated, 30);
+  const SyntheticFrame c = RenderSyntheticFrame(options, 6);
+  EXPECT_GT(cv::norm(a.image, c.image, cv::NORM_INF), 50);
+}
+
+TEST(BackgroundTest, MedianRemovesMovingBlobsAndKeepsStaticSpots) {
+  SyntheticFrameOptions options;
+  options.size = {160, 120};
+  options.blob_count = 20;
+  options.noise_sigma = 0;
+  const auto frames = RenderSyntheticSequence(options, 9, 100);
+  const cv::Mat background = MedianBackground(Images(frames));
+  SyntheticFrameOptions empty = options;
+  empty.blob_count = 0;
+  const cv::Mat expected = RenderSyntheticFrame(empty, 1).image;
+  // Only where blobs overlap in most frames could the median differ.
+  cv::Mat difference;
+  cv::absdiff(background, expected, difference);
+  EXPECT_LE(cv::countNonZero(difference > 2), 5);
+  EXPECT_EQ(background.type(), CV_8UC1);
+}
+
+TEST(NoiseTest, EstimatesTheSigmaOfEightAndSixteenBitFrames) {
+  for (const int depth : {CV_8U, CV_16U}) {
+    for (const double sigma_levels : {0.7, 2.0, 5.0}) {
+      SyntheticFrameOptions options;
+      options.size = {300, 200};
+      options.depth = depth;
+      options.blob_count = 40;
+      options.noise_sigma = sigma_levels / 255;
+      const auto frames = RenderSyntheticSequence(options, 4, 11);
+      const double expected = sigma_levels / 255 * FullScale(depth);
+      // Below one grey level, 8-bit rounding adds noise of its own.
+      const double tolerance = depth == CV_8U && sigma_levels < 1 ? 0.25 : 0.1;
+      EXPECT_NEAR(EstimateNoiseSigma(Images(frames)), expected, tolerance * expected)
+          << "depth " << depth << " sigma " << sigma_levels;
+    }
+  }
+}
+
+class DetectorTest : public ::testing::Test {
+ protected:
+  // Detects frames[k] against the median of all frames with a fixed threshold.
+  DetectionSequence DetectAll(const std::vector<SyntheticFrame>& frames,
+                              const DetectionOptions& options, double threshold) {
+    const BlobDetector detector(options, MedianBackground(Images(frames)), threshold);
+    DetectionWorkspace workspace;
+    DetectionSequence sequence;
+    for (const SyntheticFrame& frame : frames) {
+      sequence.frames.push_back(detector.Detect(frame.image, &workspace));
+    }
+    return sequence;
+  }
+};
+
+TEST_F(DetectorTest, FindsIsolatedBlobsAccuratelyInBothPolarities) {
+  for (const Polarity polarity : {Polarity::kDarkOnBright, Polarity::kBrightOnDark}) {
+    SyntheticFrameOptions frame_options;
+    frame_options.size = {400, 300};
+    frame_options.blob_count = 60;
+    frame_options.polarity = polarity;
+    const auto frames = RenderSyntheticSequence(frame_options, 9, 21);
+    DetectionOptions options;
+    options.polarity = polarity;
+    const auto score = ScoreDetections(frames, DetectAll(frames, options, 12), 2.5);
+    EXPECT_GT(score.isolated, 150);
+    EXPECT_LT(score.RmsError(), 0.1) << PolarityName(polarity);
+    EXPECT_GE(score.Recall(), 0.995) << PolarityName(polarity);
+    EXPECT_EQ(score.false_detections, 0) << PolarityName(polarity);
+
+    // The wrong polarity sees nothing but the far side of the noise.
+    options.polarity =
+        polarity == Polarity::kDarkOnBright ? Polarity::kBrightOnDark : Polarity::kDarkOnBright;
+    const auto wrong = ScoreDetections(frames, DetectAll(frames, options, 12), 2.5);
+    EXPECT_EQ(wrong.found, 0);
+  }
+}
+
+TEST_F(DetectorTest, ReportsAreaContrastAndRasterOrder) {
+  SyntheticFrameOptions frame_options;
+  frame_options.size = {120, 100};
+  frame_options.blob_count = 0;
+  frame_options.static_spots = 0;
+  frame_options.noise_sigma = 0;
+  const cv::Mat background = RenderSyntheticFrame(frame_options, 1).image;
+  cv::Mat frame = background.clone();
+  // Two solid squares: 4x4 at contrast 100 and 3x5 at contrast 50.
+  frame(cv::Rect(70, 10, 4, 4)) -= 100;
+  frame(cv::Rect(20, 60, 3, 5)) -= 50;
+  DetectionOptions options;
+  const BlobDetector detector(options, background, 20);
+  DetectionWorkspace workspace;
+  const auto detections = detector.Detect(frame, &workspace);
+  ASSERT_EQ(detections.size(), 2u);
+  EXPECT_DOUBLE_EQ(detections[0].x, 71.5);
+  EXPECT_DOUBLE_EQ(detections[0].y, 11.5);
+  EXPECT_DOUBLE_EQ(detections[0].area, 16);
+  EXPECT_NEAR(detections[0].intensity, 100.0 / 255, 1e-12);
+  EXPECT_DOUBLE_EQ(detections[1].x, 21);
+  EXPECT_DOUBLE_EQ(detections[1].y, 62);
+  EXPECT_DOUBLE_EQ(detections[1].area, 15);
+  EXPECT_NEAR(detections[1].intensity, 50.0 / 255, 1e-12);
+
+  // Area limits and the threshold both filter.
+  options.min_area = 16;
+  EXPECT_EQ(BlobDetector(options, background, 20).Detect(frame, &workspace).size(), 1u);
+  options = DetectionOptions();
+  options.max_area = 15;
+  EXPECT_EQ(BlobDetector(options, background, 20).Detect(frame, &workspace).size(), 1u);
+  EXPECT_EQ(BlobDetector(DetectionOptions(), background, 60).Detect(frame, &workspace).size(), 1u);
+}
+
+TEST_F(DetectorTest, OpeningRemovesThinStructures) {
+  cv::Mat background(60, 60, CV_8U, cv::Scalar(200));
+  cv::Mat frame = background.clone();
+  frame(cv::Rect(5, 5, 20, 1)) -= 100;   // a one-pixel line
+  frame(cv::Rect(40, 40, 5, 5)) -= 100;  // a solid blob
+  DetectionOptions options;
+  DetectionWorkspace workspace;
+  EXPECT_EQ(BlobDetector(options, background, 20).Detect(frame, &workspace).size(), 2u);
+  options.opening_radius = 1;
+  const auto opened = BlobDetector(options, background, 20).Detect(frame, &workspace);
+  ASSERT_EQ(opened.size(), 1u);
+  EXPECT_DOUBLE_EQ(opened[0].x, 42);
+  EXPECT_DOUBLE_EQ(opened[0].area, 25);
+}
+
+TEST(MergedTest, MarksBlobsMuchLargerThanTheMedian) {
+  DetectionSequence sequence;
+  sequence.frames.resize(2);
+  for (double area : {20.0, 21.0, 19.0, 35.0}) sequence.frames[0].push_back({1, 1, area});
+  for (double area : {20.0, 40.0}) sequence.frames[1].push_back({1, 1, area});
+  EXPECT_DOUBLE_EQ(MarkMergedDetections(&sequence, 1.8, 0), 21);  // upper median
+  EXPECT_FALSE(sequence.frames[0][3].merged);                     // 35 < 37.8
+  EXPECT_TRUE(sequence.frames[1][1].merged);
+  EXPECT_FALSE(sequence.frames[1][0].merged);
+  EXPECT_DOUBLE_EQ(MarkMergedDetections(&sequence, 1.5, 0), 21);
+  EXPECT_TRUE(sequence.frames[0][3].merged);
+  EXPECT_DOUBLE_EQ(MarkMergedDetections(&sequence, 1.8, 10), 10);
+  EXPECT_TRUE(sequence.frames[0][0].merged);
+  DetectionSequence empty;
+  EXPECT_DOUBLE_EQ(MarkMergedDetections(&empty, 1.8, 0), 0);
+}
+
+TEST(DetectionOptionsTest, ValidateNamesEachProblem) {
+  EXPECT_TRUE(DetectionOptions().Validate().empty());
+  const auto problems_of = [](auto change) {
+    DetectionOptions options;
+    change(options);
+    return options.Validate().size();
+  };
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.background_frames = 0; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) {
+              o.threshold_mode = ThresholdMode::kAbsolute;
+              o.threshold = -1;
+            }),
+            1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.noise_factor = 0; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.noise_factor = NAN; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.opening_radius = -1; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.min_area = 0; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.max_area = 2; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.merged_area_factor = 1; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.typical_area = -3; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) { o.first_frame = -1; }), 1u);
+  EXPECT_EQ(problems_of([](DetectionOptions& o) {
+              o.first_frame = 5;
+              o.last_frame = 4;
+            }),
+            1u);
+}
+
+}  // namespace
+}  // namespace swarmtrack

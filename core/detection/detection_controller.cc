@@ -1,0 +1,160 @@
+#include "core/detection/detection_controller.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace swarmtrack {
+namespace {
+
+// One frame (or stereo pair) travelling through the pipeline.
+struct PipelineItem {
+  int frame = 0;
+  std::vector<cv::Mat> images;                     // one per camera
+  std::vector<std::vector<Detection>> detections;  // one per camera
+};
+
+std::string JoinProblems(const std::vector<std::string>& problems) {
+  std::string text;
+  for (const std::string& problem : problems) text += (text.empty() ? "" : "; ") + problem;
+  return text;
+}
+
+}  // namespace
+
+DetectionController::DetectionController(DetectionOptions options) : options_(std::move(options)) {}
+
+RunStatus DetectionController::Run(StereoSource& source) {
+  return RunCameras({&source.left(), &source.right()}, source.FrameCount());
+}
+
+RunStatus DetectionController::Run(FrameSource& source) {
+  return RunCameras({&source}, source.FrameCount());
+}
+
+bool DetectionController::PrepareCamera(FrameSource& source, CameraDetectionSummary* summary) {
+  const ProgressCallback forward = [this](const Progress& progress) {
+    if (progress_) progress_(progress);
+  };
+  std::vector<cv::Mat> samples = SampleFrames(source, options_.background_frames, stop_, forward);
+  if (stop_.StopRequested()) return false;
+  summary->background = MedianBackground(samples);
+  if (options_.threshold_mode == ThresholdMode::kAbsolute) {
+    summary->threshold = options_.threshold;
+    if (samples.size() >= 2) summary->noise_sigma = EstimateNoiseSigma(samples);
+    return true;
+  }
+  if (samples.size() < 2) {
+    // One background frame gives no noise estimate: look at the sequence's ends.
+    if (source.FrameCount() < 2) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  "the automatic threshold needs at least 2 frames; use an absolute threshold",
+                  {source.path(), 0, ""});
+    }
+    samples = {source.Frame(0), source.Frame(source.FrameCount() - 1)};
+  }
+  summary->noise_sigma = EstimateNoiseSigma(samples);
+  summary->threshold = std::max(1.0, options_.noise_factor * summary->noise_sigma);
+  return true;
+}
+
+RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sources,
+                                          int frame_count) {
+  status_ = RunStatus::kFailed;
+  error_.reset();
+  detections_.assign(sources.size(), DetectionSequence());
+  summaries_.assign(sources.size(), CameraDetectionSummary());
+  frames_done_ = 0;
+  try {
+    const std::vector<std::string> problems = options_.Validate();
+    if (!problems.empty()) throw Error(ErrorCode::kInvalidArgument, JoinProblems(problems));
+    const int first = options_.first_frame;
+    const int last = options_.last_frame < 0 ? frame_count - 1 : options_.last_frame;
+    if (frame_count <= 0 || first >= frame_count || last >= frame_count) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  "frame range " + std::to_string(first) + ".." + std::to_string(last) +
+                      " is outside the " + std::to_string(frame_count) +
+                      " frames of the input (0.." + std::to_string(frame_count - 1) + ")",
+                  {sources.front()->path(), 0, ""});
+    }
+
+    std::vector<BlobDetector> detectors;
+    for (size_t camera = 0; camera < sources.size(); ++camera) {
+      if (!PrepareCamera(*sources[camera], &summaries_[camera])) {
+        status_ = RunStatus::kCancelled;
+        return status_;
+      }
+      detectors.emplace_back(options_, summaries_[camera].background, summaries_[camera].threshold);
+      detections_[camera].frames.resize(static_cast<size_t>(last) + 1);
+    }
+
+    const int total = last - first + 1;
+    int next_frame = first;
+    tbb::enumerable_thread_specific<std::vector<DetectionWorkspace>> workspaces(
+        [&] { return std::vector<DetectionWorkspace>(sources.size()); });
+    using Item = std::shared_ptr<PipelineItem>;
+    const auto read = [&](tbb::flow_control& control) -> Item {
+      if (next_frame > last || stop_.StopRequested()) {
+        control.stop();
+        return nullptr;
+      }
+      auto item = std::make_shared<PipelineItem>();
+      item->frame = next_frame++;
+      for (FrameSource* source : sources) item->images.push_back(source->Frame(item->frame));
+      return item;
+    };
+    const auto detect = [&](Item item) -> Item {
+      std::vector<DetectionWorkspace>& workspace = workspaces.local();
+      item->detections.resize(sources.size());
+      for (size_t camera = 0; camera < sources.size(); ++camera) {
+        item->detections[camera] =
+            detectors[camera].Detect(item->images[camera], &workspace[camera]);
+      }
+      item->images.clear();  // release the frames early
+      return item;
+    };
+    const auto collect = [&](Item item) {
+      for (size_t camera = 0; camera < sources.size(); ++camera) {
+        detections_[camera].frames[item->frame] = std::move(item->detections[camera]);
+      }
+      ++frames_done_;
+      if (progress_) progress_({"detect", frames_done_, total, ""});
+    };
+    const size_t max_items = 2 * static_cast<size_t>(tbb::this_task_arena::max_concurrency());
+    tbb::parallel_pipeline(
+        max_items, tbb::make_filter<void, Item>(tbb::filter_mode::serial_in_order, read) &
+                       tbb::make_filter<Item, Item>(tbb::filter_mode::parallel, detect) &
+                       tbb::make_filter<Item, void>(tbb::filter_mode::serial_in_order, collect));
+
+    if (frames_done_ < total) {
+      status_ = RunStatus::kCancelled;
+      return status_;
+    }
+    for (size_t camera = 0; camera < sources.size(); ++camera) {
+      CameraDetectionSummary& summary = summaries_[camera];
+      if (options_.mark_merged) {
+        summary.typical_area = MarkMergedDetections(
+            &detections_[camera], options_.merged_area_factor, options_.typical_area);
+      }
+      for (const auto& frame : detections_[camera].frames) {
+        summary.detection_count += static_cast<int64_t>(frame.size());
+        summary.merged_count +=
+            std::count_if(frame.begin(), frame.end(), [](const Detection& d) { return d.merged; });
+      }
+    }
+    status_ = RunStatus::kSuccess;
+  } catch (const Error& error) {
+    error_ = error;
+    status_ = RunStatus::kFailed;
+  } catch (const cv::Exception& error) {
+    error_ = Error(ErrorCode::kInternal, std::string("OpenCV: ") + error.what());
+    status_ = RunStatus::kFailed;
+  }
+  return status_;
+}
+
+}  // namespace swarmtrack
