@@ -30,8 +30,7 @@ Eigen::Vector3d Camera::Center() const { return -R.transpose() * t; }
 Eigen::Vector3d Camera::CamFromWorld(const Eigen::Vector3d& world) const { return R * world + t; }
 
 Eigen::Vector2d Camera::Project(const Eigen::Vector3d& world) const {
-  const Eigen::Vector3d cam = CamFromWorld(world);
-  return NormalizedToPixel(DistortNormalized(cam.head<2>() / cam.z()));
+  return Project(world, nullptr);
 }
 
 Eigen::Vector2d Camera::Project(const Eigen::Vector3d& world,
@@ -40,7 +39,8 @@ Eigen::Vector2d Camera::Project(const Eigen::Vector3d& world,
   const double inv_z = 1.0 / cam.z();
   const Eigen::Vector2d normalized = cam.head<2>() * inv_z;
   Eigen::Matrix2d distortion_jacobian;
-  const Eigen::Vector2d distorted = DistortNormalized(normalized, &distortion_jacobian);
+  const Eigen::Vector2d distorted =
+      DistortNormalized(normalized, jacobian != nullptr ? &distortion_jacobian : nullptr);
   if (jacobian != nullptr) {
     Eigen::Matrix<double, 2, 3> normalized_from_cam;
     normalized_from_cam << inv_z, 0.0, -normalized.x() * inv_z, 0.0, inv_z, -normalized.y() * inv_z;

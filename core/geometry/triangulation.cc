@@ -47,6 +47,7 @@ Eigen::Vector3d RefinePoint(const StereoRig& rig, Eigen::Vector3d point,
   double cost = current.value.squaredNorm();
   double lambda = 1e-6;
   for (int iteration = 0; iteration < kMaxRefinementIterations; ++iteration) {
+    if (cost == 0.0) break;  // exact data: the linear estimate is already optimal
     const Eigen::Matrix3d normal = current.jacobian.transpose() * current.jacobian;
     const Eigen::Vector3d gradient = current.jacobian.transpose() * current.value;
     bool accepted = false;
@@ -59,7 +60,7 @@ Eigen::Vector3d RefinePoint(const StereoRig& rig, Eigen::Vector3d point,
       const Residual candidate = EvaluateResidual(rig, point + step, left_pixel, right_pixel);
       const double candidate_cost =
           candidate.valid ? candidate.value.squaredNorm() : std::numeric_limits<double>::infinity();
-      if (candidate_cost <= cost) {
+      if (candidate_cost < cost) {
         point += step;
         current = candidate;
         cost = candidate_cost;
@@ -69,7 +70,9 @@ Eigen::Vector3d RefinePoint(const StereoRig& rig, Eigen::Vector3d point,
         lambda *= 10.0;
       }
     }
-    if (!accepted || step.norm() <= 1e-14 * (1.0 + point.norm())) break;
+    // Steps at the rounding floor change nothing; 1e-12 is far below any
+    // triangulation noise and still gives 1e-9 relative accuracy.
+    if (!accepted || step.norm() <= 1e-12 * (1.0 + point.norm())) break;
   }
   return point;
 }
