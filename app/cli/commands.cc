@@ -9,6 +9,7 @@ namespace swarmtrack::cli {
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"version", "print the versions of SwarmTrack and its libraries", &RunVersionCommand},
+      {"simulate", "simulate a swarm: rig, detections, ground truth", &RunSimulateCommand},
   };
   return commands;
 }

@@ -1,0 +1,6 @@
+# Command-line tests: they run the real swarmtrack executable.
+swarmtrack_add_test(simulate_command_test.cc
+  LIBS swarmtrack_tracks swarmtrack_io ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_simulate_command_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
+add_dependencies(cli_simulate_command_test swarmtrack)
