@@ -1,0 +1,8 @@
+swarmtrack_core_library(reconstruction
+  SOURCES reconstruction_options.cc frame_pairings.cc cost_terms.cc frame_source.cc
+          joint_optimizer.cc reconstruction_controller.cc
+  DEPS swarmtrack_io swarmtrack_geometry swarmtrack_tracks swarmtrack_assignment TBB::tbb
+       Eigen3::Eigen)
+
+swarmtrack_add_test(reconstruction_controller_test.cc
+  LIBS swarmtrack_reconstruction swarmtrack_simulation swarmtrack_evaluation)

@@ -1,0 +1,465 @@
+#include "core/reconstruction/joint_optimizer.h"
+
+#include "core/assignment/assignment_problem.h"
+#include "core/io/error.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
+
+namespace swarmtrack {
+
+// Spatial hash of a frame's pairings on their kinetic positions: 3D points
+// for NN/SM, left-image positions for IMNN/IMSM (the left term alone is a
+// lower bound of the image-plane distance). Cells are eps_k wide, so every
+// pairing within eps_k of a query lies in the 3^d cells around it.
+class PairingIndex {
+ public:
+  PairingIndex(KineticModel model, const FramePairings& frame, double cell)
+      : model_(model), dims_(IsMetricModel(model) ? 3 : 2), cell_(cell) {
+    const int count = static_cast<int>(frame.pairings.size());
+    positions_.resize(count);
+    entries_.resize(count);
+    for (int p = 0; p < count; ++p) {
+      positions_[p] = KineticPositionOf(model, frame, p);
+      entries_[p] = {Key(Cell(positions_[p])), p};
+    }
+    std::sort(entries_.begin(), entries_.end());
+  }
+
+  const KineticPosition& position(int pairing) const { return positions_[pairing]; }
+
+  // Calls visit(pairing, distance) for every pairing within `radius` (<= cell) of `center`.
+  template <typename Visit>
+  void VisitNear(const KineticPosition& center, double radius, Visit visit) const {
+    const Eigen::Vector3i base = Cell(center);
+    const int dz_range = dims_ == 3 ? 1 : 0;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -dz_range; dz <= dz_range; ++dz) {
+          const int64_t key = Key(base + Eigen::Vector3i(dx, dy, dz));
+          auto it = std::lower_bound(entries_.begin(), entries_.end(),
+                                     std::make_pair(key, std::numeric_limits<int>::min()));
+          for (; it != entries_.end() && it->first == key; ++it) {
+            const double distance = KineticDistance(model_, positions_[it->second], center);
+            if (distance <= radius) visit(it->second, distance);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  static constexpr int kCellBias = 1 << 20;
+
+  Eigen::Vector3i Cell(const KineticPosition& position) const {
+    Eigen::Vector3i cell = Eigen::Vector3i::Zero();
+    for (int d = 0; d < dims_; ++d) {
+      const double scaled = std::floor(position[d] / cell_);
+      cell[d] = static_cast<int>(std::clamp(scaled, -double(kCellBias - 2), double(kCellBias - 2)));
+    }
+    return cell;
+  }
+  static int64_t Key(const Eigen::Vector3i& cell) {
+    return (int64_t(cell.x() + kCellBias) << 42) | (int64_t(cell.y() + kCellBias) << 21) |
+           int64_t(cell.z() + kCellBias);
+  }
+
+  KineticModel model_;
+  int dims_;
+  double cell_;
+  std::vector<KineticPosition> positions_;
+  std::vector<std::pair<int64_t, int>> entries_;  // (cell key, pairing), sorted
+};
+
+namespace {
+
+// Hash of a slot vector that ignores trailing dummies (slot vectors of
+// different lengths that agree are the same configuration).
+uint64_t HashSlots(const SlotPairings& slots) {
+  size_t end = slots.size();
+  while (end > 0 && slots[end - 1] == kDummy) --end;
+  uint64_t hash = 1469598103934665603ull;
+  for (size_t i = 0; i < end; ++i) {
+    hash ^= static_cast<uint64_t>(static_cast<uint32_t>(slots[i])) + 0x9e3779b97f4a7c15ull;
+    hash *= 1099511628211ull;
+    hash ^= hash >> 29;
+  }
+  return hash;
+}
+
+bool SameSlots(const SlotPairings& a, const SlotPairings& b) {
+  const size_t n = std::max(a.size(), b.size());
+  for (size_t i = 0; i < n; ++i) {
+    if (SlotAt(a, i) != SlotAt(b, i)) return false;
+  }
+  return true;
+}
+
+AssignmentSolver& ThreadSolver() {
+  thread_local AssignmentSolver solver;
+  return solver;
+}
+
+// A one-to-one problem over blobs: rows are left blobs, columns right blobs,
+// each candidate one pairing. Remembers which pairing each candidate is.
+struct BlobProblem {
+  AssignmentProblem problem;
+  std::vector<int> row_left;                                   // left blob of each row
+  std::vector<std::vector<std::pair<int, int>>> row_pairings;  // (right blob, pairing) per row
+
+  int PairingOf(int row, int right) const {
+    for (const auto& [r, p] : row_pairings[row]) {
+      if (r == right) return p;
+    }
+    return kDummy;
+  }
+};
+
+// Builds the problem over the pairings whose blobs are both free; cost(p)
+// is the proxy for adding that pairing as a new object. Rows keep the miss
+// option at cost 0 (no new object).
+template <typename Cost>
+BlobProblem MakeBlobProblem(const FramePairings& frame, const std::vector<char>& left_used,
+                            const std::vector<char>& right_used, Cost cost) {
+  BlobProblem blob;
+  int last_left = -1;
+  for (int p = 0; p < static_cast<int>(frame.pairings.size()); ++p) {
+    const Pairing& pairing = frame.pairings[p];
+    if (left_used[pairing.left] || right_used[pairing.right]) continue;
+    if (pairing.left != last_left) {
+      blob.row_left.push_back(pairing.left);
+      blob.row_pairings.emplace_back();
+      last_left = pairing.left;
+    }
+    blob.row_pairings.back().emplace_back(pairing.right, p);
+  }
+  blob.problem.Reset(static_cast<int>(blob.row_left.size()), static_cast<int>(frame.right.size()));
+  for (int row = 0; row < static_cast<int>(blob.row_left.size()); ++row) {
+    for (const auto& [right, p] : blob.row_pairings[row]) {
+      blob.problem.AddCandidate(row, right, cost(frame.pairings[p]));
+    }
+    blob.problem.SetMissCost(row, 0.0);
+  }
+  return blob;
+}
+
+}  // namespace
+
+OptimizerSettings OptimizerSettings::FromOptions(const ReconstructionOptions& options,
+                                                 int num_slots) {
+  OptimizerSettings settings;
+  settings.num_slots = std::max(1, num_slots);
+  settings.num_assignments = options.num_assignments;
+  settings.num_recompositions = options.num_recompositions;
+  settings.num_configurations = options.num_configurations;
+  settings.num_initial_assignments = options.num_initial_assignments;
+  settings.commit_delay = options.commit_delay;
+  settings.blob_sharing = options.blob_sharing;
+  return settings;
+}
+
+ConfigurationNode::ConfigurationNode(std::shared_ptr<const FramePairings> frame_in,
+                                     std::atomic<int64_t>* counter_in)
+    : frame(std::move(frame_in)), counter(counter_in) {
+  counter->fetch_add(1, std::memory_order_relaxed);
+}
+
+ConfigurationNode::~ConfigurationNode() { counter->fetch_sub(1, std::memory_order_relaxed); }
+
+struct JointOptimizer::Child {
+  int parent = 0;      // index in beam_
+  int order = 0;       // rank among the parent's children (tie-break)
+  SlotPairings slots;  // X_t
+  double cost = 0;     // cumulative
+  uint64_t key = 0;    // hash of the state that decides future costs
+};
+
+JointOptimizer::JointOptimizer(CostParameters parameters, OptimizerSettings settings,
+                               CommitCallback on_commit)
+    : parameters_(parameters),
+      settings_(settings),
+      on_commit_(std::move(on_commit)),
+      num_slots_(std::max(1, settings.num_slots)) {}
+
+JointOptimizer::~JointOptimizer() { beam_.clear(); }
+
+double JointOptimizer::BestCost() const { return beam_.empty() ? 0.0 : beam_.front()->cost; }
+
+void JointOptimizer::AddFrame(FramePairings frame_in) {
+  ST_CHECK(current_frame_ < 0 || frame_in.frame == current_frame_ + 1,
+           "frames must be added in order");
+  auto frame = std::make_shared<const FramePairings>(std::move(frame_in));
+  current_frame_ = frame->frame;
+  if (beam_.empty()) {
+    next_commit_ = current_frame_;
+    StartFirstFrame(frame);
+  } else {
+    ExpandFrame(frame);
+  }
+  peak_live_nodes_ = std::max(peak_live_nodes_, live_nodes_.load());
+  CommitReadyFrames();
+}
+
+void JointOptimizer::Finish() {
+  if (beam_.empty()) return;
+  std::vector<std::shared_ptr<ConfigurationNode>> chain;
+  for (std::shared_ptr<ConfigurationNode> node = beam_.front();
+       node != nullptr && node->frame->frame >= next_commit_; node = node->parent) {
+    chain.push_back(node);
+  }
+  beam_.clear();
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) Commit(*it);
+  next_commit_ = current_frame_ + 1;
+}
+
+void JointOptimizer::StartFirstFrame(const std::shared_ptr<const FramePairings>& frame) {
+  const std::vector<char> none_left(frame->left.size(), 0), none_right(frame->right.size(), 0);
+  // Paper: the K best one-to-one left-right assignments by epipolar cost. A
+  // pairing's proxy is its f_E share minus the f_C1 it saves, linearized
+  // around the expected object count, so that covering blobs pays off.
+  int distinct_right = 0;
+  {
+    std::vector<char> seen(frame->right.size(), 0);
+    for (const Pairing& p : frame->pairings) {
+      if (!seen[p.right]) ++distinct_right;
+      seen[p.right] = 1;
+    }
+  }
+  int distinct_left = 0;
+  for (size_t p = 0; p < frame->pairings.size(); ++p) {
+    if (p == 0 || frame->pairings[p].left != frame->pairings[p - 1].left) ++distinct_left;
+  }
+  const double expected = std::max(1, std::min(distinct_left, distinct_right));
+  const double blobs = std::max(1, frame->BlobCount());
+  const double cover_gain = 2.0 * parameters_.beta1 * expected / blobs;
+  const BlobProblem blob = MakeBlobProblem(*frame, none_left, none_right, [&](const Pairing& p) {
+    return parameters_.alpha * p.cost - cover_gain;
+  });
+  std::vector<Assignment> assignments;
+  if (blob.row_left.empty()) {
+    assignments.push_back(Assignment{0.0, {}});
+  } else {
+    assignments = ThreadSolver().Rank(blob.problem, settings_.num_initial_assignments);
+  }
+  std::vector<Child> children;
+  for (size_t k = 0; k < assignments.size(); ++k) {
+    Child child;
+    child.order = static_cast<int>(k);
+    child.slots.assign(num_slots_, kDummy);
+    size_t next_slot = 0;
+    for (size_t row = 0; row < assignments[k].row_to_col.size(); ++row) {
+      const int right = assignments[k].row_to_col[row];
+      if (right < 0) continue;
+      if (next_slot >= child.slots.size()) child.slots.push_back(kDummy);
+      child.slots[next_slot++] = blob.PairingOf(static_cast<int>(row), right);
+    }
+    const FrameCost cost = EvaluateFrameCost(parameters_, *frame, child.slots, {});
+    if (!cost.feasible) continue;
+    child.cost = cost.total;
+    children.push_back(std::move(child));
+  }
+  std::vector<std::vector<Child>> per_parent(1);
+  per_parent[0] = std::move(children);
+  SelectBeam(std::move(per_parent), frame);
+}
+
+void JointOptimizer::ExpandFrame(const std::shared_ptr<const FramePairings>& frame) {
+  const std::vector<std::shared_ptr<ConfigurationNode>>& parents = beam_;
+  const PairingIndex index(parameters_.model, *frame, parameters_.kinetic_threshold);
+  std::vector<std::vector<Child>> children(parents.size());
+  tbb::parallel_for(size_t(0), parents.size(), [&](size_t i) {
+    ExpandParent(*parents[i], *frame, index, &children[i]);
+    for (Child& child : children[i]) child.parent = static_cast<int>(i);
+  });
+  SelectBeam(std::move(children), frame);
+}
+
+void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePairings& frame,
+                                  const PairingIndex& index, std::vector<Child>* children) const {
+  const CostParameters& cp = parameters_;
+  const KineticModel model = cp.model;
+  const ConfigurationNode* grand = parent.parent.get();
+  const bool smooth = KineticHistory(model) == 2;
+
+  // Step 1: present objects -> pairings, by alpha rho + gamma f_k; a row
+  // that takes its miss option becomes O and pays the switch penalty.
+  std::vector<int> row_slot;
+  std::vector<KineticPosition> predicted;
+  for (size_t s = 0; s < parent.slots.size(); ++s) {
+    const int32_t previous = parent.slots[s];
+    if (previous == kDummy) continue;
+    const KineticPosition last = KineticPositionOf(model, *parent.frame, previous);
+    KineticPosition prediction = last;
+    if (smooth && grand != nullptr) {
+      const int32_t older = SlotAt(grand->slots, s);
+      if (older != kDummy) prediction = 2.0 * last - KineticPositionOf(model, *grand->frame, older);
+    }
+    row_slot.push_back(static_cast<int>(s));
+    predicted.push_back(prediction);
+  }
+  const int rows = static_cast<int>(row_slot.size());
+  AssignmentProblem problem(rows, static_cast<int>(frame.pairings.size()));
+  for (int r = 0; r < rows; ++r) {
+    index.VisitNear(predicted[r], cp.kinetic_threshold, [&](int p, double deviation) {
+      problem.AddCandidate(r, p, cp.alpha * frame.pairings[p].cost + cp.gamma * deviation);
+    });
+    problem.SetMissCost(r, cp.gamma * cp.switch_penalty);
+  }
+  std::vector<Assignment> assignments;
+  if (rows == 0) {
+    assignments.push_back(Assignment{0.0, {}});
+  } else {
+    assignments = ThreadSolver().Rank(problem, settings_.num_assignments);
+  }
+
+  const ConfigurationHistory history{parent.frame.get(), &parent.slots,
+                                     grand != nullptr ? grand->frame.get() : nullptr,
+                                     grand != nullptr ? &grand->slots : nullptr};
+  const size_t base_size = std::max(static_cast<size_t>(num_slots_), parent.slots.size());
+  const double blobs = std::max(1, frame.BlobCount());
+  int order = 0;
+  for (const Assignment& assignment : assignments) {
+    SlotPairings base(base_size, kDummy);
+    std::vector<char> left_used(frame.left.size(), 0), right_used(frame.right.size(), 0);
+    int present = 0;
+    double rho_sum = 0, deviation_sum = 0;
+    for (int r = 0; r < rows; ++r) {
+      const int p = assignment.row_to_col[r];
+      if (p < 0) continue;
+      base[row_slot[r]] = p;
+      left_used[frame.pairings[p].left] = 1;
+      right_used[frame.pairings[p].right] = 1;
+      ++present;
+      rho_sum += frame.pairings[p].cost;
+      deviation_sum += KineticDistance(model, index.position(p), predicted[r]);
+    }
+    if (!SharingAllowed(settings_.blob_sharing, frame, base)) continue;
+
+    // Step 2: recompose with pairings of blobs no object explains, placed in
+    // slots that are O at t-1 and t (so a new object never continues an old
+    // trajectory). Proxy: the exact change of Delta E when adding one object.
+    const double epipolar_now = present > 0 ? rho_sum / present : 0.0;
+    const double kinetic_now =
+        rows > 0 ? (deviation_sum + cp.switch_penalty * (rows - present)) / rows : 0.0;
+    const double kinetic_scale = (present + 1.0) / (rows + 1.0);
+    const double cover_gain = 2.0 * cp.beta1 * (present + 1.0) / blobs;
+    const BlobProblem blob = MakeBlobProblem(frame, left_used, right_used, [&](const Pairing& p) {
+      return cp.alpha * (p.cost - epipolar_now) +
+             cp.gamma * (cp.switch_penalty - kinetic_now) * kinetic_scale - cover_gain;
+    });
+    std::vector<Assignment> recompositions;
+    if (blob.row_left.empty()) {
+      recompositions.push_back(Assignment{0.0, {}});
+    } else {
+      recompositions = ThreadSolver().Rank(blob.problem, settings_.num_recompositions);
+    }
+    for (const Assignment& recomposition : recompositions) {
+      Child child;
+      child.slots = base;
+      size_t free_slot = 0;
+      for (size_t row = 0; row < recomposition.row_to_col.size(); ++row) {
+        const int right = recomposition.row_to_col[row];
+        if (right < 0) continue;
+        while (free_slot < child.slots.size() &&
+               (child.slots[free_slot] != kDummy || SlotAt(parent.slots, free_slot) != kDummy)) {
+          ++free_slot;
+        }
+        if (free_slot >= child.slots.size()) child.slots.resize(free_slot + 1, kDummy);
+        child.slots[free_slot] = blob.PairingOf(static_cast<int>(row), right);
+      }
+      const FrameCost cost = EvaluateFrameCost(cp, frame, child.slots, history);
+      if (!cost.feasible) continue;
+      child.cost = parent.cost + cost.total;
+      child.order = order++;
+      children->push_back(std::move(child));
+    }
+  }
+}
+
+void JointOptimizer::SelectBeam(std::vector<std::vector<Child>> children_per_parent,
+                                const std::shared_ptr<const FramePairings>& frame) {
+  const bool smooth = KineticHistory(parameters_.model) == 2;
+  std::vector<uint64_t> parent_hash(beam_.size());
+  for (size_t i = 0; i < beam_.size(); ++i) parent_hash[i] = HashSlots(beam_[i]->slots);
+
+  std::vector<Child*> all;
+  for (std::vector<Child>& children : children_per_parent) {
+    for (Child& child : children) {
+      child.key = HashSlots(child.slots);
+      if (smooth && !beam_.empty()) child.key = child.key * 31 + parent_hash[child.parent];
+      all.push_back(&child);
+    }
+  }
+  std::sort(all.begin(), all.end(), [](const Child* a, const Child* b) {
+    if (a->cost != b->cost) return a->cost < b->cost;
+    if (a->parent != b->parent) return a->parent < b->parent;
+    return a->order < b->order;
+  });
+
+  // Two configurations that agree on the state the future costs depend on
+  // (X_t, plus X_{t-1} for J = 2) have the same futures: keep the cheaper.
+  std::unordered_map<uint64_t, std::vector<const Child*>> seen;
+  std::vector<std::shared_ptr<ConfigurationNode>> next;
+  for (const Child* child : all) {
+    if (static_cast<int>(next.size()) >= settings_.num_configurations) break;
+    std::vector<const Child*>& same_key = seen[child->key];
+    bool duplicate = false;
+    for (const Child* other : same_key) {
+      if (SameSlots(other->slots, child->slots) &&
+          (!smooth || beam_.empty() ||
+           SameSlots(beam_[other->parent]->slots, beam_[child->parent]->slots))) {
+        duplicate = true;
+        break;
+      }
+    }
+    if (duplicate) continue;
+    same_key.push_back(child);
+    auto node = std::make_shared<ConfigurationNode>(frame, &live_nodes_);
+    if (!beam_.empty()) node->parent = beam_[child->parent];
+    node->slots = child->slots;
+    node->cost = child->cost;
+    num_slots_ = std::max(num_slots_, static_cast<int>(node->slots.size()));
+    next.push_back(std::move(node));
+  }
+  ST_CHECK(!next.empty(), "every frame keeps at least one configuration");
+  beam_ = std::move(next);
+}
+
+void JointOptimizer::CommitReadyFrames() {
+  // The newest frame stays open: the next frame's kinetic terms need its parent.
+  while (next_commit_ < current_frame_) {
+    const int64_t depth = current_frame_ - next_commit_;
+    auto ancestor = [depth](std::shared_ptr<ConfigurationNode> node) {
+      for (int64_t d = 0; d < depth; ++d) node = node->parent;
+      return node;
+    };
+    const std::shared_ptr<ConfigurationNode> best_ancestor = ancestor(beam_.front());
+    bool agree = true;
+    for (size_t i = 1; i < beam_.size() && agree; ++i) agree = ancestor(beam_[i]) == best_ancestor;
+    if (!agree) {
+      if (depth < settings_.commit_delay) break;
+      // N-scan pruning: only descendants of the best configuration's ancestor survive.
+      std::vector<std::shared_ptr<ConfigurationNode>> kept;
+      for (const auto& node : beam_) {
+        if (ancestor(node) == best_ancestor) kept.push_back(node);
+      }
+      beam_ = std::move(kept);
+      ++forced_commits_;
+    }
+    Commit(best_ancestor);
+    ++next_commit_;
+  }
+}
+
+void JointOptimizer::Commit(const std::shared_ptr<ConfigurationNode>& node) {
+  if (on_commit_) on_commit_(*node->frame, node->slots);
+  // Older history is no longer needed: free it.
+  node->parent.reset();
+}
+
+}  // namespace swarmtrack

@@ -1,0 +1,240 @@
+#include "core/reconstruction/reconstruction_controller.h"
+
+#include "core/geometry/triangulation.h"
+#include "core/io/error.h"
+#include "core/reconstruction/cost_terms.h"
+#include "core/reconstruction/joint_optimizer.h"
+
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace swarmtrack {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string JoinProblems(const std::vector<std::string>& problems) {
+  std::string text;
+  for (const std::string& problem : problems) text += (text.empty() ? "" : "; ") + problem;
+  return text;
+}
+
+// N from the detections: the most blobs one view shows in a frame, plus margins.
+int EstimateSlots(const ReconstructionOptions& options, const std::vector<FramePairings>& frames) {
+  if (options.num_slots > 0) return options.num_slots;
+  size_t most = 0;
+  for (const FramePairings& frame : frames) {
+    most = std::max({most, frame.left.size(), frame.right.size()});
+  }
+  return static_cast<int>(std::ceil(most * (1.0 + options.slot_margin_ratio))) +
+         options.slot_margin;
+}
+
+}  // namespace
+
+std::optional<double> MeanNearestPairingDistance(KineticModel model,
+                                                 const std::vector<FramePairings>& frames) {
+  double sum = 0;
+  int64_t count = 0;
+  std::vector<KineticPosition> next;
+  for (size_t t = 0; t + 1 < frames.size(); ++t) {
+    const FramePairings& now = frames[t];
+    const FramePairings& later = frames[t + 1];
+    if (now.pairings.empty() || later.pairings.empty()) continue;
+    next.clear();
+    for (int p = 0; p < static_cast<int>(later.pairings.size()); ++p) {
+      next.push_back(KineticPositionOf(model, later, p));
+    }
+    // Sorted on the first coordinate, whose difference bounds both distances.
+    std::sort(next.begin(), next.end(),
+              [](const KineticPosition& a, const KineticPosition& b) { return a.x() < b.x(); });
+    for (int p = 0; p < static_cast<int>(now.pairings.size()); ++p) {
+      const KineticPosition query = KineticPositionOf(model, now, p);
+      const auto start =
+          std::lower_bound(next.begin(), next.end(), query.x(),
+                           [](const KineticPosition& a, double x) { return a.x() < x; });
+      double best = std::numeric_limits<double>::infinity();
+      for (auto it = start; it != next.end() && it->x() - query.x() < best; ++it) {
+        best = std::min(best, KineticDistance(model, *it, query));
+      }
+      for (auto it = start; it != next.begin();) {
+        --it;
+        if (query.x() - it->x() >= best) break;
+        best = std::min(best, KineticDistance(model, *it, query));
+      }
+      sum += best;
+      ++count;
+    }
+  }
+  if (count == 0) return std::nullopt;
+  return sum / count;
+}
+
+ReconstructionController::ReconstructionController(StereoRig rig, ReconstructionOptions options,
+                                                   FrameSource* source)
+    : rig_(std::move(rig)), options_(std::move(options)), source_(source) {}
+
+void ReconstructionController::SetProgressCallback(ReconstructionProgressCallback callback) {
+  progress_ = std::move(callback);
+}
+
+void ReconstructionController::SetTrackCallback(TrackCallback callback) {
+  on_track_ = std::move(callback);
+}
+
+void ReconstructionController::SetStopToken(StopToken token) { stop_ = std::move(token); }
+
+RunStatus ReconstructionController::Run() {
+  const Clock::time_point start = Clock::now();
+  tracks_ = TrackSet();
+  stats_ = ReconstructionStats();
+  open_tracks_.clear();
+  next_track_id_ = 0;
+  error_message_.clear();
+  try {
+    const std::vector<std::string> problems = options_.Validate();
+    if (!problems.empty()) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  "invalid reconstruction options: " + JoinProblems(problems));
+    }
+    if (IsMetricModel(options_.kinetic_model) && !rig_.HasMetric()) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  std::string("kinetic model ") + KineticModelName(options_.kinetic_model) +
+                      " needs 3D points, but the rig is weakly calibrated (F only); use imnn "
+                      "or imsm");
+    }
+    ST_CHECK(source_ != nullptr, "a frame source is required");
+    const int threads =
+        options_.num_threads > 0 ? options_.num_threads : tbb::task_arena::automatic;
+    tbb::task_arena arena(threads);
+    arena.execute([this] { RunFrames(); });
+  } catch (const Error& error) {
+    status_ = RunStatus::kFailed;
+    error_message_ = error.what();
+  } catch (const std::exception& error) {
+    status_ = RunStatus::kFailed;
+    error_message_ = error.what();
+  }
+  stats_.seconds = SecondsSince(start);
+  return status_;
+}
+
+void ReconstructionController::RunFrames() {
+  const int64_t total = std::max<int64_t>(0, source_->FrameCount());
+  const double eps_e = options_.epipolar_threshold_px;
+
+  // Read ahead to estimate eps_k and N from the detections.
+  std::vector<FramePairings> window;
+  StereoFrame input;
+  int64_t next_frame = 0;
+  while (static_cast<int>(window.size()) < options_.estimation_frames) {
+    if (stop_.StopRequested()) {
+      status_ = RunStatus::kCancelled;
+      return;
+    }
+    if (!source_->Next(&input)) break;
+    window.push_back(
+        FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right), eps_e));
+  }
+  double kinetic_threshold = options_.kinetic_threshold;
+  if (!(kinetic_threshold > 0)) {
+    // Without two consecutive frames with pairings nothing can move, so any
+    // positive gate gives the same result.
+    kinetic_threshold = options_.kinetic_threshold_ratio *
+                        MeanNearestPairingDistance(options_.kinetic_model, window).value_or(1.0);
+  }
+  stats_.kinetic_threshold = kinetic_threshold;
+
+  JointOptimizer optimizer(
+      CostParameters::FromOptions(options_, kinetic_threshold),
+      OptimizerSettings::FromOptions(options_, EstimateSlots(options_, window)),
+      [this](const FramePairings& frame, const SlotPairings& slots) { EmitFrame(frame, slots); });
+
+  const auto solve = [&](FramePairings frame) {
+    const Clock::time_point frame_start = Clock::now();
+    stats_.pairings += static_cast<int64_t>(frame.pairings.size());
+    optimizer.AddFrame(std::move(frame));
+    ++stats_.frames;
+    stats_.max_frame_seconds = std::max(stats_.max_frame_seconds, SecondsSince(frame_start));
+    if (progress_) {
+      progress_({stats_.frames, total, optimizer.LiveConfigurations(), stats_.tracks});
+    }
+  };
+  for (FramePairings& frame : window) {
+    if (stop_.StopRequested()) {
+      status_ = RunStatus::kCancelled;
+      return;
+    }
+    solve(std::move(frame));
+  }
+  window.clear();
+  window.shrink_to_fit();
+  while (true) {
+    if (stop_.StopRequested()) {
+      status_ = RunStatus::kCancelled;
+      return;
+    }
+    if (!source_->Next(&input)) break;
+    solve(FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right), eps_e));
+  }
+  optimizer.Finish();
+  CloseAllTracks();
+  stats_.num_slots = optimizer.NumSlots();
+  stats_.peak_live_nodes = optimizer.PeakLiveNodes();
+  stats_.forced_commits = optimizer.ForcedCommits();
+  status_ = RunStatus::kSuccess;
+}
+
+void ReconstructionController::EmitFrame(const FramePairings& frame, const SlotPairings& slots) {
+  if (open_tracks_.size() < slots.size()) open_tracks_.resize(slots.size());
+  for (size_t s = 0; s < open_tracks_.size(); ++s) {
+    const int32_t p = SlotAt(slots, s);
+    if (p == kDummy) {
+      if (!open_tracks_[s].empty()) CloseTrack(s);
+      continue;
+    }
+    const Pairing& pairing = frame.pairings[p];
+    const Detection& left = frame.left[pairing.left];
+    const Detection& right = frame.right[pairing.right];
+    TrackPoint point;
+    point.frame = static_cast<FrameIndex>(frame.frame);
+    point.left = Eigen::Vector2d(left.x, left.y);
+    point.right = Eigen::Vector2d(right.x, right.y);
+    point.left_index = pairing.left;
+    point.right_index = pairing.right;
+    if (rig_.HasMetric()) {
+      const Triangulation triangulation = Triangulate(rig_, point.left, point.right);
+      point.position = triangulation.ok ? triangulation.point : pairing.point;
+    }
+    open_tracks_[s].push_back(point);
+  }
+}
+
+void ReconstructionController::CloseTrack(size_t slot) {
+  Track track;
+  track.id = next_track_id_++;
+  track.points = std::move(open_tracks_[slot]);
+  open_tracks_[slot].clear();
+  ++stats_.tracks;
+  if (on_track_) {
+    on_track_(std::move(track));
+  } else {
+    tracks_.Add(std::move(track));
+  }
+}
+
+void ReconstructionController::CloseAllTracks() {
+  for (size_t s = 0; s < open_tracks_.size(); ++s) {
+    if (!open_tracks_[s].empty()) CloseTrack(s);
+  }
+}
+
+}  // namespace swarmtrack

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swarmtrack {
+
+// The kinetic models of the paper (section "Kinetic coherency").
+enum class KineticModel {
+  kNearestNeighbor,       // NN: 3D, J = 1, prediction = last position
+  kSmoothMotion,          // SM: 3D, J = 2, prediction = 2 s_{t-1} - s_{t-2}
+  kImageNearestNeighbor,  // IMNN: both image planes, J = 1 (works with F only)
+  kImageSmoothMotion,     // IMSM: both image planes, J = 2 (works with F only)
+};
+
+// "nn", "sm", "imnn", "imsm".
+const char* KineticModelName(KineticModel model);
+std::optional<KineticModel> ParseKineticModel(const std::string& name);
+// True for the models that need 3D points (a metric rig).
+bool IsMetricModel(KineticModel model);
+// J: how many previous positions the model uses.
+int KineticHistory(KineticModel model);
+
+// Which blobs may serve more than one object in a configuration.
+enum class BlobSharing {
+  kAny,     // the paper: any blob, penalized by f_C2
+  kMerged,  // only blobs the detector marked `merged`, by at most two objects
+  kNone,    // strict one-to-one: no blob is shared
+};
+
+const char* BlobSharingName(BlobSharing sharing);  // "any", "merged", "none"
+std::optional<BlobSharing> ParseBlobSharing(const std::string& name);
+
+// Every parameter of the joint stereo-matching and tracking reconstruction.
+// Symbols refer to the paper (sections "Method" and "Cost function").
+struct ReconstructionOptions {
+  // eps_e: pairing gate on rho(p) = (L1 + L2) / 2, in ideal pixels; also phi_e.
+  double epipolar_threshold_px = 5.0;
+  // Kinetic model used by f_K.
+  KineticModel kinetic_model = KineticModel::kSmoothMotion;
+  // eps_k: kinetic gate (world units for NN/SM, pixels for IMNN/IMSM); also
+  // phi_k. <= 0 means automatic: r_k * mean nearest-pairing distance.
+  double kinetic_threshold = 0.0;
+  // r_k of the automatic eps_k (> 1 in the paper).
+  double kinetic_threshold_ratio = 2.0;
+  // Frames read ahead to estimate eps_k and the slot count N.
+  int estimation_frames = 50;
+  // eta / eps_k: the visibility switching penalty relative to the kinetic gate
+  // (the paper wants eta > eps_k).
+  double switch_penalty_ratio = 1.2;
+
+  // Relative weights alpha~, beta1~, beta2~, gamma~ of f_E, f_C1, f_C2, f_K.
+  double epipolar_weight = 1.0;
+  double missing_match_weight = 4.0;
+  double duplicate_match_weight = 1.0;
+  double kinetic_weight = 1.0;
+  // phi_c, the normalizer of f_C1 and f_C2 (beta = beta~ / phi_c).
+  double match_normalizer = 1.0;
+
+  // N: configuration slots. 0 = estimated: the most blobs seen in one view
+  // over the estimation frames, times (1 + slot_margin_ratio), plus
+  // slot_margin. The slot count grows when a frame needs more.
+  int num_slots = 0;
+  double slot_margin_ratio = 0.1;  // relative margin on the estimated N
+  int slot_margin = 5;             // absolute margin on the estimated N
+
+  // K: assignments of present objects to pairings ranked per configuration.
+  int num_assignments = 6;
+  // K': recompositions of unmatched blobs into free slots per assignment.
+  int num_recompositions = 2;
+  // K~: configurations kept per frame.
+  int num_configurations = 40;
+  // K at the initial frame (left-right assignments).
+  int num_initial_assignments = 40;
+  // L: a frame is committed at the latest this many frames after it was
+  // solved (N-scan pruning); earlier when all configurations agree on it.
+  int commit_delay = 10;
+
+  // Which blobs may serve more than one object.
+  BlobSharing blob_sharing = BlobSharing::kAny;
+  // Worker threads for the per-configuration expansion; 0 = all cores.
+  // The result does not depend on it.
+  int num_threads = 1;
+
+  // Problems in words; empty when valid.
+  std::vector<std::string> Validate() const;
+};
+
+}  // namespace swarmtrack
