@@ -1,0 +1,3 @@
+swarmtrack_core_library(calibration
+  SOURCES rig_file_storage.cc rig_io.cc
+  DEPS swarmtrack_geometry swarmtrack_io ${OpenCV_LIBS})
