@@ -51,7 +51,11 @@ void MurtyRanker::Build(const AssignmentProblem& problem) {
 
   col_start_.assign(num_cols_ + 1, 0);
   for (int col : edge_col_) ++col_start_[col + 1];
-  for (int col = 0; col < num_cols_; ++col) col_start_[col + 1] += col_start_[col];
+  num_edge_cols_ = 0;
+  for (int col = 0; col < num_cols_; ++col) {
+    num_edge_cols_ += col_start_[col + 1] > 0;
+    col_start_[col + 1] += col_start_[col];
+  }
   col_fill_.assign(col_start_.begin(), col_start_.end() - 1);
   col_edges_.resize(num_edges);
   for (int edge = 0; edge < num_edges; ++edge) col_edges_[col_fill_[edge_col_[edge]]++] = edge;
@@ -160,10 +164,22 @@ MurtyRanker::PathResult MurtyRanker::Augment(int row, bool prune, double base, d
   }
   if (u_row == kInf) return PathResult::kInfeasible;
   SetU(row, u_row);
+  // Path lengths from which the child cannot enter the list: such columns are
+  // never queued (Prunable() in terms of the path length).
+  double queue_limit = kInf;
+  double cap_limit = kInf;
+  if (prune) {
+    cap_limit = max_cost_ - base - u_row;
+    if (options_.bounded_queue && static_cast<int>(queue_.size()) >= k_ - emitted_) {
+      queue_limit = queue_.front().cost - base - u_row;
+    }
+  }
+  const auto pruned = [&](double dist) { return dist >= queue_limit || dist > cap_limit; };
   for (int edge = row_start_[row]; edge < row_start_[row + 1]; ++edge) {
     if (!Allowed(edge)) continue;
     const int col = edge_col_[edge];
-    Relax(col, edge_cost_[edge] - u_row - v_[col], edge);
+    const double dist = edge_cost_[edge] - u_row - v_[col];
+    if (!pruned(dist)) Relax(col, dist, edge);
   }
 
   int end = -1;
@@ -171,7 +187,6 @@ MurtyRanker::PathResult MurtyRanker::Augment(int row, bool prune, double base, d
   double dist;
   int col;
   while (PopHeap(&dist, &col)) {
-    if (prune && Prunable(base + u_row + dist)) return PathResult::kPruned;
     done_[col] = stamp_;
     settled_.push_back(col);
     const int owner = col_owner_[col];
@@ -186,10 +201,11 @@ MurtyRanker::PathResult MurtyRanker::Augment(int row, bool prune, double base, d
       if (edge == matched || !Allowed(edge)) continue;
       const int next = edge_col_[edge];
       if (done_[next] == stamp_) continue;
-      Relax(next, dist + edge_cost_[edge] - u_owner - v_[next], edge);
+      const double next_dist = dist + edge_cost_[edge] - u_owner - v_[next];
+      if (!pruned(next_dist)) Relax(next, next_dist, edge);
     }
   }
-  if (end < 0) return PathResult::kInfeasible;
+  if (end < 0) return prune ? PathResult::kPruned : PathResult::kInfeasible;
 
   for (int settled : settled_) SetV(settled, v_[settled] + dist_[settled] - length);
   for (int at = end;;) {
@@ -305,13 +321,24 @@ bool MurtyRanker::SolveChild(int row, double parent_cost, bool prune, double* co
   SetRowEdge(row, -1);
   SetColOwner(freed, -1);
   // A freed miss column is private to `row`, whose edge to it is forbidden.
+  // When `freed` is the only free column, every path must end there and its
+  // dual needs no repair.
+  // The path then ends at `freed` and the child costs v[freed] less than its
+  // length says, which the early stop must allow for.
+  double prune_base = base;
   if (freed < num_real_cols_ && v_[freed] < 0) {
-    double delta = 0;
-    Repair(freed, &delta);
-    base += delta;
+    const int free_cols = num_edge_cols_ - (num_rows_ - 1);
+    if (free_cols > 1) {
+      double delta = 0;
+      Repair(freed, &delta);
+      base += delta;
+      prune_base = base;
+    } else {
+      prune_base = base + v_[freed];
+    }
   }
   double delta = 0;
-  if (Augment(row, prune, base, &delta) != PathResult::kFound) return false;
+  if (Augment(row, prune, prune_base, &delta) != PathResult::kFound) return false;
   *cost = base + delta;
   return true;
 }

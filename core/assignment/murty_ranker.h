@@ -95,7 +95,8 @@ class MurtyRanker {
   double max_cost_ = AssignmentProblem::kInfinity;
   int num_rows_ = 0;
   int num_real_cols_ = 0;
-  int num_cols_ = 0;  // real columns + one miss column per row
+  int num_cols_ = 0;       // real columns + one miss column per row
+  int num_edge_cols_ = 0;  // columns with at least one edge
 
   // CSR over rows (misses appended as the last edge of their row) and CSC.
   std::vector<int> row_start_;
