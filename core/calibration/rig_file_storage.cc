@@ -52,6 +52,15 @@ Eigen::MatrixXd ReadAnyMatrix(const cv::FileNode& map, const std::string& key,
       matrix(0, index++) = static_cast<double>(element);
     }
   } else if (node.isMap()) {
+    // OpenCV only asserts on a data count mismatch; say it in words.
+    if (node["rows"].isInt() && node["cols"].isInt() && node["data"].isSeq() &&
+        static_cast<int>(node["data"].size()) !=
+            static_cast<int>(node["rows"]) * static_cast<int>(node["cols"])) {
+      Fail(ErrorCode::kParse, full_key,
+           "has " + std::to_string(node["data"].size()) + " data elements, but rows x cols = " +
+               std::to_string(static_cast<int>(node["rows"])) + "x" +
+               std::to_string(static_cast<int>(node["cols"])));
+    }
     cv::Mat mat;
     try {
       node >> mat;
