@@ -101,28 +101,10 @@ void AssignmentProblem::Finalize() {
   finalized_ = true;
 }
 
-void AssignmentProblem::CheckFinalized() const {
-  ST_CHECK(finalized_, "AssignmentProblem::Finalize() must be called before reading the CSR");
+void AssignmentProblem::ThrowNotFinalized() {
+  ThrowCheckFailure("finalized_", __FILE__, __LINE__,
+                    "AssignmentProblem::Finalize() must be called before reading the CSR");
 }
-
-int AssignmentProblem::num_candidates() const {
-  CheckFinalized();
-  return static_cast<int>(cols_.size());
-}
-
-int AssignmentProblem::row_begin(int row) const {
-  CheckFinalized();
-  return row_start_[row];
-}
-
-int AssignmentProblem::row_end(int row) const {
-  CheckFinalized();
-  return row_start_[row + 1];
-}
-
-int AssignmentProblem::candidate_col(int index) const { return cols_[index]; }
-
-double AssignmentProblem::candidate_cost(int index) const { return costs_[index]; }
 
 std::optional<double> EvaluateAssignment(const AssignmentProblem& problem,
                                          const std::vector<int>& row_to_col) {

@@ -38,18 +38,30 @@ class AssignmentProblem {
 
   // CSR accessors (finalized problems only): row r's candidates are the
   // indices [row_begin(r), row_end(r)), columns strictly increasing.
-  int num_candidates() const;
-  int row_begin(int row) const;
-  int row_end(int row) const;
-  int candidate_col(int index) const;
-  double candidate_cost(int index) const;
+  int num_candidates() const {
+    CheckFinalized();
+    return static_cast<int>(cols_.size());
+  }
+  int row_begin(int row) const {
+    CheckFinalized();
+    return row_start_[row];
+  }
+  int row_end(int row) const {
+    CheckFinalized();
+    return row_start_[row + 1];
+  }
+  int candidate_col(int index) const { return cols_[index]; }
+  double candidate_cost(int index) const { return costs_[index]; }
   double miss_cost(int row) const { return miss_costs_[row]; }
   bool has_miss(int row) const { return miss_costs_[row] < kInfinity; }
 
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
  private:
-  void CheckFinalized() const;
+  void CheckFinalized() const {
+    if (!finalized_) ThrowNotFinalized();
+  }
+  [[noreturn]] static void ThrowNotFinalized();
 
   int num_rows_ = 0;
   int num_cols_ = 0;

@@ -23,6 +23,21 @@ int FindRoot(std::vector<int>& parent, int x) {
   return x;
 }
 
+// A pair (a, b) of the lazy merge: component entry a with merged entry b.
+struct Frontier {
+  double offset;
+  int a;
+  int b;
+};
+
+// Heap order; ties by (a, b) keep the merge deterministic.
+struct FrontierAfter {
+  bool operator()(const Frontier& x, const Frontier& y) const {
+    if (x.offset != y.offset) return x.offset > y.offset;
+    return x.a != y.a ? x.a > y.a : x.b > y.b;
+  }
+};
+
 }  // namespace
 
 struct AssignmentSolver::Impl {
@@ -32,6 +47,7 @@ struct AssignmentSolver::Impl {
   // Components: union-find over rows [0, n) and columns [n, n + m).
   std::vector<int> parent;
   std::vector<int> component_of_root;
+  std::vector<int> row_component;  // -1: the row has no candidates and misses
   std::vector<int> component_start;  // rows of component c: component_rows[start[c], start[c+1])
   std::vector<int> component_rows;
   std::vector<int> local_col;    // global column -> local column of the current component
@@ -42,6 +58,7 @@ struct AssignmentSolver::Impl {
   // Per component, its ranked solutions: costs and local row_to_col (flat).
   std::vector<std::vector<double>> solution_costs;
   std::vector<std::vector<int>> solutions;
+  std::vector<std::vector<double>> solution_row_costs;
 
   // Lazy merge: the running list of the K best cost offsets, and for each
   // merge step which component entry (a) and previous entry (b) made it.
@@ -49,7 +66,9 @@ struct AssignmentSolver::Impl {
   std::vector<double> next_merged;
   std::vector<std::vector<int>> pick_a;
   std::vector<std::vector<int>> pick_b;
+  std::vector<Frontier> frontier_heap;
   std::vector<int> row_cols;
+  std::vector<double> row_costs;
 
   const AssignmentProblem& Finalized(const AssignmentProblem& problem) {
     if (problem.finalized()) return problem;
@@ -70,9 +89,11 @@ bool AssignmentSolver::Impl::Extend(int c, int index) {
   std::vector<double>& costs = solution_costs[c];
   while (static_cast<int>(costs.size()) <= index) {
     double cost;
-    if (!ranker.Next(&cost, &row_cols)) return false;
+    if (!ranker.Next(&cost, &row_cols, &row_costs)) return false;
     costs.push_back(cost);
     solutions[c].insert(solutions[c].end(), row_cols.begin(), row_cols.end());
+    solution_row_costs[c].insert(solution_row_costs[c].end(), row_costs.begin(),
+                                 row_costs.end());
   }
   return true;
 }
@@ -108,7 +129,7 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
   std::vector<int>& counts = component_start;
   counts.clear();
   int num_components = 0;
-  std::vector<int> row_component(n, -1);
+  row_component.assign(n, -1);
   for (int row = 0; row < n; ++row) {
     if (problem.row_begin(row) == problem.row_end(row)) {
       if (!problem.has_miss(row)) return result;
@@ -191,14 +212,19 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
 
   solution_costs.resize(std::max<size_t>(solution_costs.size(), num_components));
   solutions.resize(std::max<size_t>(solutions.size(), num_components));
+  solution_row_costs.resize(std::max<size_t>(solution_row_costs.size(), num_components));
   pick_a.resize(std::max<size_t>(pick_a.size(), num_components));
   pick_b.resize(std::max<size_t>(pick_b.size(), num_components));
   merged.assign(1, 0.0);
-  using Frontier = std::tuple<double, int, int>;  // (offset, a, b)
-  std::priority_queue<Frontier, std::vector<Frontier>, std::greater<Frontier>> frontier;
+  std::vector<Frontier>& frontier = frontier_heap;
+  const auto push = [&frontier](double offset, int a, int b) {
+    frontier.push_back({offset, a, b});
+    std::push_heap(frontier.begin(), frontier.end(), FrontierAfter());
+  };
   for (int c = 0; c < num_components; ++c) {
     solution_costs[c].clear();
     solutions[c].clear();
+    solution_row_costs[c].clear();
     pick_a[c].clear();
     pick_b[c].clear();
     // Entries of this component that cost more than the current K-th offset
@@ -210,46 +236,56 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
 
     const std::vector<double>& costs = solution_costs[c];
     next_merged.clear();
-    frontier = {};
-    frontier.emplace(0.0, 0, 0);
+    frontier.clear();
+    push(0.0, 0, 0);
     while (!frontier.empty() && static_cast<int>(next_merged.size()) < k) {
-      const auto [offset, a, b] = frontier.top();
-      frontier.pop();
+      std::pop_heap(frontier.begin(), frontier.end(), FrontierAfter());
+      const auto [offset, a, b] = frontier.back();
+      frontier.pop_back();
       next_merged.push_back(offset);
       pick_a[c].push_back(a);
       pick_b[c].push_back(b);
       const double a_offset = costs[a] - costs[0];
       if (b + 1 < static_cast<int>(merged.size()) && a_offset + merged[b + 1] <= cap_slack) {
-        frontier.emplace(a_offset + merged[b + 1], a, b + 1);
+        push(a_offset + merged[b + 1], a, b + 1);
       }
       if (b == 0 && Extend(c, a + 1)) {
         const double next_offset = costs[a + 1] - costs[0];
-        if (next_offset <= cap_slack) frontier.emplace(next_offset, a + 1, 0);
+        if (next_offset <= cap_slack) push(next_offset, a + 1, 0);
       }
     }
     merged.swap(next_merged);
   }
 
+  // Rows without candidates miss; the others take their component's entry.
+  std::vector<double>& cost_of_row = row_costs;
   result.resize(merged.size());
   for (int t = 0; t < static_cast<int>(merged.size()); ++t) {
     Assignment& assignment = result[t];
     assignment.row_to_col.assign(n, -1);
+    cost_of_row.resize(n);
+    for (int row = 0; row < n; ++row) {
+      if (row_component[row] < 0) cost_of_row[row] = problem.miss_cost(row);
+    }
     int entry = t;
     for (int c = num_components - 1; c >= 0; --c) {
       const int a = pick_a[c][entry];
       const int begin = component_start[c];
       const int size = component_start[c + 1] - begin;
-      const int* local = &solutions[c][static_cast<size_t>(a) * size];
+      const size_t offset = static_cast<size_t>(a) * size;
+      const int* local = &solutions[c][offset];
+      const double* local_costs = &solution_row_costs[c][offset];
+      const int* cols = &global_cols[global_cols_start[c]];
       for (int i = 0; i < size; ++i) {
-        assignment.row_to_col[component_rows[begin + i]] =
-            local[i] < 0 ? -1 : global_cols[global_cols_start[c] + local[i]];
+        const int row = component_rows[begin + i];
+        assignment.row_to_col[row] = local[i] < 0 ? -1 : cols[local[i]];
+        cost_of_row[row] = local_costs[i];
       }
       entry = pick_b[c][entry];
     }
     // Row-order sum, like the whole-problem ranker.
-    const std::optional<double> cost = EvaluateAssignment(problem, assignment.row_to_col);
-    ST_CHECK(cost.has_value(), "merged component solutions must form a feasible assignment");
-    assignment.cost = *cost;
+    assignment.cost = 0;
+    for (int row = 0; row < n; ++row) assignment.cost += cost_of_row[row];
   }
   return result;
 }

@@ -504,7 +504,8 @@ bool MurtyRanker::Start(const AssignmentProblem& problem, int k, const RankOptio
   return true;
 }
 
-bool MurtyRanker::Next(double* cost, std::vector<int>* row_to_col) {
+bool MurtyRanker::Next(double* cost, std::vector<int>* row_to_col,
+                       std::vector<double>* row_costs) {
   if (!started_ || emitted_ >= k_) return false;
   if (emitted_ > 0) {
     Partition(current_);
@@ -515,12 +516,14 @@ bool MurtyRanker::Next(double* cost, std::vector<int>* row_to_col) {
   }
   ++emitted_;
   row_to_col->resize(num_rows_);
+  if (row_costs) row_costs->resize(num_rows_);
   *cost = 0;
   for (int row = 0; row < num_rows_; ++row) {
     const int edge = row_edge_[row];
     const int col = edge_col_[edge];
     (*row_to_col)[row] = col < num_real_cols_ ? col : -1;
     *cost += edge_cost_[edge];
+    if (row_costs) (*row_costs)[row] = edge_cost_[edge];
   }
   return true;
 }

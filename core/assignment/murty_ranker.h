@@ -22,9 +22,10 @@ class MurtyRanker {
   bool Start(const AssignmentProblem& problem, int k, const RankOptions& options, double max_cost);
   // Tightens the cost cap after Start() (e.g. once the caller knows a bound).
   void SetMaxCost(double max_cost) { max_cost_ = max_cost; }
-  // The next best assignment (cost in row order; row_to_col as in Assignment).
-  // False when k were produced or no assignment is left.
-  bool Next(double* cost, std::vector<int>* row_to_col);
+  // The next best assignment (cost in row order; row_to_col as in Assignment;
+  // row_costs, if given, each row's share). False when k were produced or no
+  // assignment is left.
+  bool Next(double* cost, std::vector<int>* row_to_col, std::vector<double>* row_costs = nullptr);
 
  private:
   enum class PathResult { kFound, kInfeasible, kPruned };
