@@ -10,6 +10,7 @@ const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"version", "print the versions of SwarmTrack and its libraries", &RunVersionCommand},
       {"simulate", "simulate a swarm: rig, detections, ground truth", &RunSimulateCommand},
+      {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
   };
   return commands;
 }

@@ -4,3 +4,8 @@ swarmtrack_add_test(simulate_command_test.cc
 target_compile_definitions(cli_simulate_command_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(cli_simulate_command_test swarmtrack)
+
+swarmtrack_add_test(detect_command_test.cc LIBS swarmtrack_detection swarmtrack_io)
+target_compile_definitions(cli_detect_command_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
+add_dependencies(cli_detect_command_test swarmtrack)
