@@ -47,7 +47,7 @@ struct AssignmentSolver::Impl {
   // Components: union-find over rows [0, n) and columns [n, n + m).
   std::vector<int> parent;
   std::vector<int> component_of_root;
-  std::vector<int> row_component;  // -1: the row has no candidates and misses
+  std::vector<int> row_component;    // -1: the row has no candidates and misses
   std::vector<int> component_start;  // rows of component c: component_rows[start[c], start[c+1])
   std::vector<int> component_rows;
   std::vector<int> local_col;    // global column -> local column of the current component
@@ -92,8 +92,7 @@ bool AssignmentSolver::Impl::Extend(int c, int index) {
     if (!ranker.Next(&cost, &row_cols, &row_costs)) return false;
     costs.push_back(cost);
     solutions[c].insert(solutions[c].end(), row_cols.begin(), row_cols.end());
-    solution_row_costs[c].insert(solution_row_costs[c].end(), row_costs.begin(),
-                                 row_costs.end());
+    solution_row_costs[c].insert(solution_row_costs[c].end(), row_costs.begin(), row_costs.end());
   }
   return true;
 }
@@ -329,15 +328,23 @@ std::vector<Assignment> AssignmentSolver::Rank(const AssignmentProblem& problem,
   return impl_->RankByComponents(finalized, k, capped);
 }
 
+namespace {
+
+// One solver per thread keeps the free functions allocation-free once warm.
+AssignmentSolver& ThreadSolver() {
+  thread_local AssignmentSolver solver;
+  return solver;
+}
+
+}  // namespace
+
 std::optional<Assignment> SolveAssignment(const AssignmentProblem& problem) {
-  AssignmentSolver solver;
-  return solver.Solve(problem);
+  return ThreadSolver().Solve(problem);
 }
 
 std::vector<Assignment> RankAssignments(const AssignmentProblem& problem, int k,
                                         const RankOptions& options) {
-  AssignmentSolver solver;
-  return solver.Rank(problem, k, options);
+  return ThreadSolver().Rank(problem, k, options);
 }
 
 }  // namespace swarmtrack

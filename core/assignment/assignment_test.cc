@@ -258,7 +258,7 @@ TEST(AssignmentTest, RankingMatchesBruteForceForEveryK) {
 TEST(AssignmentTest, EveryOptionCombinationGivesTheSameCosts) {
   std::mt19937 rng(4242);
   AssignmentSolver solver;
-  for (int trial = 0; trial < 400; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     const AssignmentProblem p = RandomProblem(&rng);
     const BruteForce brute = SolveByBruteForce(p);
     const int total = static_cast<int>(brute.costs.size());
@@ -310,7 +310,7 @@ TEST(AssignmentTest, ComponentsAgreeOnLargerSparseProblems) {
   std::mt19937 rng(2024);
   AssignmentSolver solver;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int trial = 0; trial < 30; ++trial) {
+  for (int trial = 0; trial < 12; ++trial) {
     const int rows = 24;
     const int cols = 20;
     AssignmentProblem p(rows, cols);

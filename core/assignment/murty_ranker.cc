@@ -504,8 +504,7 @@ bool MurtyRanker::Start(const AssignmentProblem& problem, int k, const RankOptio
   return true;
 }
 
-bool MurtyRanker::Next(double* cost, std::vector<int>* row_to_col,
-                       std::vector<double>* row_costs) {
+bool MurtyRanker::Next(double* cost, std::vector<int>* row_to_col, std::vector<double>* row_costs) {
   if (!started_ || emitted_ >= k_) return false;
   if (emitted_ > 0) {
     Partition(current_);
