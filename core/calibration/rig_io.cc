@@ -15,9 +15,8 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <functional>
-#include <sstream>
 
 namespace swarmtrack {
 namespace {
@@ -236,9 +235,15 @@ auto WithFileErrors(const std::string& path, Function function) -> decltype(func
 }
 
 void CheckReadable(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw Error(ErrorCode::kFileNotFound, "is a directory, expected a calibration file",
+                ErrorLocation{path, 0, ""});
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in)
+  if (!in) {
     throw Error(ErrorCode::kFileNotFound, "cannot open the file", ErrorLocation{path, 0, ""});
+  }
   if (in.peek() == std::ifstream::traits_type::eof()) {
     throw Error(ErrorCode::kParse, "the file is empty", ErrorLocation{path, 0, ""});
   }
@@ -394,9 +399,9 @@ StereoRig ImportOpenCvStereo(const std::string& path, const std::string& extrins
   // R may be a 3x3 matrix or a Rodrigues vector, as cv::stereoCalibrate users store both.
   auto rotation_reader = [](const cv::FileNode& root, const std::string& key) {
     const cv::FileNode node = root[key];
-    const bool is_vector =
-        (node.isMap() && (static_cast<int>(node["rows"]) * static_cast<int>(node["cols"]) == 3)) ||
-        (node.isSeq() && node.size() == 3);
+    const bool is_vector = (node.isMap() && node["rows"].isInt() && node["cols"].isInt() &&
+                            static_cast<int>(node["rows"]) * static_cast<int>(node["cols"]) == 3) ||
+                           (node.isSeq() && node.size() == 3);
     if (!is_vector) return Eigen::MatrixXd(ReadMatrixKey(root, key, 3, 3));
     const Eigen::MatrixXd rodrigues = ReadMatrixKey(root, key, 3, 1);
     cv::Mat rotation;

@@ -428,6 +428,8 @@ TEST(RigIo, CorruptedFilesNeverCrash) {
 TEST(RigIo, MissingFileIsFileNotFound) {
   const Error e = ExpectError([] { ReadRig(TempPath("does_not_exist.yml")); });
   EXPECT_EQ(e.code(), ErrorCode::kFileNotFound);
+  const Error directory = ExpectError([] { ReadRig(::testing::TempDir()); });
+  EXPECT_NE(directory.message().find("is a directory"), std::string::npos) << directory.what();
 }
 
 TEST(RigIo, ValidateRigListsEveryProblem) {

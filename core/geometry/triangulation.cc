@@ -48,31 +48,25 @@ Eigen::Vector3d RefinePoint(const StereoRig& rig, Eigen::Vector3d point,
   double lambda = 1e-6;
   for (int iteration = 0; iteration < kMaxRefinementIterations; ++iteration) {
     if (cost == 0.0) break;  // exact data: the linear estimate is already optimal
-    const Eigen::Matrix3d normal = current.jacobian.transpose() * current.jacobian;
-    const Eigen::Vector3d gradient = current.jacobian.transpose() * current.value;
-    bool accepted = false;
-    Eigen::Vector3d step = Eigen::Vector3d::Zero();
-    for (int attempt = 0; attempt < 10 && !accepted; ++attempt) {
-      Eigen::Matrix3d damped = normal;
-      damped.diagonal() *= 1.0 + lambda;
-      step = -damped.ldlt().solve(gradient);
-      if (!step.allFinite()) break;
-      const Residual candidate = EvaluateResidual(rig, point + step, left_pixel, right_pixel);
-      const double candidate_cost =
-          candidate.valid ? candidate.value.squaredNorm() : std::numeric_limits<double>::infinity();
-      if (candidate_cost < cost) {
-        point += step;
-        current = candidate;
-        cost = candidate_cost;
-        lambda = std::max(lambda * 0.1, 1e-12);
-        accepted = true;
-      } else {
-        lambda *= 10.0;
-      }
-    }
+    Eigen::Matrix3d damped = current.jacobian.transpose() * current.jacobian;
+    damped.diagonal() *= 1.0 + lambda;
+    const Eigen::Vector3d step = -damped.ldlt().solve(current.jacobian.transpose() * current.value);
     // Steps at the rounding floor change nothing; 1e-12 is far below any
     // triangulation noise and still gives 1e-9 relative accuracy.
-    if (!accepted || step.norm() <= 1e-12 * (1.0 + point.norm())) break;
+    if (!step.allFinite() || step.norm() <= 1e-12 * (1.0 + point.norm())) break;
+    const Residual candidate = EvaluateResidual(rig, point + step, left_pixel, right_pixel);
+    const double candidate_cost =
+        candidate.valid ? candidate.value.squaredNorm() : std::numeric_limits<double>::infinity();
+    if (candidate_cost < cost) {
+      const bool converged = cost - candidate_cost <= 1e-14 * cost;
+      point += step;
+      current = candidate;
+      cost = candidate_cost;
+      lambda = std::max(lambda * 0.1, 1e-12);
+      if (converged) break;
+    } else {
+      lambda *= 10.0;
+    }
   }
   return point;
 }
