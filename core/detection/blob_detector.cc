@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace swarmtrack {
 namespace {
@@ -51,43 +52,42 @@ void AccumulateAbsoluteDifferences(const cv::Mat& frame, const cv::Mat& backgrou
   }
 }
 
+// Sums area and difference-weighted moments per component, then emits the
+// components that pass the area limits in raster order of their first pixel.
 template <typename Pixel>
-void CollectBlobs(const cv::Mat& difference, const cv::Mat& labels, const cv::Mat& stats,
-                  const DetectionOptions& options, double full_scale,
-                  std::vector<Detection>* detections) {
-  const int label_count = stats.rows;
-  for (int label = 1; label < label_count; ++label) {
-    const int* stat = stats.ptr<int>(label);
-    const int area = stat[cv::CC_STAT_AREA];
-    if (area < options.min_area || area > options.max_area) continue;
-    const int left = stat[cv::CC_STAT_LEFT];
-    const int top = stat[cv::CC_STAT_TOP];
-    const int right = left + stat[cv::CC_STAT_WIDTH];
-    const int bottom = top + stat[cv::CC_STAT_HEIGHT];
-    double weight_sum = 0;
+void CollectBlobs(const cv::Mat& difference, const DetectionOptions& options, double full_scale,
+                  DetectionWorkspace* workspace, std::vector<Detection>* detections) {
+  const std::vector<ForegroundRun>& runs = workspace->runs;
+  std::vector<int>& parents = workspace->parents;
+  std::vector<double>& sums = workspace->sums;
+  const size_t run_count = runs.size();
+  sums.assign(4 * run_count, 0.0);
+  for (size_t i = 0; i < run_count; ++i) {
+    const ForegroundRun& run = runs[i];
+    const Pixel* row = difference.ptr<Pixel>(run.y);
+    double weight = 0;
     double weighted_x = 0;
-    double weighted_y = 0;
-    for (int y = top; y < bottom; ++y) {
-      const int* label_row = labels.ptr<int>(y);
-      const Pixel* difference_row = difference.ptr<Pixel>(y);
-      double row_weight = 0;
-      double row_weighted_x = 0;
-      for (int x = left; x < right; ++x) {
-        if (label_row[x] != label) continue;
-        const double weight = difference_row[x];
-        row_weight += weight;
-        row_weighted_x += weight * x;
-      }
-      weight_sum += row_weight;
-      weighted_x += row_weighted_x;
-      weighted_y += row_weight * y;
+    for (int x = run.x0; x <= run.x1; ++x) {
+      weight += row[x];
+      weighted_x += static_cast<double>(row[x]) * x;
     }
-    // Every pixel of a blob exceeds the threshold (>= 1), so weight_sum > 0.
+    double* sum = &sums[4 * static_cast<size_t>(FindRoot(parents, static_cast<int>(i)))];
+    sum[0] += run.x1 - run.x0 + 1;
+    sum[1] += weight;
+    sum[2] += weighted_x;
+    sum[3] += weight * run.y;
+  }
+  for (size_t i = 0; i < run_count; ++i) {
+    if (parents[i] != static_cast<int>(i)) continue;  // not a root
+    const double* sum = &sums[4 * i];
+    const double area = sum[0];
+    if (area < options.min_area || area > options.max_area) continue;
+    // Every foreground pixel exceeds the threshold (>= 1), so the weight is > 0.
     Detection detection;
-    detection.x = weighted_x / weight_sum;
-    detection.y = weighted_y / weight_sum;
+    detection.x = sum[2] / sum[1];
+    detection.y = sum[3] / sum[1];
     detection.area = area;
-    detection.intensity = std::min(1.0, weight_sum / area / full_scale);
+    detection.intensity = std::min(1.0, sum[1] / area / full_scale);
     detections->push_back(detection);
   }
 }
@@ -253,18 +253,75 @@ std::vector<Detection> BlobDetector::Detect(const cv::Mat& frame,
     }
     cv::morphologyEx(workspace->mask, workspace->mask, cv::MORPH_OPEN, workspace->opening_kernel);
   }
-  cv::connectedComponentsWithStats(workspace->mask, workspace->labels, workspace->stats,
-                                   workspace->centroids, 8, CV_32S);
+  LabelForegroundRuns(workspace->mask, workspace);
   std::vector<Detection> detections;
   const double full_scale = FullScale(frame.depth());
   if (frame.depth() == CV_8U) {
-    CollectBlobs<uint8_t>(workspace->difference, workspace->labels, workspace->stats, options_,
-                          full_scale, &detections);
+    CollectBlobs<uint8_t>(workspace->difference, options_, full_scale, workspace, &detections);
   } else {
-    CollectBlobs<uint16_t>(workspace->difference, workspace->labels, workspace->stats, options_,
-                           full_scale, &detections);
+    CollectBlobs<uint16_t>(workspace->difference, options_, full_scale, workspace, &detections);
   }
   return detections;
+}
+
+int FindRoot(std::vector<int>& parents, int run) {
+  int root = run;
+  while (parents[root] != root) root = parents[root];
+  while (parents[run] != root) {  // path compression
+    const int next = parents[run];
+    parents[run] = root;
+    run = next;
+  }
+  return root;
+}
+
+void LabelForegroundRuns(const cv::Mat& mask, DetectionWorkspace* workspace) {
+  ST_CHECK(mask.type() == CV_8UC1, "the mask must be 8-bit");
+  std::vector<ForegroundRun>& runs = workspace->runs;
+  std::vector<int>& parents = workspace->parents;
+  runs.clear();
+  parents.clear();
+  const int cols = mask.cols;
+  size_t previous_begin = 0;
+  size_t previous_end = 0;
+  for (int y = 0; y < mask.rows; ++y) {
+    const uint8_t* row = mask.ptr<uint8_t>(y);
+    const size_t row_begin = runs.size();
+    int x = 0;
+    while (x < cols) {
+      // Background dominates: skip it eight pixels at a time.
+      while (x + 8 <= cols) {
+        uint64_t word;
+        std::memcpy(&word, row + x, sizeof(word));
+        if (word != 0) break;
+        x += 8;
+      }
+      while (x < cols && row[x] == 0) ++x;
+      if (x == cols) break;
+      const int start = x;
+      while (x < cols && row[x] != 0) ++x;
+      runs.push_back({y, start, x - 1});
+      parents.push_back(static_cast<int>(runs.size()) - 1);
+    }
+    // Join with the previous row's runs that touch, diagonals included. The
+    // smaller index becomes the root, so a root is its component's first run.
+    size_t first_candidate = previous_begin;
+    for (size_t i = row_begin; i < runs.size(); ++i) {
+      const ForegroundRun& run = runs[i];
+      while (first_candidate < previous_end && runs[first_candidate].x1 < run.x0 - 1) {
+        ++first_candidate;
+      }
+      for (size_t j = first_candidate; j < previous_end && runs[j].x0 <= run.x1 + 1; ++j) {
+        const int a = FindRoot(parents, static_cast<int>(i));
+        const int b = FindRoot(parents, static_cast<int>(j));
+        if (a != b) parents[std::max(a, b)] = std::min(a, b);
+      }
+    }
+    previous_begin = row_begin;
+    previous_end = runs.size();
+  }
+  // Flatten, so parents[i] is the root for every run.
+  for (size_t i = 0; i < parents.size(); ++i) FindRoot(parents, static_cast<int>(i));
 }
 
 double MarkMergedDetections(DetectionSequence* detections, double factor, double typical_area) {

@@ -79,16 +79,31 @@ double EstimateNoiseSigma(const std::vector<cv::Mat>& frames);
 // 255 for 8-bit images, 65535 for 16-bit: contrast is a fraction of it.
 double FullScale(int depth);
 
-// Reusable per-thread buffers, so detecting a frame allocates nothing after
-// the first frame of a given size.
-struct DetectionWorkspace {
-  cv::Mat difference;  // polarity-signed foreground difference, saturated at 0
-  cv::Mat mask;        // difference > threshold
-  cv::Mat labels;      // connected component labels
-  cv::Mat stats;       // per component statistics
-  cv::Mat centroids;   // per component centroid (unused: ours is weighted)
-  cv::Mat opening_kernel;
+// One horizontal run of foreground pixels, x0..x1 inclusive, in row y.
+struct ForegroundRun {
+  int y = 0;
+  int x0 = 0;
+  int x1 = 0;
 };
+
+// Reusable per-thread buffers, so detecting a frame allocates nothing after
+// the first frames of a given size.
+struct DetectionWorkspace {
+  cv::Mat difference;               // polarity-signed foreground difference, saturated at 0
+  cv::Mat mask;                     // difference > threshold, 0 or 255
+  cv::Mat opening_kernel;           // structuring element of the opening
+  std::vector<ForegroundRun> runs;  // foreground runs in raster order
+  std::vector<int> parents;         // union-find forest over runs
+  std::vector<double> sums;         // per root run: area, weight, weight x, weight y
+};
+
+// 8-connected components of the runs of `mask` (non-zero = foreground), like
+// cv::connectedComponents but touching only foreground pixels after one scan
+// of the mask. Fills workspace->runs and ->parents; afterwards the root of
+// run i is FindRoot(parents, i) and each component's root is its first run
+// in raster order.
+void LabelForegroundRuns(const cv::Mat& mask, DetectionWorkspace* workspace);
+int FindRoot(std::vector<int>& parents, int run);
 
 // Finds the blobs of one frame against a fixed background. Thread-safe for
 // concurrent Detect calls, each with its own workspace.
@@ -97,8 +112,9 @@ class BlobDetector {
   // `threshold` in grey levels; `background` has the frames' size and depth.
   BlobDetector(const DetectionOptions& options, cv::Mat background, double threshold);
 
-  // Detections in raster order of each blob's first pixel, with area (pixels),
-  // intensity = mean difference / FullScale, centroid weighted by the difference.
+  // 8-connected blobs in raster order of their first pixel, with area
+  // (pixels), intensity = mean difference / FullScale, and the centroid
+  // weighted by the difference.
   std::vector<Detection> Detect(const cv::Mat& frame, DetectionWorkspace* workspace) const;
 
   double threshold() const { return threshold_; }

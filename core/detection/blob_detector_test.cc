@@ -4,6 +4,7 @@
 #include "core/detection/synthetic_blobs.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <vector>
@@ -146,6 +147,50 @@ TEST_F(DetectorTest, ReportsAreaContrastAndRasterOrder) {
   options.max_area = 15;
   EXPECT_EQ(BlobDetector(options, background, 20).Detect(frame, &workspace).size(), 1u);
   EXPECT_EQ(BlobDetector(DetectionOptions(), background, 60).Detect(frame, &workspace).size(), 1u);
+}
+
+// The run labeler must find exactly OpenCV's 8-connected components.
+TEST_F(DetectorTest, ComponentsMatchOpenCvOnRandomShapes) {
+  cv::Mat noise(150, 203, CV_8U);
+  cv::RNG random(42);
+  random.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  cv::Mat smooth;
+  cv::GaussianBlur(noise, smooth, {0, 0}, 1.2);
+  cv::Mat mask = smooth > 134;  // irregular blobs, holes, diagonal contacts
+  mask.row(0).setTo(255);       // touches the borders too
+  mask.col(202).setTo(255);
+  mask.at<uint8_t>(100, 3) = 255;  // single pixels
+  mask.at<uint8_t>(101, 4) = 255;  // ...joined diagonally
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  ASSERT_GT(count, 30);
+  // OpenCV's labels in raster order of their first pixel.
+  std::vector<int> order;
+  std::vector<bool> seen(count, false);
+  for (int y = 0; y < labels.rows; ++y) {
+    for (int x = 0; x < labels.cols; ++x) {
+      const int label = labels.at<int>(y, x);
+      if (label > 0 && !seen[label]) {
+        seen[label] = true;
+        order.push_back(label);
+      }
+    }
+  }
+  // Uniform contrast: the weighted centroid is the plain centroid.
+  const cv::Mat background(mask.size(), CV_8U, cv::Scalar(200));
+  cv::Mat frame = background.clone();
+  frame.setTo(150, mask);
+  DetectionOptions options;
+  options.min_area = 1;
+  DetectionWorkspace workspace;
+  const auto detections = BlobDetector(options, background, 20).Detect(frame, &workspace);
+  ASSERT_EQ(detections.size(), order.size());
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int label = order[k];
+    EXPECT_EQ(detections[k].area, stats.at<int>(label, cv::CC_STAT_AREA)) << "blob " << k;
+    EXPECT_NEAR(detections[k].x, centroids.at<double>(label, 0), 1e-9) << "blob " << k;
+    EXPECT_NEAR(detections[k].y, centroids.at<double>(label, 1), 1e-9) << "blob " << k;
+  }
 }
 
 TEST_F(DetectorTest, OpeningRemovesThinStructures) {
