@@ -18,15 +18,21 @@ StereoRig ReadRig(const std::string& path);
 // atomic (write temp, rename). Throws Error(kIo) on failure.
 void WriteRig(const std::string& path, const StereoRig& rig);
 
-// OpenCV stereo calibration output: M1 D1 M2 D2 R T (+ image size keys). When
-// extrinsics_path is given, keys missing from `path` are taken from it.
+// Image size keys accepted by the three importers below: image_width and
+// image_height (both cameras), or image_width1 image_height1 image_width2
+// image_height2 (per camera), or imageSize / image_size as [width, height].
+
+// OpenCV stereo calibration output: M1 D1 M2 D2 (3x3, 1x5) R (3x3 or a
+// Rodrigues 3-vector) T (3x1) and an image size; the left camera is the world
+// frame. When extrinsics_path is given, keys missing from `path` are taken from it.
 StereoRig ImportOpenCvStereo(const std::string& path, const std::string& extrinsics_path = "");
-// P1 P2 (3x4), optional D1 D2, required image_width image_height.
+// P1 P2 (3x4, any scale), optional D1 D2, and an image size.
 StereoRig ImportProjectionMatrices(const std::string& path);
 // easyWand / Argus / DLTdv 11-coefficient CSV: 11 rows, one column per
 // camera (first two used), optional header row. Image origin bottom-left.
 StereoRig ImportDltCoefficients(const std::string& csv_path, int width, int height);
-// F (3x3, x_right^T F x_left = 0) and image sizes.
+// Weak calibration: F (3x3, rank 2, x_right^T F x_left = 0 on undistorted
+// pixels, any scale) and an image size.
 StereoRig ImportWeakCalibration(const std::string& path);
 
 // Problems of a rig in words, each starting with the native key it concerns

@@ -1,5 +1,6 @@
 #include "core/calibration/rig_io.h"
 
+#include "core/calibration/rig_file_storage.h"
 #include "core/geometry/epipolar.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/geometry/test_rigs.h"
@@ -108,6 +109,21 @@ TEST(RigIo, WriteThenReadGivesTheSameRig) {
     fs["cameras"][1]["K"] >> K;
     EXPECT_EQ(K.at<double>(0, 0), rig.right.K(0, 0));
   }
+}
+
+TEST(RigIo, FileStorageIdiomForCameras) {
+  const Camera camera = MakeDistortedProtocolRig().right;
+  cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  out << "camera" << camera;
+  const std::string text = out.releaseAndGetString();
+  cv::FileStorage in(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  Camera back;
+  in["camera"] >> back;
+  ExpectCamerasEqual(back, camera);
+  Camera missing;
+  missing.name = "unchanged";
+  in["no_such_camera"] >> missing;  // a missing node gives the default
+  EXPECT_EQ(missing.name, "");
 }
 
 TEST(RigIo, WeakRigRoundTrip) {
