@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 namespace swarmtrack {
@@ -160,6 +161,8 @@ OptimizerSettings OptimizerSettings::FromOptions(const ReconstructionOptions& op
   settings.num_initial_assignments = options.num_initial_assignments;
   settings.commit_delay = options.commit_delay;
   settings.blob_sharing = options.blob_sharing;
+  settings.sharing_price = options.sharing_price;
+  settings.pricing_rounds = options.pricing_rounds;
   return settings;
 }
 
@@ -303,13 +306,55 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
     predicted.push_back(prediction);
   }
   const int rows = static_cast<int>(row_slot.size());
-  AssignmentProblem problem(rows, static_cast<int>(frame.pairings.size()));
+  struct Candidate {
+    int row, pairing;
+    double cost;
+  };
+  std::vector<Candidate> candidates;
   for (int r = 0; r < rows; ++r) {
     index.VisitNear(predicted[r], cp.kinetic_threshold, [&](int p, double deviation) {
-      problem.AddCandidate(r, p, cp.alpha * frame.pairings[p].cost + cp.gamma * deviation);
+      candidates.push_back({r, p, cp.alpha * frame.pairings[p].cost + cp.gamma * deviation});
     });
-    problem.SetMissCost(r, cp.gamma * cp.switch_penalty);
   }
+  // Objects choose pairings independently, so the plain assignment happily
+  // puts two objects on one blob. Blob prices (a Lagrangian relaxation of
+  // the blob constraints) steer the proposals towards explaining each blob
+  // once; the exact cost (f_C2) still judges every child.
+  const size_t left_count = frame.left.size();
+  std::vector<double> price(left_count + frame.right.size(), 0.0);
+  AssignmentProblem problem;
+  const auto build = [&] {
+    problem.Reset(rows, static_cast<int>(frame.pairings.size()));
+    for (const Candidate& c : candidates) {
+      const Pairing& pairing = frame.pairings[c.pairing];
+      problem.AddCandidate(c.row, c.pairing,
+                           c.cost + price[pairing.left] + price[left_count + pairing.right]);
+    }
+    for (int r = 0; r < rows; ++r) problem.SetMissCost(r, cp.gamma * cp.switch_penalty);
+  };
+  const double price_step = settings_.sharing_price * cp.gamma * cp.switch_penalty;
+  std::vector<int> uses(price.size());
+  for (int round = 0; rows > 0 && price_step > 0 && round < settings_.pricing_rounds; ++round) {
+    build();
+    const std::optional<Assignment> best = ThreadSolver().Solve(problem);
+    if (!best) break;
+    std::fill(uses.begin(), uses.end(), 0);
+    for (int p : best->row_to_col) {
+      if (p < 0) continue;
+      ++uses[frame.pairings[p].left];
+      ++uses[left_count + frame.pairings[p].right];
+    }
+    bool conflict = false;
+    for (size_t b = 0; b < uses.size(); ++b) {
+      if (uses[b] <= 1) continue;
+      const bool merged = b < left_count ? frame.left[b].merged : frame.right[b - left_count].merged;
+      if (merged && settings_.blob_sharing != BlobSharing::kNone) continue;
+      price[b] += price_step;
+      conflict = true;
+    }
+    if (!conflict) break;
+  }
+  build();
   std::vector<Assignment> assignments;
   if (rows == 0) {
     assignments.push_back(Assignment{0.0, {}});

@@ -79,6 +79,12 @@ struct ReconstructionOptions {
 
   // Which blobs may serve more than one object.
   BlobSharing blob_sharing = BlobSharing::kAny;
+  // Proposal step: price added per round to a blob that two objects share
+  // (unless marked merged), relative to gamma eta; 0 = the paper's plain
+  // assignment. Steers the K best proposals towards one object per blob.
+  double sharing_price = 1.0;
+  // Proposal step: re-solves that raise the prices of shared blobs.
+  int pricing_rounds = 3;
   // Worker threads for the per-configuration expansion; 0 = all cores.
   // The result does not depend on it.
   int num_threads = 1;
