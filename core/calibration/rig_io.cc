@@ -329,12 +329,14 @@ void WriteRig(const std::string& path, const StereoRig& rig) {
     throw Error(ErrorCode::kInvalidArgument, "refusing to write an invalid rig: " + problems[0],
                 ErrorLocation{path, 0, ""});
   }
-  const bool xml = EndsWith(Lowercase(path), ".xml");
+  // The format follows the extension, as cv::FileStorage does; YAML otherwise.
+  const std::string lower = Lowercase(path);
+  const int format = EndsWith(lower, ".xml")    ? cv::FileStorage::FORMAT_XML
+                     : EndsWith(lower, ".json") ? cv::FileStorage::FORMAT_JSON
+                                                : cv::FileStorage::FORMAT_YAML;
   std::string text;
   try {
-    cv::FileStorage storage(xml ? ".xml" : ".yml",
-                            cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
-                                (xml ? cv::FileStorage::FORMAT_XML : cv::FileStorage::FORMAT_YAML));
+    cv::FileStorage storage("rig", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | format);
     write(storage, std::string(), rig);
     text = storage.releaseAndGetString();
   } catch (const cv::Exception& e) {

@@ -14,7 +14,7 @@ namespace swarmtrack {
 // it with a message pointing to ImportDltCoefficients. Validates the result;
 // throws Error naming the file and key. Never returns a half-filled rig.
 StereoRig ReadRig(const std::string& path);
-// Native format, cv::FileStorage YAML (XML when the path ends in .xml);
+// Native format, cv::FileStorage YAML (XML or JSON for a .xml or .json path);
 // atomic (write temp, rename). Throws Error(kIo) on failure.
 void WriteRig(const std::string& path, const StereoRig& rig);
 

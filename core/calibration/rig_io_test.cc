@@ -87,7 +87,9 @@ TEST(RigIo, WriteThenReadGivesTheSameRig) {
   StereoRig rig = MakeDistortedProtocolRig();
   rig.left.name = "cam A";
   rig.units = "mm";
-  for (const char* name : {"rig.yml", "rig.xml"}) {
+  const std::pair<const char*, char> formats[] = {
+      {"rig.yml", '%'}, {"rig.xml", '<'}, {"rig.json", '{'}};
+  for (const auto& [name, first_char] : formats) {
     const std::string path = TempPath(name);
     WriteRig(path, rig);
     const StereoRig back = ReadRig(path);
@@ -101,6 +103,8 @@ TEST(RigIo, WriteThenReadGivesTheSameRig) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       EXPECT_EQ(entry.path().string().find(path + "."), std::string::npos) << entry.path();
     }
+    std::ifstream raw(path);
+    EXPECT_EQ(raw.get(), first_char);
     cv::FileStorage fs(path, cv::FileStorage::READ);
     ASSERT_TRUE(fs.isOpened());
     EXPECT_EQ(static_cast<int>(fs["version"]), 1);
