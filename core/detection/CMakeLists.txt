@@ -4,3 +4,4 @@ swarmtrack_core_library(detection
 
 swarmtrack_add_test(blob_detector_test.cc LIBS swarmtrack_detection)
 swarmtrack_add_test(detection_controller_test.cc LIBS swarmtrack_detection)
+swarmtrack_add_test(simulated_frames_test.cc LIBS swarmtrack_detection swarmtrack_simulation)
