@@ -9,9 +9,11 @@ target_link_libraries(swarmtrack_cli PUBLIC SwarmTrack::core)
 
 if(SWARMTRACK_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
-  add_library(swarmtrack_app STATIC main_window.cc gui_main.cc)
+  set(CMAKE_AUTORCC ON)
+  add_library(swarmtrack_app STATIC main_window.cc gui_main.cc resources_init.cc
+    ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   swarmtrack_set_compile_options(swarmtrack_app)
-  target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli)
+  target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli Qt6::Svg)
   vtk_module_autoinit(TARGETS swarmtrack_app MODULES ${VTK_LIBRARIES})
 
   add_executable(swarmtrack main.cc)
@@ -25,4 +27,11 @@ else()
   target_compile_definitions(swarmtrack PRIVATE SWARMTRACK_WITHOUT_GUI)
   target_link_libraries(swarmtrack PRIVATE swarmtrack_cli)
 endif()
-install(TARGETS swarmtrack RUNTIME DESTINATION bin)
+include(GNUInstallDirs)
+install(TARGETS swarmtrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(SWARMTRACK_BUILD_GUI)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/swarmtrack.desktop
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/swarmtrack.svg
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+endif()

@@ -1,0 +1,9 @@
+#pragma once
+
+namespace swarmtrack {
+
+// Registers the icons of resources/resources.qrc. The qrc is compiled into
+// a static library, so its initializer must be referenced explicitly.
+void InitResources();
+
+}  // namespace swarmtrack
