@@ -153,12 +153,18 @@ TEST(Camera, ProtocolRigMatchesBenchmarkProtocol) {
   const Eigen::Vector3d right_flat(right_axis.x(), right_axis.y(), 0.0);
   EXPECT_NEAR(std::acos(left_flat.normalized().dot(right_flat.normalized())) * 180.0 / M_PI, 60.0,
               1e-9);
-  // The whole unit cube projects inside both images (99.9% per the protocol;
-  // its corners are the extreme points).
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d point(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-    EXPECT_TRUE(rig.left.IsInFront(point));
+  // "99.9% of the cube is then visible in both images", by volume.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  constexpr int kSamples = 20000;
+  int visible = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    const Eigen::Vector3d point(unit(rng), unit(rng), unit(rng));
+    visible += rig.left.IsInFront(point) && rig.right.IsInFront(point) &&
+               rig.left.IsInImage(rig.left.Project(point)) &&
+               rig.right.IsInImage(rig.right.Project(point));
   }
+  EXPECT_NEAR(static_cast<double>(visible) / kSamples, 0.999, 0.0015) << visible;
   EXPECT_NEAR(rig.Baseline(), 2.0 * 3.0 * std::cos(20.0 * M_PI / 180.0) * std::sin(M_PI / 6.0),
               1e-12);
 }
