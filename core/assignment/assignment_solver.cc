@@ -42,7 +42,8 @@ struct FrontierAfter {
 
 struct AssignmentSolver::Impl {
   MurtyRanker ranker;
-  AssignmentProblem finalized;  // copy used when the caller did not finalize
+  std::vector<MurtyRanker> rankers;  // one per component
+  AssignmentProblem finalized;       // copy used when the caller did not finalize
 
   // Components: union-find over rows [0, n) and columns [n, n + m).
   std::vector<int> parent;
@@ -67,6 +68,8 @@ struct AssignmentSolver::Impl {
   std::vector<std::vector<int>> pick_a;
   std::vector<std::vector<int>> pick_b;
   std::vector<Frontier> frontier_heap;
+  std::vector<double> second_offsets;
+  std::vector<double> deviation_offsets;
   std::vector<int> row_cols;
   std::vector<double> row_costs;
 
@@ -89,7 +92,7 @@ bool AssignmentSolver::Impl::Extend(int c, int index) {
   std::vector<double>& costs = solution_costs[c];
   while (static_cast<int>(costs.size()) <= index) {
     double cost;
-    if (!ranker.Next(&cost, &row_cols, &row_costs)) return false;
+    if (!rankers[c].Next(&cost, &row_cols, &row_costs)) return false;
     costs.push_back(cost);
     solutions[c].insert(solutions[c].end(), row_cols.begin(), row_cols.end());
     solution_row_costs[c].insert(solution_row_costs[c].end(), row_costs.begin(), row_costs.end());
@@ -189,31 +192,57 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
   component_options.use_components = false;
   component_options.max_cost = kInf;
 
-  // With a cost cap each component may only exceed its own optimum by the
-  // cap's slack over the sum of all optima.
-  double cap_slack = kInf;
-  if (options.max_cost < kInf) {
-    double best_total = 0;
-    for (int row = 0; row < n; ++row) {
-      if (row_component[row] < 0) best_total += problem.miss_cost(row);
-    }
-    for (int c = 0; c < num_components; ++c) {
-      double cost;
-      if (!ranker.Start(subproblems[c], 1, component_options, kInf) ||
-          !ranker.Next(&cost, &row_cols)) {
-        return result;
-      }
-      best_total += cost;
-    }
-    if (best_total > options.max_cost) return result;
-    cap_slack = options.max_cost - best_total;
-  }
-
+  // One ranker per component, all alive during the merge; each starts with
+  // its best and second best.
+  if (static_cast<int>(rankers.size()) < num_components) rankers.resize(num_components);
   solution_costs.resize(std::max<size_t>(solution_costs.size(), num_components));
   solutions.resize(std::max<size_t>(solutions.size(), num_components));
   solution_row_costs.resize(std::max<size_t>(solution_row_costs.size(), num_components));
   pick_a.resize(std::max<size_t>(pick_a.size(), num_components));
   pick_b.resize(std::max<size_t>(pick_b.size(), num_components));
+  double best_total = 0;
+  for (int row = 0; row < n; ++row) {
+    if (row_component[row] < 0) best_total += problem.miss_cost(row);
+  }
+  second_offsets.clear();
+  for (int c = 0; c < num_components; ++c) {
+    solution_costs[c].clear();
+    solutions[c].clear();
+    solution_row_costs[c].clear();
+    pick_a[c].clear();
+    pick_b[c].clear();
+    if (!rankers[c].Start(subproblems[c], k, component_options, kInf) || !Extend(c, 0)) {
+      return result;
+    }
+    best_total += solution_costs[c][0];
+    if (Extend(c, 1)) second_offsets.push_back(solution_costs[c][1] - solution_costs[c][0]);
+  }
+  // With a cost cap each component may only exceed its own optimum by the
+  // cap's slack over the sum of all optima.
+  double limit = kInf;
+  if (options.max_cost < kInf) {
+    if (best_total > options.max_cost) return result;
+    limit = options.max_cost - best_total;
+  }
+  // The best, the single deviations (one component at its second best) and
+  // the double deviations are distinct solutions, so the K-th smallest of
+  // their offsets bounds the final K-th offset: no component entry and no
+  // partial combination beyond it is ever needed.
+  std::sort(second_offsets.begin(), second_offsets.end());
+  if (static_cast<int>(second_offsets.size()) > k) second_offsets.resize(k);
+  deviation_offsets.assign(1, 0.0);
+  for (size_t i = 0; i < second_offsets.size(); ++i) {
+    deviation_offsets.push_back(second_offsets[i]);
+    for (size_t j = i + 1; j < second_offsets.size(); ++j) {
+      deviation_offsets.push_back(second_offsets[i] + second_offsets[j]);
+    }
+  }
+  if (static_cast<int>(deviation_offsets.size()) >= k) {
+    std::nth_element(deviation_offsets.begin(), deviation_offsets.begin() + (k - 1),
+                     deviation_offsets.end());
+    limit = std::min(limit, deviation_offsets[k - 1]);
+  }
+
   merged.assign(1, 0.0);
   std::vector<Frontier>& frontier = frontier_heap;
   const auto push = [&frontier](double offset, int a, int b) {
@@ -221,17 +250,11 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
     std::push_heap(frontier.begin(), frontier.end(), FrontierAfter());
   };
   for (int c = 0; c < num_components; ++c) {
-    solution_costs[c].clear();
-    solutions[c].clear();
-    solution_row_costs[c].clear();
-    pick_a[c].clear();
-    pick_b[c].clear();
     // Entries of this component that cost more than the current K-th offset
     // can never enter the top K (every earlier combination with its best beats them).
-    double bound = cap_slack;
+    double bound = limit;
     if (static_cast<int>(merged.size()) == k) bound = std::min(bound, merged.back());
-    if (!ranker.Start(subproblems[c], k, component_options, kInf) || !Extend(c, 0)) return {};
-    ranker.SetMaxCost(solution_costs[c][0] + bound);
+    rankers[c].SetMaxCost(solution_costs[c][0] + bound);
 
     const std::vector<double>& costs = solution_costs[c];
     next_merged.clear();
@@ -245,12 +268,12 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
       pick_a[c].push_back(a);
       pick_b[c].push_back(b);
       const double a_offset = costs[a] - costs[0];
-      if (b + 1 < static_cast<int>(merged.size()) && a_offset + merged[b + 1] <= cap_slack) {
+      if (b + 1 < static_cast<int>(merged.size()) && a_offset + merged[b + 1] <= limit) {
         push(a_offset + merged[b + 1], a, b + 1);
       }
       if (b == 0 && Extend(c, a + 1)) {
         const double next_offset = costs[a + 1] - costs[0];
-        if (next_offset <= cap_slack) push(next_offset, a + 1, 0);
+        if (next_offset <= limit) push(next_offset, a + 1, 0);
       }
     }
     merged.swap(next_merged);

@@ -355,6 +355,46 @@ TEST(AssignmentTest, ComponentsAgreeOnLargerSparseProblems) {
   }
 }
 
+// Many small components and small K: the merge bounds each component's list
+// by the K-th offset of single and double deviations. The whole-problem
+// ranking (checked against brute force above) is the reference.
+TEST(AssignmentTest, ManyComponentsMatchWholeProblem) {
+  std::mt19937 rng(31337);
+  AssignmentSolver solver;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int groups = std::uniform_int_distribution<int>(2, 10)(rng);
+    const bool integer = trial % 2 == 0;
+    auto draw = [&]() { return integer ? std::floor(unit(rng) * 4.0) : unit(rng) * 3.0; };
+    AssignmentProblem p(2 * groups + 1, 2 * groups);
+    for (int g = 0; g < groups; ++g) {
+      for (int r = 2 * g; r < 2 * g + 2; ++r) {
+        for (int c = 2 * g; c < 2 * g + 2; ++c) {
+          if (unit(rng) < 0.75) p.AddCandidate(r, c, draw());
+        }
+        if (unit(rng) < 0.8) p.SetMissCost(r, draw());
+      }
+    }
+    p.SetMissCost(2 * groups, 1.0);  // a row without candidates: a trivial component
+    p.Finalize();
+    RankOptions whole;
+    whole.use_components = false;
+    for (int k : {1, 2, 3, 5, 8, 13, 21, 34, 55}) {
+      const std::vector<Assignment> expected = solver.Rank(p, k, whole);
+      const std::vector<Assignment> ranked = solver.Rank(p, k);
+      ASSERT_EQ(ranked.size(), expected.size()) << "trial " << trial << " k " << k;
+      std::set<std::vector<int>> distinct;
+      for (size_t i = 0; i < ranked.size(); ++i) {
+        ASSERT_NEAR(ranked[i].cost, expected[i].cost, kTolerance) << "trial " << trial;
+        const std::optional<double> recomputed = EvaluateAssignment(p, ranked[i].row_to_col);
+        ASSERT_TRUE(recomputed.has_value());
+        ASSERT_NEAR(*recomputed, ranked[i].cost, kTolerance);
+        ASSERT_TRUE(distinct.insert(ranked[i].row_to_col).second);
+      }
+    }
+  }
+}
+
 TEST(AssignmentTest, DeterministicAcrossCallsAndSolvers) {
   std::mt19937 rng(5);
   AssignmentSolver reused;

@@ -453,6 +453,12 @@ bool MurtyRanker::PopChild() {
     entry = queue_.back();
     queue_.pop_back();
   }
+  // SetMaxCost() may have lowered the cap after this entry was queued; the
+  // queue pops in cost order, so nothing cheaper is left.
+  if (entry.cost > max_cost_) {
+    queue_.clear();
+    return false;
+  }
   if (num_nodes_ == static_cast<int>(nodes_.size())) nodes_.emplace_back();
   const int index = num_nodes_++;
   const Node& parent = nodes_[entry.parent];
