@@ -10,6 +10,7 @@ const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"version", "print the versions of SwarmTrack and its libraries", &RunVersionCommand},
       {"simulate", "simulate a swarm: rig, detections, ground truth", &RunSimulateCommand},
+      {"evaluate", "score tracks against ground truth (CT, CP, PR, MOTA, IDF1)", &RunEvaluateCommand},
       {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
   };
   return commands;

@@ -24,6 +24,7 @@ int RunCommand(const Command& command, int argc, char** argv);
 // The subcommands. Each lives in <name>_command.cc.
 int RunVersionCommand(int argc, char** argv);
 int RunSimulateCommand(int argc, char** argv);
+int RunEvaluateCommand(int argc, char** argv);
 int RunDetectCommand(int argc, char** argv);
 
 }  // namespace swarmtrack::cli

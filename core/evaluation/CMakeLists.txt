@@ -5,3 +5,5 @@ swarmtrack_core_library(evaluation
        nlohmann_json::nlohmann_json)
 
 swarmtrack_add_test(evaluation_test.cc LIBS swarmtrack_evaluation)
+swarmtrack_add_test(evaluation_simulated_test.cc LIBS swarmtrack_evaluation swarmtrack_simulation)
+swarmtrack_add_test(baselines_test.cc LIBS swarmtrack_evaluation swarmtrack_simulation)

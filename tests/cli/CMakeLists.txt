@@ -5,6 +5,11 @@ target_compile_definitions(cli_simulate_command_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(cli_simulate_command_test swarmtrack)
 
+swarmtrack_add_test(evaluate_command_test.cc LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_evaluate_command_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
+add_dependencies(cli_evaluate_command_test swarmtrack)
+
 swarmtrack_add_test(detect_command_test.cc LIBS swarmtrack_detection swarmtrack_io)
 target_compile_definitions(cli_detect_command_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")

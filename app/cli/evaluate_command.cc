@@ -1,0 +1,58 @@
+#include "app/cli/arg_parser.h"
+#include "app/cli/commands.h"
+#include "core/evaluation/evaluation.h"
+#include "core/io/atomic_file.h"
+#include "core/io/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <optional>
+#include <string>
+
+namespace swarmtrack::cli {
+
+int RunEvaluateCommand(int argc, char** argv) {
+  EvaluationOptions options;
+  std::string truth_path;
+  std::string tracks_path;
+  std::optional<std::string> json_path;
+  std::string space = "auto";
+  ArgParser args("evaluate",
+                 "Score reconstructed tracks against ground truth: the paper's CT, CP, PR, "
+                 "CLEAR-MOT and IDF1.");
+  args.Required("--truth", &truth_path, "FILE", "ground-truth tracks CSV");
+  args.Required("--tracks", &tracks_path, "FILE", "reconstructed tracks CSV");
+  args.Add("--kappa", &options.kappa, "M", "match threshold in world units (3D)");
+  args.Add("--kappa-px", &options.kappa_px, "PX",
+           "match threshold in pixels, on both images (image space)");
+  args.AddChoice("--space", &space, {"auto", "world", "image"},
+                 "distance: 3D, or the larger of the two image distances; auto = world when "
+                 "every point has a 3D position");
+  args.Add("--json", &json_path, "FILE", "also write every figure and per-track diagnosis");
+  if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
+
+  const std::vector<std::string> problems = options.Validate();
+  if (!problems.empty()) {
+    for (const std::string& problem : problems) {
+      std::cerr << "swarmtrack evaluate: " << problem << "\n";
+    }
+    return kExitUsage;
+  }
+  const TrackSet truth = ReadTracksForEvaluation(truth_path);
+  const TrackSet tracks = ReadTracksForEvaluation(tracks_path);
+  if (space == "auto") {
+    options.space = ChooseEvaluationSpace(truth, tracks);
+  } else {
+    options.space = space == "world" ? EvaluationSpace::kWorld : EvaluationSpace::kImage;
+  }
+  const EvaluationResult result = Evaluate(truth, tracks, options);
+  std::cout << FormatEvaluationSummary(result) << "\n\n" << FormatEvaluationTable(result);
+  if (json_path) {
+    const nlohmann::json json = EvaluationToJson(result);
+    WriteFileAtomically(*json_path, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
+  }
+  return kExitSuccess;
+}
+
+}  // namespace swarmtrack::cli
