@@ -24,7 +24,6 @@ struct Worse {
 }  // namespace
 
 void MurtyRanker::Build(const AssignmentProblem& problem) {
-  problem_ = &problem;
   num_rows_ = problem.num_rows();
   num_real_cols_ = problem.num_cols();
   num_cols_ = num_real_cols_ + num_rows_;

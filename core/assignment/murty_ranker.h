@@ -14,10 +14,22 @@ namespace swarmtrack {
 //
 // Invariants between searches: reduced costs c - u - v >= 0, = 0 on assigned
 // edges, v <= 0, and v = 0 on every free column that a row can still reach.
+//
+// A Murty child forbids row r's edge to column c and inherits the parent's
+// solution (minus r) and duals, so it needs one augmenting path from r. With
+// free columns besides c, that is only right after a repair: c is free but
+// may carry v[c] < 0, which means another row would rather take c (the
+// parent without r is then not optimal). Repair() runs a backward Dijkstra
+// from c that either moves a chain of rows onto c, freeing a column whose
+// dual then is 0, or raises v[c] to 0. When c is the only free column every
+// path ends there, the repair is skipped and the early stop allows for v[c].
+//
+// Children are evaluated in place with an undo log; only their cost enters
+// the queue, and a popped child is rebuilt from its stored parent.
 // Internal to core/assignment; one object is reused across problems.
 class MurtyRanker {
  public:
-  // Binds the problem (it must outlive the ranking) and solves its optimum.
+  // Copies the problem into its own edge arrays and solves its optimum.
   // Returns false when it is infeasible or costs more than max_cost.
   bool Start(const AssignmentProblem& problem, int k, const RankOptions& options, double max_cost);
   // Tightens the cost cap after Start() (e.g. once the caller knows a bound).
@@ -90,7 +102,6 @@ class MurtyRanker {
   bool PopChild();
   void Push(double cost, int parent, int child);
 
-  const AssignmentProblem* problem_ = nullptr;
   RankOptions options_;
   int k_ = 0;
   double max_cost_ = AssignmentProblem::kInfinity;
