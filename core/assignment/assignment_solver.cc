@@ -23,6 +23,10 @@ int FindRoot(std::vector<int>& parent, int x) {
   return x;
 }
 
+// Offsets are sums taken in different orders; a bound loosened by a few ulps
+// never drops a combination that ties with it.
+double Loosened(double bound) { return bound + 1e-12 * std::max(1.0, std::abs(bound)); }
+
 // A pair (a, b) of the lazy merge: component entry a with merged entry b.
 struct Frontier {
   double offset;
@@ -240,7 +244,7 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
   if (static_cast<int>(deviation_offsets.size()) >= k) {
     std::nth_element(deviation_offsets.begin(), deviation_offsets.begin() + (k - 1),
                      deviation_offsets.end());
-    limit = std::min(limit, deviation_offsets[k - 1]);
+    limit = std::min(limit, Loosened(deviation_offsets[k - 1]));
   }
 
   merged.assign(1, 0.0);
@@ -253,7 +257,7 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
     // Entries of this component that cost more than the current K-th offset
     // can never enter the top K (every earlier combination with its best beats them).
     double bound = limit;
-    if (static_cast<int>(merged.size()) == k) bound = std::min(bound, merged.back());
+    if (static_cast<int>(merged.size()) == k) bound = std::min(bound, Loosened(merged.back()));
     rankers[c].SetMaxCost(solution_costs[c][0] + bound);
 
     const std::vector<double>& costs = solution_costs[c];
