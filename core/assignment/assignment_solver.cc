@@ -55,6 +55,7 @@ struct AssignmentSolver::Impl {
   std::vector<int> row_component;    // -1: the row has no candidates and misses
   std::vector<int> component_start;  // rows of component c: component_rows[start[c], start[c+1])
   std::vector<int> component_rows;
+  std::vector<int> component_fill;
   std::vector<int> local_col;    // global column -> local column of the current component
   std::vector<int> global_cols;  // per component, local column -> global column (flat)
   std::vector<int> global_cols_start;
@@ -153,11 +154,9 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
   component_start.insert(component_start.begin(), 0);
   for (int c = 0; c < num_components; ++c) component_start[c + 1] += component_start[c];
   component_rows.resize(component_start.back());
-  {
-    std::vector<int> fill(component_start.begin(), component_start.end() - 1);
-    for (int row = 0; row < n; ++row) {
-      if (row_component[row] >= 0) component_rows[fill[row_component[row]]++] = row;
-    }
+  component_fill.assign(component_start.begin(), component_start.end() - 1);
+  for (int row = 0; row < n; ++row) {
+    if (row_component[row] >= 0) component_rows[component_fill[row_component[row]]++] = row;
   }
 
   if (static_cast<int>(subproblems.size()) < num_components) subproblems.resize(num_components);
