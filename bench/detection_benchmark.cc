@@ -108,10 +108,18 @@ void BM_DetectFrames800x800(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectFrames800x800)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The one-off cost per camera and video: the median of 25 frames.
+void BM_MedianBackground25Frames960x540(benchmark::State& state) {
+  std::vector<cv::Mat> frames;
+  for (int k = 0; k < 25; ++k) frames.push_back(Left960().frames[k % kDistinctFrames]);
+  for (auto _ : state) benchmark::DoNotOptimize(MedianBackground(frames));
+}
+BENCHMARK(BM_MedianBackground25Frames960x540)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The whole controller on in-memory stereo frames: background, noise, the
 // TBB pipeline and merged marking; no decoding.
 void BM_ControllerStereo960x540(benchmark::State& state) {
-  constexpr int kPairs = 200;
+  constexpr int kPairs = 1000;
   std::vector<cv::Mat> left;
   std::vector<cv::Mat> right;
   for (int k = 0; k < kPairs; ++k) {

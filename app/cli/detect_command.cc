@@ -35,8 +35,9 @@ class TerminalProgress {
     if (progress.stage == stage_ && percent == percent_ && progress.done != progress.total) return;
     stage_ = progress.stage;
     percent_ = percent;
+    // "\033[K" clears what a longer previous line left behind.
     std::cerr << "\r" << progress.stage << ": " << progress.done << "/" << progress.total << " ("
-              << percent << "%)   " << std::flush;
+              << percent << "%)\033[K" << std::flush;
     shown_ = true;
   }
 

@@ -183,6 +183,29 @@ TEST_F(VideoSourceTest, LosslessVideoGivesTheWrittenFramesInAnyOrder) {
   EXPECT_TRUE(SameImage(shifted->Frame(14), PatternFrame(19)));
 }
 
+TEST_F(VideoSourceTest, OpensMp4MkvAndMovContainers) {
+  struct Container {
+    const char* file;
+    int fourcc;
+    double tolerance;  // mean absolute grey-level error of lossy codecs
+  };
+  for (const Container& container :
+       {Container{"video.mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 0},
+        Container{"video.mp4", cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 6},
+        Container{"video.mov", cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 6}}) {
+    const std::string path = WriteVideo(container.file, 12, container.fourcc);
+    auto source = OpenFrameSource(path);
+    EXPECT_EQ(source->FrameCount(), 12) << container.file;
+    EXPECT_EQ(source->FrameSize(), cv::Size(64, 48)) << container.file;
+    for (int index : {0, 7, 3, 11}) {
+      const cv::Mat frame = source->Frame(index);
+      EXPECT_LE(cv::norm(frame, PatternFrame(index), cv::NORM_L1) / frame.total(),
+                container.tolerance)
+          << container.file << " frame " << index;
+    }
+  }
+}
+
 TEST_F(VideoSourceTest, MissingInputIsFileNotFound) {
   const Error video = CatchError([&] { OpenFrameSource(Path("missing.avi")); });
   EXPECT_EQ(video.code(), ErrorCode::kFileNotFound);
