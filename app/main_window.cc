@@ -1,70 +1,182 @@
 #include "app/main_window.h"
 
+#include "app/version.h"
+#include "core/calibration/rig_io.h"
+#include "core/io/detections.h"
+#include "core/io/error.h"
+#include "core/io/video_source.h"
+#include "core/tracks/tracks_csv.h"
+#include "widgets/document.h"
+#include "widgets/rig_display.h"
+#include "widgets/scene_view.h"
+#include "widgets/stereo_view_panel.h"
+#include "widgets/timeline_panel.h"
+#include "widgets/track_display.h"
+#include "widgets/track_table_panel.h"
+
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
 #include <QKeySequence>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QUndoStack>
-
 #include <opencv2/core/version.hpp>
 #include <vtkVersion.h>
-
-#include "app/version.h"
-#include "widgets/scene_view.h"
 
 namespace swarmtrack {
 namespace {
 constexpr const char* kGeometryKey = "mainWindow/geometry";
 constexpr const char* kStateKey = "mainWindow/state";
+constexpr const char* kRecentKey = "mainWindow/recentFiles";
+constexpr int kMaxRecentFiles = 10;
+
+QString ToQString(const std::string& text) { return QString::fromStdString(text); }
+std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("MainWindow");
-  setWindowTitle(tr("SwarmTrack"));
-  undo_stack_ = new QUndoStack(this);
-
-  scene_view_ = new SceneView(this);
-  scene_view_->setObjectName("SceneView");
-  setCentralWidget(scene_view_);
-
+  document_ = new Document(this);
+  createCentralWidgets();
+  createDocks();
   createMenus();
-  statusBar()->showMessage(tr("Ready"));
+  connect(document_, &Document::currentFrameChanged, this, &MainWindow::updateStatus);
+  connect(document_, &Document::selectionChanged, this, &MainWindow::updateStatus);
+  connect(document_, &Document::tracksChanged, this, [this] {
+    updateVolume();
+    updateStatus();
+  });
+  connect(document_, &Document::groundTruthChanged, this, &MainWindow::updateVolume);
+  connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateWindowTitle);
+  updateWindowTitle();
+  updateStatus();
   resize(1280, 800);
   restoreSettings();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The adapters hold VTK actors of the scene view: remove them first.
+  delete track_display_;
+  delete rig_display_;
+}
+
+QUndoStack* MainWindow::undoStack() const { return document_->undoStack(); }
+
+void MainWindow::createCentralWidgets() {
+  stereo_views_ = new StereoViewPanel(document_, this);
+  stereo_views_->setObjectName("StereoViews");
+  scene_view_ = new SceneView(this);
+  scene_view_->setObjectName("SceneView");
+  track_display_ = new TrackDisplay(document_, scene_view_);
+  rig_display_ = new RigDisplay(document_, scene_view_);
+
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  splitter->setObjectName("CentralSplitter");
+  splitter->addWidget(stereo_views_);
+  splitter->addWidget(scene_view_);
+  splitter->setStretchFactor(0, 2);
+  splitter->setStretchFactor(1, 1);
+  splitter->setChildrenCollapsible(false);
+  setCentralWidget(splitter);
+}
+
+void MainWindow::createDocks() {
+  timeline_ = new TimelinePanel(document_, this);
+  timeline_dock_ = new QDockWidget(tr("Timeline"), this);
+  timeline_dock_->setObjectName("TimelineDock");
+  timeline_dock_->setWidget(timeline_);
+  addDockWidget(Qt::BottomDockWidgetArea, timeline_dock_);
+
+  track_table_ = new TrackTablePanel(document_, this);
+  table_dock_ = new QDockWidget(tr("Tracks"), this);
+  table_dock_->setObjectName("TrackTableDock");
+  table_dock_->setWidget(track_table_);
+  addDockWidget(Qt::RightDockWidgetArea, table_dock_);
+  resizeDocks({table_dock_}, {380}, Qt::Horizontal);
+}
 
 void MainWindow::createMenus() {
   QMenu* file_menu = menuBar()->addMenu(tr("&File"));
   file_menu->setObjectName("FileMenu");
+  QAction* new_project =
+      file_menu->addAction(tr("&New Project..."), this, &MainWindow::newProjectDialog);
+  new_project->setShortcut(QKeySequence::New);
+  file_menu->addSeparator();
+  file_menu->addAction(tr("Open &Calibration..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open Calibration"), {}, tr("Calibration (*.yml *.yaml *.xml *.json);;All (*)"));
+    if (!path.isEmpty()) openCalibration(path);
+  });
+  QAction* open_tracks = file_menu->addAction(tr("Open &Tracks..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Tracks"), {},
+                                                      tr("Tracks CSV (*.csv);;All (*)"));
+    if (!path.isEmpty()) openTracks(path);
+  });
+  open_tracks->setShortcut(QKeySequence::Open);
+  file_menu->addAction(tr("Open &Ground Truth..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Ground Truth"), {},
+                                                      tr("Tracks CSV (*.csv);;All (*)"));
+    if (!path.isEmpty()) openGroundTruth(path);
+  });
+  for (View view : {View::kLeft, View::kRight}) {
+    const QString text =
+        view == View::kLeft ? tr("Open &Left Detections...") : tr("Open &Right Detections...");
+    file_menu->addAction(text, this, [this, view, text] {
+      const QString path = QFileDialog::getOpenFileName(
+          this, QString(text).remove('&').remove("..."), {}, tr("Detections CSV (*.csv);;All (*)"));
+      if (!path.isEmpty()) openDetections(view, path);
+    });
+  }
+  recent_menu_ = file_menu->addMenu(tr("Open &Recent"));
+  recent_menu_->setObjectName("RecentMenu");
+  rebuildRecentMenu();
+  file_menu->addSeparator();
+  QAction* save_tracks = file_menu->addAction(tr("&Save Tracks As..."), this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save Tracks"), {}, tr("Tracks CSV (*.csv)"));
+    if (path.isEmpty()) return;
+    tryLoad(tr("save the tracks"), path, [&] {
+      WriteTracksCsv(ToPath(path), document_->tracks());
+      document_->undoStack()->setClean();
+    });
+  });
+  save_tracks->setShortcut(QKeySequence::SaveAs);
+  file_menu->addSeparator();
   QAction* quit = file_menu->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
   quit->setMenuRole(QAction::QuitRole);
 
   QMenu* edit_menu = menuBar()->addMenu(tr("&Edit"));
   edit_menu->setObjectName("EditMenu");
-  QAction* undo = undo_stack_->createUndoAction(this, tr("&Undo"));
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_stack_->createRedoAction(this, tr("&Redo"));
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence::Redo);
   edit_menu->addAction(undo);
   edit_menu->addAction(redo);
+  edit_menu->addSeparator();
+  QAction* select_none =
+      edit_menu->addAction(tr("Select &None"), document_, &Document::clearSelection);
+  select_none->setShortcut(QKeySequence(Qt::Key_Escape));
 
   QMenu* view_menu = menuBar()->addMenu(tr("&View"));
   view_menu->setObjectName("ViewMenu");
-  QAction* reset_camera =
-      view_menu->addAction(tr("&Reset Camera"), scene_view_, &SceneView::resetCamera);
-  reset_camera->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-  QAction* full_screen = view_menu->addAction(tr("&Full Screen"));
-  full_screen->setCheckable(true);
-  full_screen->setShortcut(QKeySequence::FullScreen);
-  connect(full_screen, &QAction::toggled, this,
-          [this](bool on) { on ? showFullScreen() : showNormal(); });
+  createViewMenu(view_menu);
 
   QMenu* tools_menu = menuBar()->addMenu(tr("&Tools"));
   tools_menu->setObjectName("ToolsMenu");
@@ -74,6 +186,319 @@ void MainWindow::createMenus() {
   QAction* about = help_menu->addAction(tr("&About SwarmTrack"), this, &MainWindow::showAbout);
   about->setMenuRole(QAction::AboutRole);
   help_menu->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::createViewMenu(QMenu* view_menu) {
+  // Image views.
+  QMenu* images = view_menu->addMenu(tr("&Images"));
+  images->setObjectName("ImagesMenu");
+  QAction* fit =
+      images->addAction(tr("&Fit to Window"), stereo_views_, &StereoViewPanel::fitToWindow);
+  fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+  QAction* one =
+      images->addAction(tr("&Actual Size (1:1)"), stereo_views_, &StereoViewPanel::zoomOneToOne);
+  one->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+  QAction* sync = images->addAction(tr("&Synced Zoom"));
+  sync->setObjectName("SyncZoomAction");
+  sync->setCheckable(true);
+  connect(sync, &QAction::toggled, stereo_views_, &StereoViewPanel::setSyncZoom);
+  images->addSeparator();
+  auto add_layer = [&](const QString& text, const char* name, ImageView::Layer layer, bool on) {
+    QAction* action = images->addAction(text);
+    action->setObjectName(name);
+    action->setCheckable(true);
+    action->setChecked(on);
+    stereo_views_->setLayerVisible(layer, on);
+    connect(action, &QAction::toggled, this,
+            [this, layer](bool visible) { stereo_views_->setLayerVisible(layer, visible); });
+  };
+  add_layer(tr("&Detections"), "ShowDetectionsAction", ImageView::Layer::kDetections, true);
+  add_layer(tr("Track &Markers"), "ShowMarkersAction", ImageView::Layer::kMarkers, true);
+  add_layer(tr("&Trails"), "ShowTrailsAction", ImageView::Layer::kTrails, true);
+  add_layer(tr("&Epipolar Curve on Hover"), "ShowEpipolarAction", ImageView::Layer::kEpipolar,
+            true);
+  QAction* labels = images->addAction(tr("Track &Ids"));
+  labels->setCheckable(true);
+  labels->setChecked(true);
+  connect(labels, &QAction::toggled, stereo_views_, &StereoViewPanel::setShowLabels);
+  QMenu* trail_menu = images->addMenu(tr("Trail &Length"));
+  auto* trail_group = new QActionGroup(this);
+  for (int frames : {5, 10, 25, 50, 100}) {
+    QAction* action = trail_menu->addAction(tr("%n frame(s)", nullptr, frames));
+    action->setCheckable(true);
+    action->setChecked(frames == 10);
+    trail_group->addAction(action);
+    connect(action, &QAction::triggered, this,
+            [this, frames] { stereo_views_->setTrailLength(frames); });
+  }
+
+  // 3D view.
+  QMenu* scene = view_menu->addMenu(tr("&3D View"));
+  scene->setObjectName("SceneMenu");
+  QAction* reset = scene->addAction(tr("&Reset Camera"), scene_view_, &SceneView::resetCamera);
+  reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  scene->addAction(tr("&Front"), scene_view_, &SceneView::viewFront);
+  scene->addAction(tr("&Top"), scene_view_, &SceneView::viewTop);
+  QAction* from_left = scene->addAction(tr("From &Left Camera"), this,
+                                        [this] { rig_display_->viewFromCamera(View::kLeft); });
+  QAction* from_right = scene->addAction(tr("From R&ight Camera"), this,
+                                         [this] { rig_display_->viewFromCamera(View::kRight); });
+  auto update_camera_actions = [this, from_left, from_right] {
+    from_left->setEnabled(rig_display_->hasCameras());
+    from_right->setEnabled(rig_display_->hasCameras());
+  };
+  connect(document_, &Document::rigChanged, this, update_camera_actions);
+  update_camera_actions();
+  scene->addSeparator();
+  QAction* by_speed = scene->addAction(tr("Colour by &Speed"));
+  by_speed->setObjectName("ColorBySpeedAction");
+  by_speed->setCheckable(true);
+  connect(by_speed, &QAction::toggled, this, [this](bool on) {
+    track_display_->setColorMode(on ? TrackDisplay::ColorMode::kBySpeed
+                                    : TrackDisplay::ColorMode::kById);
+  });
+  QMenu* window_menu = scene->addMenu(tr("Time &Window"));
+  auto* window_group = new QActionGroup(this);
+  for (int half_width : {0, 5, 10, 25, 50}) {
+    QAction* action = window_menu->addAction(
+        half_width == 0 ? tr("Whole Tracks") : tr("\u00b1%1 Frames").arg(half_width));
+    action->setCheckable(true);
+    action->setChecked(half_width == 0);
+    window_group->addAction(action);
+    connect(action, &QAction::triggered, this,
+            [this, half_width] { track_display_->setTimeWindow(half_width); });
+  }
+
+  // Frames.
+  QMenu* frames = view_menu->addMenu(tr("F&rame"));
+  frames->setObjectName("FrameMenu");
+  frames->addAction(timeline_->playAction());
+  frames->addSeparator();
+  frames->addActions(timeline_->navigationActions());
+
+  view_menu->addSeparator();
+  view_menu->addAction(timeline_dock_->toggleViewAction());
+  view_menu->addAction(table_dock_->toggleViewAction());
+  QAction* full_screen = view_menu->addAction(tr("&Full Screen"));
+  full_screen->setCheckable(true);
+  full_screen->setShortcut(QKeySequence::FullScreen);
+  connect(full_screen, &QAction::toggled, this,
+          [this](bool on) { on ? showFullScreen() : showNormal(); });
+}
+
+void MainWindow::updateVolume() {
+  // The volume is the tracks' bounding box, padded; unit cube without tracks.
+  std::array<double, 6> bounds = track_display_->trackBounds();
+  if (bounds[0] > bounds[1]) bounds = {0, 1, 0, 1, 0, 1};
+  double size = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    size = std::max(size, bounds[2 * axis + 1] - bounds[2 * axis]);
+  const double pad = 0.03 * std::max(size, 1e-6);
+  for (int axis = 0; axis < 3; ++axis) {
+    bounds[2 * axis] -= pad;
+    bounds[2 * axis + 1] += pad;
+  }
+  if (bounds == scene_view_->volume()) return;
+  scene_view_->setVolume(bounds[0], bounds[2], bounds[4], bounds[1], bounds[3], bounds[5]);
+}
+
+void MainWindow::updateStatus() {
+  const int selected = document_->selection().size();
+  QString text =
+      tr("Frame %1 of %2  |  %n track(s)", nullptr, static_cast<int>(document_->tracks().size()))
+          .arg(document_->currentFrame())
+          .arg(document_->frameCount() - 1);
+  if (selected > 0) text += tr("  |  %n selected", nullptr, selected);
+  statusBar()->showMessage(text);
+}
+
+void MainWindow::updateWindowTitle() {
+  const QString name = project_name_.isEmpty() ? tr("Untitled") : project_name_;
+  setWindowTitle(tr("%1[*] - SwarmTrack").arg(name));
+  setWindowModified(!document_->undoStack()->isClean());
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  // Window-modal and non-blocking, so tests and scripts can inspect it.
+  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
+  box->setObjectName("ErrorDialog");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setWindowModality(Qt::WindowModal);
+  box->open();
+}
+
+bool MainWindow::tryLoad(const QString& what, const QString& path,
+                         const std::function<void()>& load) {
+  QString problem;
+  try {
+    load();
+    return true;
+  } catch (const Error& error) {
+    problem = ToQString(error.what());
+    if (error.location().file.empty()) problem = tr("%1: %2").arg(path, problem);
+  } catch (const std::exception& error) {
+    problem = tr("%1: %2").arg(path, ToQString(error.what()));
+  }
+  statusBar()->showMessage(tr("Could not %1.").arg(what), 5000);
+  showError(tr("Could not %1").arg(what), tr("Could not %1 from\n%2\n\n%3\n\nNothing was changed.")
+                                              .arg(what, QFileInfo(path).fileName(), problem));
+  return false;
+}
+
+bool MainWindow::openCalibration(const QString& path) {
+  const bool ok = tryLoad(tr("open the calibration"), path, [&] {
+    StereoRig rig = ReadRig(ToPath(path));
+    document_->setRig(std::move(rig), path);
+    scene_view_->setUnits(ToQString(document_->rig()->units));
+  });
+  if (ok) addRecentFile("calibration", path);
+  return ok;
+}
+
+bool MainWindow::openTracks(const QString& path) {
+  const bool ok = tryLoad(tr("open the tracks"), path,
+                          [&] { document_->loadTracks(ReadTracksCsv(ToPath(path))); });
+  if (ok) {
+    addRecentFile("tracks", path);
+    project_name_ = QFileInfo(path).fileName();
+    updateWindowTitle();
+  }
+  return ok;
+}
+
+bool MainWindow::openGroundTruth(const QString& path) {
+  const bool ok = tryLoad(tr("open the ground truth"), path,
+                          [&] { document_->loadGroundTruth(ReadTracksCsv(ToPath(path))); });
+  if (ok) addRecentFile("truth", path);
+  return ok;
+}
+
+bool MainWindow::openDetections(View view, const QString& path) {
+  const bool ok = tryLoad(tr("open the detections"), path, [&] {
+    document_->loadDetections(view, ReadDetectionsCsv(ToPath(path)));
+  });
+  if (ok) addRecentFile(view == View::kLeft ? "left-detections" : "right-detections", path);
+  return ok;
+}
+
+bool MainWindow::openProject(const QString& left_source, const QString& right_source,
+                             const QString& calibration) {
+  // Everything is read before anything is replaced.
+  StereoRig rig;
+  std::shared_ptr<FrameSource> left, right;
+  if (!tryLoad(tr("open the calibration"), calibration,
+               [&] { rig = ReadRig(ToPath(calibration)); })) {
+    return false;
+  }
+  if (!tryLoad(tr("open the left images"), left_source,
+               [&] { left = OpenFrameSource(ToPath(left_source)); })) {
+    return false;
+  }
+  if (!tryLoad(tr("open the right images"), right_source,
+               [&] { right = OpenFrameSource(ToPath(right_source)); })) {
+    return false;
+  }
+  for (View view : {View::kLeft, View::kRight}) {
+    const FrameSource& source = view == View::kLeft ? *left : *right;
+    const Camera& camera = CameraOf(rig, view);
+    const cv::Size size = source.FrameSize();
+    if (size.width != camera.width || size.height != camera.height) {
+      showError(tr("Images do not match the calibration"),
+                tr("%1 has %2x%3 images, but the calibration %4 expects %5x%6 for the %7 "
+                   "camera.\n\nNothing was changed.")
+                    .arg(ToQString(source.path()))
+                    .arg(size.width)
+                    .arg(size.height)
+                    .arg(calibration)
+                    .arg(camera.width)
+                    .arg(camera.height)
+                    .arg(view == View::kLeft ? tr("left") : tr("right")));
+      return false;
+    }
+  }
+  document_->setRig(std::move(rig), calibration);
+  scene_view_->setUnits(ToQString(document_->rig()->units));
+  document_->setFrameSources(std::move(left), std::move(right));
+  project_name_ = QFileInfo(left_source).fileName();
+  updateWindowTitle();
+  return true;
+}
+
+void MainWindow::newProjectDialog() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("New Project"));
+  auto* form = new QFormLayout(&dialog);
+  auto add_row = [&](const QString& label, bool folder_or_file, const QString& filter) {
+    auto* edit = new QLineEdit(&dialog);
+    edit->setMinimumWidth(380);
+    auto* browse = new QPushButton(tr("Browse..."), &dialog);
+    auto* row = new QHBoxLayout;
+    row->addWidget(edit, 1);
+    row->addWidget(browse);
+    form->addRow(label, row);
+    connect(browse, &QPushButton::clicked, &dialog, [&dialog, edit, folder_or_file, filter] {
+      QString path;
+      if (folder_or_file) {
+        // A video file or, when cancelled, a folder of images.
+        path = QFileDialog::getOpenFileName(&dialog, tr("Video"), edit->text(), filter);
+        if (path.isEmpty()) {
+          path =
+              QFileDialog::getExistingDirectory(&dialog, tr("Image Sequence Folder"), edit->text());
+        }
+      } else {
+        path = QFileDialog::getOpenFileName(&dialog, tr("Calibration"), edit->text(), filter);
+      }
+      if (!path.isEmpty()) edit->setText(path);
+    });
+    return edit;
+  };
+  const QString videos = tr("Videos (*.avi *.mp4 *.mkv *.mov)");
+  QLineEdit* left = add_row(tr("Left video or image folder:"), true, videos);
+  QLineEdit* right = add_row(tr("Right video or image folder:"), true, videos);
+  QLineEdit* calibration =
+      add_row(tr("Calibration:"), false, tr("Calibration (*.yml *.yaml *.xml *.json);;All (*)"));
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return;
+  openProject(left->text(), right->text(), calibration->text());
+}
+
+void MainWindow::addRecentFile(const QString& kind, const QString& path) {
+  QSettings settings;
+  QStringList entries = settings.value(kRecentKey).toStringList();
+  const QString entry = kind + '|' + QFileInfo(path).absoluteFilePath();
+  entries.removeAll(entry);
+  entries.prepend(entry);
+  while (entries.size() > kMaxRecentFiles) entries.removeLast();
+  settings.setValue(kRecentKey, entries);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList entries = QSettings().value(kRecentKey).toStringList();
+  for (const QString& entry : entries) {
+    const QString kind = entry.section('|', 0, 0);
+    const QString path = entry.section('|', 1);
+    QAction* action = recent_menu_->addAction(tr("%1 (%2)").arg(QFileInfo(path).fileName(), kind));
+    action->setToolTip(path);
+    connect(action, &QAction::triggered, this, [this, kind, path] {
+      if (kind == "calibration") {
+        openCalibration(path);
+      } else if (kind == "tracks") {
+        openTracks(path);
+      } else if (kind == "truth") {
+        openGroundTruth(path);
+      } else if (kind == "left-detections") {
+        openDetections(View::kLeft, path);
+      } else if (kind == "right-detections") {
+        openDetections(View::kRight, path);
+      }
+    });
+  }
+  recent_menu_->setEnabled(!entries.isEmpty());
 }
 
 QString MainWindow::versionReport() {
@@ -88,8 +513,9 @@ void MainWindow::showAbout() {
   box.setObjectName("AboutDialog");
   box.setWindowTitle(tr("About SwarmTrack"));
   box.setIconPixmap(windowIcon().pixmap(64, 64));
-  box.setText(tr("<h3>SwarmTrack</h3><p>3D trajectories of swarms from two synchronized, "
-                 "calibrated cameras, by joint stereo matching and tracking.</p>"));
+  box.setText(
+      tr("<h3>SwarmTrack</h3><p>3D trajectories of swarms from two synchronized, "
+         "calibrated cameras, by joint stereo matching and tracking.</p>"));
   box.setInformativeText(versionReport().replace('\n', "<br>"));
   box.exec();
 }

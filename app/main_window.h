@@ -1,14 +1,30 @@
 #pragma once
 
+#include "core/geometry/stereo_rig.h"
+
 #include <QMainWindow>
 
+#include <functional>
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QMenu;
 class QUndoStack;
 
 namespace swarmtrack {
 
+class Document;
+class RigDisplay;
 class SceneView;
+class StereoViewPanel;
+class TimelinePanel;
+class TrackDisplay;
+class TrackTablePanel;
 
-// The SwarmTrack workspace: the 3D view in the centre, docks around it.
+// The SwarmTrack workspace: the stereo image views and the 3D view in the
+// centre, the timeline and the track table in docks. One Document holds the
+// data; every view watches it.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -16,11 +32,27 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
+  Document* document() const { return document_; }
   SceneView* sceneView() const { return scene_view_; }
-  QUndoStack* undoStack() const { return undo_stack_; }
+  StereoViewPanel* stereoViews() const { return stereo_views_; }
+  TrackDisplay* trackDisplay() const { return track_display_; }
+  RigDisplay* rigDisplay() const { return rig_display_; }
+  TimelinePanel* timeline() const { return timeline_; }
+  TrackTablePanel* trackTable() const { return track_table_; }
+  QUndoStack* undoStack() const;
 
   // "SwarmTrack 0.1.0" plus the Qt, VTK and OpenCV versions in use.
   static QString versionReport();
+
+  // Loaders: on bad input they show an error dialog naming the file and the
+  // problem, leave the document as it was and return false.
+  bool openCalibration(const QString& path);
+  bool openTracks(const QString& path);
+  bool openGroundTruth(const QString& path);
+  bool openDetections(View view, const QString& path);
+  // Left and right videos or image folders plus a calibration, all or nothing.
+  bool openProject(const QString& left_source, const QString& right_source,
+                   const QString& calibration);
 
  public slots:
   void showAbout();
@@ -29,12 +61,33 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  void createCentralWidgets();
+  void createDocks();
   void createMenus();
+  void createViewMenu(QMenu* menu);
   void restoreSettings();
   void saveSettings() const;
+  void updateVolume();
+  void updateStatus();
+  void updateWindowTitle();
+  // Runs a loader; on an exception shows the error and returns false.
+  bool tryLoad(const QString& what, const QString& path, const std::function<void()>& load);
+  void showError(const QString& title, const QString& message);
+  void addRecentFile(const QString& kind, const QString& path);
+  void rebuildRecentMenu();
+  void newProjectDialog();
 
+  Document* document_ = nullptr;
   SceneView* scene_view_ = nullptr;
-  QUndoStack* undo_stack_ = nullptr;
+  StereoViewPanel* stereo_views_ = nullptr;
+  TrackDisplay* track_display_ = nullptr;
+  RigDisplay* rig_display_ = nullptr;
+  TimelinePanel* timeline_ = nullptr;
+  TrackTablePanel* track_table_ = nullptr;
+  QDockWidget* timeline_dock_ = nullptr;
+  QDockWidget* table_dock_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QString project_name_;
 };
 
 }  // namespace swarmtrack

@@ -3,7 +3,19 @@ set(CMAKE_AUTOMOC ON)
 add_library(swarmtrack_widgets STATIC
   vtk_view_widget.cc
   vtk_gl_bridge.cc
-  scene_view.cc)
+  scene_view.cc
+  document.cc
+  document_commands.cc
+  track_style.cc
+  track_table_model.cc
+  track_table_panel.cc
+  timeline_panel.cc
+  track_display.cc
+  point_grid.cc
+  image_overlays.cc
+  image_view.cc
+  stereo_view_panel.cc
+  rig_display.cc)
 add_library(SwarmTrack::widgets ALIAS swarmtrack_widgets)
 swarmtrack_set_compile_options(swarmtrack_widgets)
 target_link_libraries(swarmtrack_widgets PUBLIC

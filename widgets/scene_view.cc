@@ -4,14 +4,22 @@
 #include <vtkAxesActor.h>
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
+#include <vtkCubeAxesActor.h>
 #include <vtkNew.h>
 #include <vtkOutlineSource.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace swarmtrack {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
 
 SceneView::SceneView(QWidget* parent) : VtkViewWidget(parent) {
   vtkRenderer* ren = renderer();
@@ -33,40 +41,118 @@ SceneView::SceneView(QWidget* parent) : VtkViewWidget(parent) {
   for (vtkCaptionActor2D* caption :
        {axes_actor_->GetXAxisCaptionActor2D(), axes_actor_->GetYAxisCaptionActor2D(),
         axes_actor_->GetZAxisCaptionActor2D()}) {
-    caption->GetCaptionTextProperty()->SetFontSize(14);
+    // By default the caption text scales to fill its box, which made the
+    // letters huge; a fixed font size keeps them legible and small.
+    caption->GetTextActor()->SetTextScaleModeToNone();
+    caption->GetCaptionTextProperty()->SetFontSize(13);
+    caption->GetCaptionTextProperty()->BoldOff();
     caption->GetCaptionTextProperty()->ShadowOff();
     caption->GetCaptionTextProperty()->ItalicOff();
   }
   ren->AddActor(axes_actor_);
 
+  cube_axes_ = vtkSmartPointer<vtkCubeAxesActor>::New();
+  cube_axes_->SetCamera(ren->GetActiveCamera());
+  cube_axes_->SetFlyModeToOuterEdges();
+  cube_axes_->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
+  cube_axes_->DrawXGridlinesOff();
+  cube_axes_->SetScreenSize(9.0);
+  cube_axes_->SetLabelOffset(12.0);
+  cube_axes_->SetTitleOffset(18.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    cube_axes_->GetTitleTextProperty(axis)->SetColor(0.9, 0.9, 0.9);
+    cube_axes_->GetLabelTextProperty(axis)->SetColor(0.75, 0.75, 0.75);
+  }
+  cube_axes_->GetXAxesLinesProperty()->SetColor(0.6, 0.6, 0.6);
+  cube_axes_->GetYAxesLinesProperty()->SetColor(0.6, 0.6, 0.6);
+  cube_axes_->GetZAxesLinesProperty()->SetColor(0.6, 0.6, 0.6);
+  cube_axes_->PickableOff();
+  ren->AddActor(cube_axes_);
+
+  setUnits(QString());
   setVolume(0, 0, 0, 1, 1, 1);
+}
+
+void SceneView::setUnits(const QString& units) {
+  units_ = units;
+  const QString suffix = units.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(units);
+  cube_axes_->SetXTitle(("X" + suffix).toUtf8().constData());
+  cube_axes_->SetYTitle(("Y" + suffix).toUtf8().constData());
+  cube_axes_->SetZTitle(("Z" + suffix).toUtf8().constData());
+  requestRender();
 }
 
 void SceneView::setVolume(double min_x, double min_y, double min_z, double max_x, double max_y,
                           double max_z) {
+  volume_ = {min_x, max_x, min_y, max_y, min_z, max_z};
   vtkNew<vtkOutlineSource> outline;
-  outline->SetBounds(min_x, max_x, min_y, max_y, min_z, max_z);
+  outline->SetBounds(volume_.data());
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(outline->GetOutputPort());
   volume_actor_->SetMapper(mapper);
+  cube_axes_->SetBounds(volume_.data());
 
   const double size = std::max({max_x - min_x, max_y - min_y, max_z - min_z});
-  axes_actor_->SetTotalLength(0.3 * size, 0.3 * size, 0.3 * size);
+  axes_actor_->SetTotalLength(0.15 * size, 0.15 * size, 0.15 * size);
   axes_actor_->SetPosition(min_x, min_y, min_z);
   resetCamera();
 }
 
 void SceneView::resetCamera() {
-  vtkRenderer* ren = renderer();
-  vtkCamera* camera = ren->GetActiveCamera();
-  const double* bounds = volume_actor_->GetBounds();
-  const double center[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
-                            (bounds[4] + bounds[5]) / 2};
-  camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + 1.6, center[1] - 2.4, center[2] + 1.3);
-  camera->SetViewUp(0, 0, 1);
-  ren->ResetCamera(bounds);
-  ren->ResetCameraClippingRange();
+  lookAlong(Eigen::Vector3d(-1.6, 2.4, -1.3), Eigen::Vector3d(0, 0, 1));
+}
+
+void SceneView::viewFront() { lookAlong(Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)); }
+
+void SceneView::viewTop() { lookAlong(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 1, 0)); }
+
+void SceneView::lookAlong(const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  const Eigen::Vector3d center((volume_[0] + volume_[1]) / 2, (volume_[2] + volume_[3]) / 2,
+                               (volume_[4] + volume_[5]) / 2);
+  const Eigen::Vector3d position = center - direction.normalized();
+  camera->SetFocalPoint(center.data());
+  camera->SetPosition(position.data());
+  camera->SetViewUp(up.data());
+  camera->SetViewAngle(30);
+  frameBounds(volume_);
+}
+
+void SceneView::frameBounds(const std::array<double, 6>& bounds) {
+  // vtkRenderer::ResetCamera fits the vertical extent only and crops the
+  // box in narrow views; fit the bounding sphere in the narrower angle.
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  const Eigen::Vector3d low(bounds[0], bounds[2], bounds[4]);
+  const Eigen::Vector3d high(bounds[1], bounds[3], bounds[5]);
+  const Eigen::Vector3d center = (low + high) / 2;
+  const double radius = std::max(1e-9, (high - low).norm() / 2);
+  const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
+  const double vertical = camera->GetViewAngle() * kPi / 180;
+  const double horizontal = 2 * std::atan(std::tan(vertical / 2) * aspect);
+  const double half_angle = std::min(vertical, horizontal) / 2;
+  const double distance = radius / std::sin(half_angle);
+  Eigen::Vector3d direction;
+  camera->GetDirectionOfProjection(direction.data());
+  const Eigen::Vector3d position = center - distance * direction;
+  camera->SetFocalPoint(center.data());
+  camera->SetPosition(position.data());
+  renderer()->ResetCameraClippingRange();
+  requestRender();
+}
+
+void SceneView::viewFrom(const Eigen::Vector3d& center, const Eigen::Vector3d& forward,
+                         const Eigen::Vector3d& up, double view_angle_degrees) {
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  const Eigen::Vector3d volume_center((volume_[0] + volume_[1]) / 2, (volume_[2] + volume_[3]) / 2,
+                                      (volume_[4] + volume_[5]) / 2);
+  // Focus at the volume's depth so rotating afterwards orbits the swarm.
+  const double depth = std::max(1e-6, (volume_center - center).dot(forward.normalized()));
+  const Eigen::Vector3d focal = center + depth * forward.normalized();
+  camera->SetPosition(center.data());
+  camera->SetFocalPoint(focal.data());
+  camera->SetViewUp(up.data());
+  camera->SetViewAngle(view_angle_degrees);
+  renderer()->ResetCameraClippingRange();
   requestRender();
 }
 

@@ -1,9 +1,8 @@
-#include <vtk_glew.h>
-
 #include "widgets/vtk_gl_bridge.h"
 
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
+#include <vtk_glew.h>
 
 namespace swarmtrack::vtk_gl {
 

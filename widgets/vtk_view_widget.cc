@@ -1,20 +1,19 @@
 #include "widgets/vtk_view_widget.h"
 
+#include "widgets/vtk_gl_bridge.h"
+
 #include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
-
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderer.h>
-
-#include "widgets/vtk_gl_bridge.h"
 
 namespace swarmtrack {
 namespace {
@@ -37,16 +36,26 @@ bool IsIgnoredVtkKey(int key) {
 
 const char* KeySym(int key) {
   switch (key) {
-    case Qt::Key_Left: return "Left";
-    case Qt::Key_Right: return "Right";
-    case Qt::Key_Up: return "Up";
-    case Qt::Key_Down: return "Down";
-    case Qt::Key_Return: return "Return";
-    case Qt::Key_Escape: return "Escape";
-    case Qt::Key_Space: return "space";
-    case Qt::Key_Plus: return "plus";
-    case Qt::Key_Minus: return "minus";
-    default: return nullptr;
+    case Qt::Key_Left:
+      return "Left";
+    case Qt::Key_Right:
+      return "Right";
+    case Qt::Key_Up:
+      return "Up";
+    case Qt::Key_Down:
+      return "Down";
+    case Qt::Key_Return:
+      return "Return";
+    case Qt::Key_Escape:
+      return "Escape";
+    case Qt::Key_Space:
+      return "space";
+    case Qt::Key_Plus:
+      return "plus";
+    case Qt::Key_Minus:
+      return "minus";
+    default:
+      return nullptr;
   }
 }
 
@@ -174,9 +183,8 @@ void VtkViewWidget::initializeGL() {
   needs_render_ = true;
 
   QObject::disconnect(context_destroyed_connection_);
-  context_destroyed_connection_ =
-      connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkViewWidget::cleanupGL,
-              Qt::DirectConnection);
+  context_destroyed_connection_ = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
+                                          &VtkViewWidget::cleanupGL, Qt::DirectConnection);
 }
 
 void VtkViewWidget::cleanupGL() {
@@ -265,9 +273,8 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
-  if (press_without_drag_ &&
-      (event->position().toPoint() - press_position_).manhattanLength() >
-          QApplication::startDragDistance()) {
+  if (press_without_drag_ && (event->position().toPoint() - press_position_).manhattanLength() >
+                                 QApplication::startDragDistance()) {
     press_without_drag_ = false;
   }
   setEventPosition(event->position(), event->modifiers());

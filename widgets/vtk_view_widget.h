@@ -2,7 +2,6 @@
 
 #include <QOpenGLWidget>
 #include <QPoint>
-
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
@@ -57,8 +56,7 @@ class VtkViewWidget : public QOpenGLWidget {
 
  private:
   void cleanupGL();
-  void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers,
-                        int repeat = 0);
+  void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
   static void OnRenderWindowEvent(vtkObject* caller, unsigned long event_id, void* client_data,
                                   void* call_data);
 

@@ -12,3 +12,10 @@ add_test(NAME gui.app_exits_cleanly COMMAND ${exit_command})
 set_tests_properties(gui.app_exits_cleanly PROPERTIES
   TIMEOUT 60 RESOURCE_LOCK xserver LABELS gui
   FAIL_REGULAR_EXPRESSION "ERROR: (Address|Leak|Undefined)Sanitizer|runtime error:|QOpenGLWidget: Failed")
+
+# Test data for the GUI tests: helix tracks seen by the protocol rig.
+add_library(swarmtrack_gui_fixture STATIC gui_fixture.cc)
+swarmtrack_set_compile_options(swarmtrack_gui_fixture)
+target_link_libraries(swarmtrack_gui_fixture PUBLIC SwarmTrack::widgets)
+
+swarmtrack_add_test(document_test.cc QT LIBS swarmtrack_gui_fixture)

@@ -1,17 +1,17 @@
 // Starts the main window under X, grabs the 3D view and checks that the unit
 // cube and the axes are drawn: the picture is neither black nor uniform.
+#include "app/main_window.h"
+
+#include "widgets/scene_view.h"
+#include "widgets/vtk_view_widget.h"
+
 #include <QApplication>
 #include <QDockWidget>
 #include <QImage>
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QTest>
-
 #include <gtest/gtest.h>
-
-#include "app/main_window.h"
-#include "widgets/scene_view.h"
-#include "widgets/vtk_view_widget.h"
 
 namespace swarmtrack {
 namespace {

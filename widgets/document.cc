@@ -1,0 +1,168 @@
+#include "widgets/document.h"
+
+#include "widgets/document_commands.h"
+
+#include <QScopedValueRollback>
+#include <QUndoStack>
+
+#include <algorithm>
+
+namespace swarmtrack {
+
+Document::Document(QObject* parent) : QObject(parent), undo_stack_(new QUndoStack(this)) {}
+
+Document::~Document() = default;
+
+void Document::setRig(StereoRig rig, const QString& path) {
+  rig_ = std::make_shared<const StereoRig>(std::move(rig));
+  rig_path_ = path;
+  emit rigChanged();
+}
+
+void Document::setFrameSources(std::shared_ptr<FrameSource> left,
+                               std::shared_ptr<FrameSource> right) {
+  sources_ = {std::move(left), std::move(right)};
+  frame_error_.clear();
+  updateFrameCount();
+  emit frameSourcesChanged();
+}
+
+QImage Document::frameImage(View view, FrameIndex frame) const {
+  FrameSource* source = frameSource(view);
+  if (!source || frame < 0 || frame >= source->FrameCount()) return {};
+  cv::Mat mat;
+  try {
+    mat = source->Frame(frame);
+  } catch (const std::exception& error) {
+    frame_error_ = QString::fromStdString(error.what());
+    return {};
+  }
+  if (mat.empty()) return {};
+  cv::Mat gray8;
+  if (mat.depth() == CV_16U) {
+    mat.convertTo(gray8, CV_8U, 1.0 / 256.0);
+  } else {
+    gray8 = mat;
+  }
+  const QImage view_of_mat(gray8.data, gray8.cols, gray8.rows, static_cast<int>(gray8.step),
+                           QImage::Format_Grayscale8);
+  return view_of_mat.copy();  // the Mat may live in the source's cache
+}
+
+QSize Document::imageSize(View view) const {
+  if (FrameSource* source = frameSource(view)) {
+    const cv::Size size = source->FrameSize();
+    return {size.width, size.height};
+  }
+  if (rig_) {
+    const Camera& camera = CameraOf(*rig_, view);
+    return {camera.width, camera.height};
+  }
+  return {};
+}
+
+const std::vector<Detection>& Document::detectionsAt(View view, FrameIndex frame) const {
+  static const std::vector<Detection> kNone;
+  const auto& frames = detections_[ViewIndex(view)].frames;
+  if (frame < 0 || frame >= static_cast<int>(frames.size())) return kNone;
+  return frames[frame];
+}
+
+void Document::loadTracks(TrackSet tracks) {
+  undo_stack_->clear();
+  tracks_ = std::move(tracks);
+  pruneSelection();
+  updateFrameCount();
+  emit tracksChanged();
+}
+
+void Document::loadGroundTruth(TrackSet truth) {
+  ground_truth_ = std::move(truth);
+  updateFrameCount();
+  emit groundTruthChanged();
+}
+
+void Document::loadDetections(View view, DetectionSequence detections) {
+  detections_[ViewIndex(view)] = std::move(detections);
+  setHover({});
+  updateFrameCount();
+  emit detectionsChanged();
+}
+
+void Document::replaceTracks(TrackSet tracks, const QString& command_text) {
+  undo_stack_->push(new ReplaceTracksCommand(this, std::move(tracks), command_text));
+}
+
+void Document::swapTracks(TrackSet& other) {
+  std::swap(tracks_, other);
+  if (hover_.kind == HoverTarget::Kind::kTrack && !tracks_.Find(hover_.track)) setHover({});
+  pruneSelection();
+  updateFrameCount();
+  emit tracksChanged();
+}
+
+int Document::frameCount() const { return frame_count_; }
+
+void Document::updateFrameCount() {
+  int count = 1;
+  count = std::max(count, static_cast<int>(tracks_.MaxFrame()) + 1);
+  count = std::max(count, static_cast<int>(ground_truth_.MaxFrame()) + 1);
+  for (const auto& source : sources_) {
+    if (source) count = std::max(count, source->FrameCount());
+  }
+  for (const DetectionSequence& detections : detections_) {
+    count = std::max(count, static_cast<int>(detections.frames.size()));
+  }
+  if (count == frame_count_) return;
+  frame_count_ = count;
+  emit frameCountChanged(count);
+  if (current_frame_ >= count) setCurrentFrame(count - 1);
+}
+
+void Document::setCurrentFrame(FrameIndex frame) {
+  frame = std::clamp(frame, 0, frame_count_ - 1);
+  if (frame == current_frame_ || changing_frame_) return;
+  QScopedValueRollback<bool> guard(changing_frame_, true);
+  current_frame_ = frame;
+  // Detection indices are per frame, so a hovered detection means nothing now.
+  if (hover_.kind == HoverTarget::Kind::kDetection) setHover({});
+  emit currentFrameChanged(frame);
+}
+
+void Document::setSelection(const QSet<TrackId>& ids) {
+  if (changing_selection_) return;
+  QSet<TrackId> valid;
+  for (TrackId id : ids) {
+    if (tracks_.Find(id)) valid.insert(id);
+  }
+  if (valid == selection_) return;
+  QScopedValueRollback<bool> guard(changing_selection_, true);
+  selection_ = std::move(valid);
+  emit selectionChanged();
+}
+
+void Document::pruneSelection() {
+  QSet<TrackId> valid;
+  for (TrackId id : selection_) {
+    if (tracks_.Find(id)) valid.insert(id);
+  }
+  if (valid.size() == selection_.size()) return;
+  selection_ = std::move(valid);
+  emit selectionChanged();
+}
+
+void Document::setHover(const HoverTarget& hover) {
+  if (hover == hover_) return;
+  hover_ = hover;
+  emit hoverChanged();
+}
+
+void Document::requestFocus(const QSet<TrackId>& ids) { emit focusRequested(ids); }
+
+void Document::setEpipolarTolerance(double pixels) {
+  if (pixels == epipolar_tolerance_ || !(pixels >= 0)) return;
+  epipolar_tolerance_ = pixels;
+  emit epipolarToleranceChanged(pixels);
+}
+
+}  // namespace swarmtrack

@@ -1,0 +1,149 @@
+#pragma once
+
+#include "core/geometry/stereo_rig.h"
+#include "core/io/detections.h"
+#include "core/io/video_source.h"
+#include "core/tracks/track_set.h"
+
+#include <QImage>
+#include <QObject>
+#include <QPointF>
+#include <QSet>
+#include <QString>
+
+#include <array>
+#include <memory>
+
+class QUndoStack;
+
+namespace swarmtrack {
+
+// The index of a camera into per-camera arrays.
+inline int ViewIndex(View view) { return static_cast<int>(view); }
+
+// What the pointer rests on in one of the image views. Every view draws the
+// hovered item; the other image view also draws its epipolar curve.
+struct HoverTarget {
+  enum class Kind { kNone, kDetection, kTrack };
+  Kind kind = Kind::kNone;
+  View view = View::kLeft;   // the image view the pointer is in
+  int detection_index = -1;  // kDetection: index in the current frame's detections
+  TrackId track = -1;        // kTrack: the track whose marker is hovered
+  QPointF pixel;             // the item's position, distorted pixels of `view`
+
+  bool operator==(const HoverTarget& other) const {
+    return kind == other.kind && view == other.view && detection_index == other.detection_index &&
+           track == other.track && pixel == other.pixel;
+  }
+  bool operator!=(const HoverTarget& other) const { return !(*this == other); }
+};
+
+// The one document of the workspace (Tiled/Slicer style): it owns the data,
+// the undo stack, the selection, the current frame and the hover. Views
+// watch its signals and never talk to each other. Edits go through
+// QUndoCommands that refer to tracks by id (see document_commands.h).
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Document(QObject* parent = nullptr);
+  ~Document() override;
+
+  QUndoStack* undoStack() const { return undo_stack_; }
+
+  // --- data ---------------------------------------------------------------
+  // The calibration, or nullptr before one is loaded.
+  const StereoRig* rig() const { return rig_.get(); }
+  const QString& rigPath() const { return rig_path_; }
+  void setRig(StereoRig rig, const QString& path);
+
+  // The image sources; nullptr when a camera has none.
+  FrameSource* frameSource(View view) const { return sources_[ViewIndex(view)].get(); }
+  // Both sources at once (they must be replaced together to stay in sync).
+  void setFrameSources(std::shared_ptr<FrameSource> left, std::shared_ptr<FrameSource> right);
+  // A frame as an 8-bit gray image; null when there is no source or the
+  // frame cannot be read (the reason goes to frameError()).
+  QImage frameImage(View view, FrameIndex frame) const;
+  QString frameError() const { return frame_error_; }
+  // Image size of a camera: from its source, else from the rig, else empty.
+  QSize imageSize(View view) const;
+
+  const TrackSet& tracks() const { return tracks_; }
+  const TrackSet& groundTruth() const { return ground_truth_; }
+  const DetectionSequence& detections(View view) const { return detections_[ViewIndex(view)]; }
+  // The current frame's detections of one camera (empty past the end).
+  const std::vector<Detection>& detectionsAt(View view, FrameIndex frame) const;
+
+  // Loading replaces data outright and clears the undo history, since the
+  // old commands refer to tracks that no longer exist.
+  void loadTracks(TrackSet tracks);
+  void loadGroundTruth(TrackSet truth);
+  void loadDetections(View view, DetectionSequence detections);
+
+  // Replaces the tracks as one undoable step (the result of a run).
+  void replaceTracks(TrackSet tracks, const QString& command_text);
+
+  // For QUndoCommands only: applies an edit and announces it.
+  void swapTracks(TrackSet& other);
+
+  // Number of frames: the longest of inputs, detections and tracks; >= 1.
+  int frameCount() const;
+
+  // --- current frame ----------------------------------------------------------
+  FrameIndex currentFrame() const { return current_frame_; }
+  // Clamped to [0, frameCount() - 1].
+  void setCurrentFrame(FrameIndex frame);
+
+  // --- selection --------------------------------------------------------------
+  const QSet<TrackId>& selection() const { return selection_; }
+  bool isSelected(TrackId id) const { return selection_.contains(id); }
+  // Ids that are not tracks are dropped.
+  void setSelection(const QSet<TrackId>& ids);
+  void clearSelection() { setSelection({}); }
+
+  // --- hover ------------------------------------------------------------------
+  const HoverTarget& hover() const { return hover_; }
+  void setHover(const HoverTarget& hover);
+
+  // Asks every view to bring these tracks into sight (table double-click).
+  void requestFocus(const QSet<TrackId>& ids);
+
+  // The epipolar band half-width eps_e in pixels, drawn around curves.
+  double epipolarTolerance() const { return epipolar_tolerance_; }
+  void setEpipolarTolerance(double pixels);
+
+ signals:
+  void rigChanged();
+  void frameSourcesChanged();
+  void tracksChanged();
+  void groundTruthChanged();
+  void detectionsChanged();
+  void frameCountChanged(int count);
+  void currentFrameChanged(FrameIndex frame);
+  void selectionChanged();
+  void hoverChanged();
+  void focusRequested(const QSet<TrackId>& ids);
+  void epipolarToleranceChanged(double pixels);
+
+ private:
+  void updateFrameCount();
+  void pruneSelection();
+
+  QUndoStack* undo_stack_ = nullptr;
+  std::shared_ptr<const StereoRig> rig_;
+  QString rig_path_;
+  std::array<std::shared_ptr<FrameSource>, 2> sources_;
+  mutable QString frame_error_;
+  TrackSet tracks_;
+  TrackSet ground_truth_;
+  std::array<DetectionSequence, 2> detections_;
+  int frame_count_ = 1;
+  FrameIndex current_frame_ = 0;
+  QSet<TrackId> selection_;
+  HoverTarget hover_;
+  double epipolar_tolerance_ = 2.0;
+  bool changing_selection_ = false;
+  bool changing_frame_ = false;
+};
+
+}  // namespace swarmtrack

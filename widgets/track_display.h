@@ -1,0 +1,89 @@
+#pragma once
+
+#include "core/tracks/track_set.h"
+
+#include <QObject>
+#include <QSet>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <vector>
+
+class vtkActor;
+class vtkGlyph3D;
+class vtkLookupTable;
+class vtkPolyData;
+class vtkScalarBarActor;
+
+namespace swarmtrack {
+
+class Document;
+class SceneView;
+
+// Draws the Document's tracks in a SceneView (a Slicer-style display
+// adapter): every track as a polyline in one vtkPolyData, the current
+// frame's positions as spheres, the selection highlighted, and cell picking
+// that selects a track. Rebuilds only what a change touches and asks for one
+// render per change.
+class TrackDisplay : public QObject {
+  Q_OBJECT
+
+ public:
+  enum class ColorMode { kById, kBySpeed };
+
+  TrackDisplay(Document* document, SceneView* view, QObject* parent = nullptr);
+  ~TrackDisplay() override;
+
+  ColorMode colorMode() const { return color_mode_; }
+  void setColorMode(ColorMode mode);
+  // 0 shows whole tracks; n > 0 shows frames within +-n of the current one.
+  int timeWindow() const { return time_window_; }
+  void setTimeWindow(int half_width);
+
+  // The track drawn at a display position (VTK pixels, y up), or -1.
+  TrackId pick(int display_x, int display_y) const;
+
+  // For tests and benchmarks: number of polylines and of spheres drawn.
+  int lineCount() const;
+  int sphereCount() const;
+  int selectedLineCount() const;
+  // Bounds of all track positions, or an empty box when there are none.
+  std::array<double, 6> trackBounds() const { return track_bounds_; }
+
+ private:
+  void rebuildLines();
+  void rebuildSelection();
+  void rebuildSpheres();
+  void onFrameChanged();
+  void onTracksChanged();
+  void onClicked(int display_x, int display_y);
+  void focusOn(const QSet<TrackId>& ids);
+  void applyColorMode();
+  // Fills `data` with polylines of the given tracks inside the time window.
+  void buildLines(const std::vector<const Track*>& tracks, vtkPolyData* data,
+                  std::vector<TrackId>* cell_tracks) const;
+  bool inWindow(FrameIndex frame) const;
+
+  Document* document_;
+  SceneView* view_;
+  ColorMode color_mode_ = ColorMode::kById;
+  int time_window_ = 0;
+  double sphere_radius_ = 0.01;
+  double max_speed_ = 1;
+  std::array<double, 6> track_bounds_{1, -1, 1, -1, 1, -1};
+
+  vtkSmartPointer<vtkPolyData> lines_;
+  vtkSmartPointer<vtkActor> lines_actor_;
+  std::vector<TrackId> line_tracks_;  // track id per polyline cell
+  vtkSmartPointer<vtkPolyData> selected_lines_;
+  vtkSmartPointer<vtkActor> selected_actor_;
+  std::vector<TrackId> selected_line_tracks_;
+  vtkSmartPointer<vtkPolyData> sphere_centers_;
+  vtkSmartPointer<vtkGlyph3D> glyphs_;
+  vtkSmartPointer<vtkActor> spheres_actor_;
+  std::vector<TrackId> sphere_tracks_;  // track id per sphere centre
+  vtkSmartPointer<vtkLookupTable> speed_lut_;
+  vtkSmartPointer<vtkScalarBarActor> scalar_bar_;
+};
+
+}  // namespace swarmtrack

@@ -1,0 +1,182 @@
+#include "widgets/track_table_model.h"
+
+#include "widgets/document.h"
+#include "widgets/track_style.h"
+
+#include <QBrush>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace swarmtrack {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+QString FormatNumber(double value, int decimals) {
+  return std::isnan(value) ? QString() : QString::number(value, 'f', decimals);
+}
+
+}  // namespace
+
+TrackSummary SummarizeTrack(const Track& track) {
+  TrackSummary summary;
+  summary.id = track.id;
+  summary.label = QString::fromStdString(track.label);
+  summary.length = static_cast<int>(track.size());
+  summary.mean_speed = kNaN;
+  summary.mean_reprojection_error = kNaN;
+  if (track.empty()) return summary;
+  summary.first_frame = track.FirstFrame();
+  summary.last_frame = track.LastFrame();
+  double distance = 0;
+  int frames = 0;
+  for (size_t i = 0; i < track.points.size(); ++i) {
+    summary.flags |= track.points[i].flags;
+    if (i == 0) continue;
+    const TrackPoint& a = track.points[i - 1];
+    const TrackPoint& b = track.points[i];
+    if (!a.HasPosition() || !b.HasPosition()) continue;
+    distance += (b.position - a.position).norm();
+    frames += b.frame - a.frame;
+  }
+  if (frames > 0) summary.mean_speed = distance / frames;
+  return summary;
+}
+
+TrackTableModel::TrackTableModel(Document* document, QObject* parent)
+    : QAbstractTableModel(parent), document_(document) {
+  connect(document_, &Document::tracksChanged, this, &TrackTableModel::rebuild);
+  rebuild();
+}
+
+void TrackTableModel::rebuild() {
+  beginResetModel();
+  summaries_.clear();
+  summaries_.reserve(document_->tracks().size());
+  for (const Track& track : document_->tracks().tracks()) {
+    summaries_.push_back(SummarizeTrack(track));
+  }
+  endResetModel();
+}
+
+int TrackTableModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(summaries_.size());
+}
+
+int TrackTableModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : kColumnCount;
+}
+
+int TrackTableModel::rowOf(TrackId id) const {
+  const auto it = std::lower_bound(summaries_.begin(), summaries_.end(), id,
+                                   [](const TrackSummary& s, TrackId v) { return s.id < v; });
+  return it != summaries_.end() && it->id == id ? static_cast<int>(it - summaries_.begin()) : -1;
+}
+
+QVariant TrackTableModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= static_cast<int>(summaries_.size())) return {};
+  const TrackSummary& s = summaries_[index.row()];
+  if (role == kTrackIdRole) return QVariant::fromValue<qlonglong>(s.id);
+  if (role == Qt::DecorationRole && index.column() == kId) return TrackColor(s.id);
+  if (role == Qt::TextAlignmentRole && index.column() != kLabel && index.column() != kFlags) {
+    return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  }
+  if (role == kSortRole) {
+    switch (index.column()) {
+      case kId:
+        return QVariant::fromValue<qlonglong>(s.id);
+      case kLabel:
+        return s.label;
+      case kFirstFrame:
+        return s.first_frame;
+      case kLastFrame:
+        return s.last_frame;
+      case kLength:
+        return s.length;
+      // Unknown values sort last in ascending order.
+      case kMeanSpeed:
+        return std::isnan(s.mean_speed) ? std::numeric_limits<double>::infinity() : s.mean_speed;
+      case kMeanReprojectionError:
+        return std::isnan(s.mean_reprojection_error) ? std::numeric_limits<double>::infinity()
+                                                     : s.mean_reprojection_error;
+      case kFlags:
+        return QString::fromStdString(FormatPointFlags(s.flags));
+      default:
+        return {};
+    }
+  }
+  if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
+  switch (index.column()) {
+    case kId:
+      return QString::number(s.id);
+    case kLabel:
+      return s.label;
+    case kFirstFrame:
+      return s.first_frame;
+    case kLastFrame:
+      return s.last_frame;
+    case kLength:
+      return s.length;
+    case kMeanSpeed:
+      return FormatNumber(s.mean_speed, 4);
+    case kMeanReprojectionError:
+      return FormatNumber(s.mean_reprojection_error, 2);
+    case kFlags:
+      return QString::fromStdString(FormatPointFlags(s.flags));
+    default:
+      return {};
+  }
+}
+
+QVariant TrackTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal) return {};
+  if (role == Qt::DisplayRole) {
+    switch (section) {
+      case kId:
+        return tr("Id");
+      case kLabel:
+        return tr("Label");
+      case kFirstFrame:
+        return tr("First");
+      case kLastFrame:
+        return tr("Last");
+      case kLength:
+        return tr("Length");
+      case kMeanSpeed:
+        return tr("Speed");
+      case kMeanReprojectionError:
+        return tr("Reproj. error");
+      case kFlags:
+        return tr("Flags");
+      default:
+        return {};
+    }
+  }
+  if (role == Qt::ToolTipRole) {
+    switch (section) {
+      case kId:
+        return tr("Track id, stable across edits");
+      case kFirstFrame:
+        return tr("First frame in which the track is present");
+      case kLastFrame:
+        return tr("Last frame in which the track is present");
+      case kLength:
+        return tr("Number of frames with a point");
+      case kMeanSpeed:
+        return tr("Mean 3D speed, in world units per frame");
+      case kMeanReprojectionError:
+        return tr(
+            "Mean distance in pixels between the 3D point's projections and the "
+            "image positions it was made from");
+      case kFlags:
+        return tr("Flags of any point: manual, interpolated, verified");
+      default:
+        return {};
+    }
+  }
+  return {};
+}
+
+}  // namespace swarmtrack
