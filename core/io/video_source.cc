@@ -216,14 +216,27 @@ class VideoFileSource : public CachedFrameSource {
 
  protected:
   cv::Mat Decode(int raw_index) override {
-    if (raw_index != next_position_) {
-      capture_.set(cv::CAP_PROP_POS_FRAMES, raw_index);
+    // Short forward jumps decode through (exact and cheap); other jumps seek.
+    // Once a read has failed (e.g. a truncated file without an index), seeking
+    // cannot be trusted to land on the right frame: reopen and decode from 0.
+    const bool decode_through =
+        next_position_ >= 0 && raw_index >= next_position_ &&
+        (seek_unreliable_ || raw_index - next_position_ <= kMaxDecodeThrough);
+    if (!decode_through) {
+      if (seek_unreliable_) {
+        capture_.release();
+        if (!Open()) return Fail();
+        next_position_ = 0;
+      } else {
+        capture_.set(cv::CAP_PROP_POS_FRAMES, raw_index);
+        next_position_ = raw_index;
+      }
+    }
+    for (; next_position_ < raw_index; ++next_position_) {
+      if (!capture_.grab()) return Fail();
     }
     cv::Mat frame;
-    if (!capture_.read(frame)) {
-      next_position_ = -1;  // unknown: seek next time
-      return {};
-    }
+    if (!capture_.read(frame)) return Fail();
     next_position_ = raw_index + 1;
     return frame;
   }
@@ -241,9 +254,19 @@ class VideoFileSource : public CachedFrameSource {
     }
   }
 
+  cv::Mat Fail() {
+    next_position_ = -1;  // unknown
+    seek_unreliable_ = true;
+    return {};
+  }
+
+  // Longest forward jump decoded frame by frame instead of seeking.
+  static constexpr int kMaxDecodeThrough = 32;
+
   cv::VideoCapture capture_;
   double fps_ = 0;
-  int next_position_ = 0;
+  int next_position_ = 0;  // file frame the next read() returns, -1 if unknown
+  bool seek_unreliable_ = false;
 };
 
 class ImageSequenceSource : public CachedFrameSource {

@@ -259,6 +259,21 @@ TEST_F(VideoSourceTest, CorruptFrameIsReportedWithItsIndex) {
   EXPECT_NE(std::string(first.what()).find("frame 0"), std::string::npos) << first.what();
 }
 
+TEST_F(VideoSourceTest, TruncatedVideoReportsTheLostFrames) {
+  const std::string path = WriteVideo("cut.avi", 20, cv::VideoWriter::fourcc('F', 'F', 'V', '1'));
+  fs::resize_file(path, fs::file_size(path) / 2);
+  auto source = OpenFrameSource(path);
+  ASSERT_EQ(source->FrameCount(), 20);  // the header still says 20
+  const Error error = CatchError([&] { source->Frame(15); });
+  EXPECT_EQ(error.code(), ErrorCode::kParse);
+  EXPECT_NE(std::string(error.what()).find("frame 15"), std::string::npos) << error.what();
+  EXPECT_NE(std::string(error.what()).find("cut.avi"), std::string::npos) << error.what();
+  // Whole frames before the cut still read correctly after the failure (the
+  // file keeps frames 0..2 whole; FFmpeg conceals the cut frame 3).
+  EXPECT_TRUE(SameImage(source->Frame(1), PatternFrame(1)));
+  EXPECT_TRUE(SameImage(source->Frame(2), PatternFrame(2)));
+}
+
 TEST_F(VideoSourceTest, FrameOfAnotherSizeOrDepthIsRejected) {
   const std::string folder = WriteSequence("seq", 5, ".png", [](int i) {
     return i == 4 ? PatternFrame(i, {32, 48}) : PatternFrame(i);
