@@ -111,6 +111,20 @@ void BM_RankClustered200K100(benchmark::State& state) {
 }
 BENCHMARK(BM_RankClustered200K100)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
+// The reconstruction's per-configuration call: 150 objects in clusters, K = 6;
+// argument 0 ranks the whole problem, 1 ranks components.
+void BM_RankClustered150K6(benchmark::State& state) {
+  int clusters = 0;
+  const AssignmentProblem p = ClusteredProblem(150, 4, &clusters);
+  RankOptions options;
+  options.use_components = state.range(0) == 1;
+  AssignmentSolver solver;
+  for (auto _ : state) benchmark::DoNotOptimize(solver.Rank(p, 6, options));
+  state.counters["clusters"] = clusters;
+  state.SetLabel(options.use_components ? "components" : "whole_problem");
+}
+BENCHMARK(BM_RankClustered150K6)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+
 // The sparse 200 x 200 problem of the single solve, K = 100 (one big component).
 void BM_RankSparse200K100(benchmark::State& state) {
   const AssignmentProblem p = SparseProblem(200, 200, 8, 1);

@@ -74,6 +74,7 @@ struct AssignmentSolver::Impl {
   std::vector<std::vector<int>> pick_b;
   std::vector<Frontier> frontier_heap;
   std::vector<double> second_offsets;
+  std::vector<char> col_used;
   std::vector<double> deviation_offsets;
   std::vector<int> row_cols;
   std::vector<double> row_costs;
@@ -91,6 +92,10 @@ struct AssignmentSolver::Impl {
                                            const RankOptions& options);
   // Extends component c's list to hold entry `index`; false if it cannot.
   bool Extend(int c, int index);
+  // The cheapest offset over component c's best from changing one row (to its
+  // miss or to a free column): a real, distinct solution found without a
+  // Murty step. +inf if there is none.
+  double SingleChangeOffset(int c);
 };
 
 bool AssignmentSolver::Impl::Extend(int c, int index) {
@@ -103,6 +108,26 @@ bool AssignmentSolver::Impl::Extend(int c, int index) {
     solution_row_costs[c].insert(solution_row_costs[c].end(), row_costs.begin(), row_costs.end());
   }
   return true;
+}
+
+double AssignmentSolver::Impl::SingleChangeOffset(int c) {
+  const AssignmentProblem& sub = subproblems[c];
+  const int* cols = solutions[c].data();
+  const double* costs = solution_row_costs[c].data();
+  col_used.assign(sub.num_cols(), 0);
+  for (int i = 0; i < sub.num_rows(); ++i) {
+    if (cols[i] >= 0) col_used[cols[i]] = 1;
+  }
+  double best = kInf;
+  for (int i = 0; i < sub.num_rows(); ++i) {
+    if (cols[i] >= 0 && sub.has_miss(i)) best = std::min(best, sub.miss_cost(i) - costs[i]);
+    for (int index = sub.row_begin(i); index < sub.row_end(i); ++index) {
+      if (!col_used[sub.candidate_col(index)]) {
+        best = std::min(best, sub.candidate_cost(index) - costs[i]);
+      }
+    }
+  }
+  return best;
 }
 
 std::vector<Assignment> AssignmentSolver::Impl::RankWhole(const AssignmentProblem& problem, int k,
@@ -177,6 +202,12 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
         }
       }
     }
+    // Local columns in global order keep each row's candidates sorted, so
+    // Finalize() has nothing to sort.
+    std::sort(global_cols.begin() + first_col, global_cols.end());
+    for (int j = first_col; j < static_cast<int>(global_cols.size()); ++j) {
+      local_col[global_cols[j]] = j - first_col;
+    }
     AssignmentProblem& sub = subproblems[c];
     sub.Reset(end - begin, static_cast<int>(global_cols.size()) - first_col);
     for (int i = begin; i < end; ++i) {
@@ -196,7 +227,7 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
   component_options.max_cost = kInf;
 
   // One ranker per component, all alive during the merge; each starts with
-  // its best and second best.
+  // its best.
   if (static_cast<int>(rankers.size()) < num_components) rankers.resize(num_components);
   solution_costs.resize(std::max<size_t>(solution_costs.size(), num_components));
   solutions.resize(std::max<size_t>(solutions.size(), num_components));
@@ -218,7 +249,8 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
       return result;
     }
     best_total += solution_costs[c][0];
-    if (Extend(c, 1)) second_offsets.push_back(solution_costs[c][1] - solution_costs[c][0]);
+    const double offset = SingleChangeOffset(c);
+    if (offset < kInf) second_offsets.push_back(offset);
   }
   // With a cost cap each component may only exceed its own optimum by the
   // cap's slack over the sum of all optima.
@@ -227,7 +259,7 @@ std::vector<Assignment> AssignmentSolver::Impl::RankByComponents(const Assignmen
     if (best_total > options.max_cost) return result;
     limit = options.max_cost - best_total;
   }
-  // The best, the single deviations (one component at its second best) and
+  // The best, the single deviations (one component changed in one row) and
   // the double deviations are distinct solutions, so the K-th smallest of
   // their offsets bounds the final K-th offset: no component entry and no
   // partial combination beyond it is ever needed.
