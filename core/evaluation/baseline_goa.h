@@ -18,10 +18,11 @@ namespace swarmtrack {
 // Used by the RT (3D) and TR (2D, z = 0) baselines. Units are those of the
 // points: world units per frame in 3D, pixels per frame on an image plane.
 struct GoaOptions {
-  // Largest step per frame between consecutive points of a track.
-  double max_displacement = 0.05;
+  // Largest step per frame between consecutive points of a track. The
+  // default is 1.75 v at the protocol's v = 0.02 m/frame (speeds reach 1.5 v).
+  double max_displacement = 0.035;
   // phi_max: a track takes its missing option rather than a point costing more.
-  double max_cost = 0.3;
+  double max_cost = 0.1;
   // Weight of the direction change in the smooth-motion cost; the rest (1 - w)
   // weighs the speed change. Veenman et al. use 0.1.
   double direction_weight = 0.1;

@@ -9,7 +9,8 @@ namespace swarmtrack {
 
 GoaOptions ImagePlaneGoaOptions() {
   GoaOptions options;
-  options.max_displacement = 30.0;  // px per frame: 0.03 m/frame seen from 2.1 m is 23 px
+  options.max_displacement = 25.0;  // px per frame: 0.035 m/frame seen from 2.2 m
+  options.max_cost = 0.3;
   return options;
 }
 

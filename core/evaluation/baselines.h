@@ -16,8 +16,10 @@ namespace swarmtrack {
 // tracks format (3D positions, the 2D points they came from, detection
 // indices; filled-in frames are flagged interpolated), ids 0, 1, ... in
 // order of first frame. The defaults suit the protocol scenario at v = 0.02
-// (speed up to 0.03 m/frame, about 25 px/frame); scale the displacement gates
-// with the speed. Each throws Error(kInvalidArgument) for invalid options or
+// (speed up to 0.03 m/frame, about 25 px/frame) and were chosen by a small
+// sweep there (N = 50, theta = 0.7, seeds 1-3); scale the displacement gates
+// (tracker.max_displacement, search_radius_px, stitch gates) with the speed.
+// Each throws Error(kInvalidArgument) for invalid options or
 // a weak rig, and Error(kCancelled) when `stop` is requested (checked once
 // per frame and stage).
 
@@ -29,7 +31,7 @@ GoaOptions ImagePlaneGoaOptions();
 struct RtOptions {
   // eps_e: largest pairing cost (mean of both epipolar distances, px) of a match;
   // also the cost of leaving a left detection unmatched.
-  double epipolar_gate_px = 3.0;
+  double epipolar_gate_px = 4.0;
   // The 3D tracker, in world units (metres per frame).
   GoaOptions tracker;
   // Largest reprojection error of a triangulated match, px.
@@ -50,7 +52,7 @@ struct TrOptions {
   GoaOptions tracker = ImagePlaneGoaOptions();
   // Largest mean pairing cost (px) of two matched 2D tracks over their overlap;
   // also the cost of leaving a left track unmatched.
-  double track_gate_px = 3.0;
+  double track_gate_px = 4.0;
   // Fewest shared frames for two 2D tracks to be matched.
   int min_overlap = 3;
 

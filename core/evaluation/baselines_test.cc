@@ -72,15 +72,19 @@ EvaluationResult Score(const TrackSet& tracks, const char* name) {
   return r;
 }
 
-// Floors: measured on this scenario (see the report in the commit), set a
-// little below so that a real regression, not noise, fails them.
+// Floors, about 0.1 below what each baseline measured on this fixed scenario
+// (Debug build, 2026-12-12): RT CT 0.829 CP 0.550 PR 0.825; TR CT 0.501
+// CP 0.350 PR 0.804; TRS CT 0.681 CP 0.150 PR 0.896. The simulation is
+// identical on every machine, so only a change of behaviour moves them; a
+// drop of 0.1 in CT is about two of the 20 ground-truth tracks lost.
 TEST(BaselinesTest, RtProducesValidTracks) {
   const TrackSet tracks =
       ReconstructRt(Scenario().left, Scenario().right, Scenario().rig, RtOptions());
   ExpectValidTracks(tracks, Scenario());
   const EvaluationResult r = Score(tracks, "RT");
-  EXPECT_GT(r.ct, 0.5);
-  EXPECT_GT(r.pr, 0.5);
+  EXPECT_GT(r.ct, 0.7);
+  EXPECT_GT(r.cp, 0.45);
+  EXPECT_GT(r.pr, 0.7);
 }
 
 TEST(BaselinesTest, TrProducesValidTracks) {
@@ -88,8 +92,9 @@ TEST(BaselinesTest, TrProducesValidTracks) {
       ReconstructTr(Scenario().left, Scenario().right, Scenario().rig, TrOptions());
   ExpectValidTracks(tracks, Scenario());
   const EvaluationResult r = Score(tracks, "TR");
-  EXPECT_GT(r.ct, 0.5);
-  EXPECT_GT(r.pr, 0.5);
+  EXPECT_GT(r.ct, 0.4);
+  EXPECT_GT(r.cp, 0.25);
+  EXPECT_GT(r.pr, 0.7);
 }
 
 TEST(BaselinesTest, TrsProducesValidTracks) {
@@ -97,8 +102,9 @@ TEST(BaselinesTest, TrsProducesValidTracks) {
       ReconstructTrs(Scenario().left, Scenario().right, Scenario().rig, TrsOptions());
   ExpectValidTracks(tracks, Scenario());
   const EvaluationResult r = Score(tracks, "TRS");
-  EXPECT_GT(r.ct, 0.5);
-  EXPECT_GT(r.pr, 0.5);
+  EXPECT_GT(r.ct, 0.58);
+  EXPECT_GT(r.cp, 0.05);
+  EXPECT_GT(r.pr, 0.8);
 }
 
 TEST(BaselinesTest, InvalidOptionsWeakRigAndStopAreErrors) {
