@@ -4,16 +4,16 @@
 //
 // Options can be overridden for tuning without rebuilding:
 //   SWARMTRACK_RECON_OPTIONS="eps_e=5,K=6,Kp=2,Kt=40,L=10,rk=2,eta=1.2" bench_reconstruction
+#include "core/evaluation/evaluation.h"
+#include "core/reconstruction/reconstruction_controller.h"
+#include "core/simulation/simulator.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <map>
 #include <sstream>
 #include <string>
-
-#include "core/evaluation/evaluation.h"
-#include "core/reconstruction/reconstruction_controller.h"
-#include "core/simulation/simulator.h"
 
 namespace swarmtrack {
 namespace {
@@ -23,16 +23,16 @@ ReconstructionOptions BenchmarkOptions() {
   const char* text = std::getenv("SWARMTRACK_RECON_OPTIONS");
   if (text == nullptr) return options;
   std::map<std::string, double*> doubles = {
-      {"eps_e", &options.epipolar_threshold_px},   {"eps_k", &options.kinetic_threshold},
-      {"rk", &options.kinetic_threshold_ratio},    {"eta", &options.switch_penalty_ratio},
-      {"alpha", &options.epipolar_weight},         {"beta1", &options.missing_match_weight},
-      {"beta2", &options.duplicate_match_weight},  {"gamma", &options.kinetic_weight},
-      {"phi_c", &options.match_normalizer},      {"price", &options.sharing_price}};
+      {"eps_e", &options.epipolar_threshold_px},  {"eps_k", &options.kinetic_threshold},
+      {"rk", &options.kinetic_threshold_ratio},   {"eta", &options.switch_penalty_ratio},
+      {"alpha", &options.epipolar_weight},        {"beta1", &options.missing_match_weight},
+      {"beta2", &options.duplicate_match_weight}, {"gamma", &options.kinetic_weight},
+      {"phi_c", &options.match_normalizer},       {"price", &options.sharing_price}};
   std::map<std::string, int*> ints = {
-      {"K", &options.num_assignments},       {"Kp", &options.num_recompositions},
-      {"Kt", &options.num_configurations},   {"K0", &options.num_initial_assignments},
-      {"L", &options.commit_delay},          {"threads", &options.num_threads},
-      {"N", &options.num_slots},             {"rounds", &options.pricing_rounds}};
+      {"K", &options.num_assignments},     {"Kp", &options.num_recompositions},
+      {"Kt", &options.num_configurations}, {"K0", &options.num_initial_assignments},
+      {"L", &options.commit_delay},        {"threads", &options.num_threads},
+      {"N", &options.num_slots},           {"rounds", &options.pricing_rounds}};
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
@@ -85,7 +85,7 @@ void BM_ReconstructProtocol(benchmark::State& state) {
 BENCHMARK(BM_ReconstructProtocol)
     ->ArgNames({"N", "frames", "seed"})
     ->ArgsProduct({{150}, {100}, {1, 2, 3}})
-    ->Args({30, 60, 7})
+    ->ArgsProduct({{30}, {60}, {1, 2, 3, 7}})
     ->Args({50, 100, 1})
     ->Args({300, 100, 1})
     ->Args({500, 100, 1})

@@ -12,6 +12,7 @@ const std::vector<Command>& Commands() {
       {"simulate", "simulate a swarm: rig, detections, ground truth", &RunSimulateCommand},
       {"evaluate", "score tracks against ground truth (CT, CP, PR, MOTA, IDF1)", &RunEvaluateCommand},
       {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
+      {"reconstruct", "reconstruct 3D trajectories from stereo detections (joint matching and tracking)", &RunReconstructCommand},
   };
   return commands;
 }

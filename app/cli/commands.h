@@ -26,5 +26,6 @@ int RunVersionCommand(int argc, char** argv);
 int RunSimulateCommand(int argc, char** argv);
 int RunEvaluateCommand(int argc, char** argv);
 int RunDetectCommand(int argc, char** argv);
+int RunReconstructCommand(int argc, char** argv);
 
 }  // namespace swarmtrack::cli

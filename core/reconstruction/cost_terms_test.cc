@@ -1,9 +1,9 @@
 #include "core/reconstruction/cost_terms.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 namespace swarmtrack {
 namespace {
@@ -80,9 +80,9 @@ TEST(CostTermsTest, EpipolarTermIsTheMeanOverPresentObjects) {
 
 TEST(CostTermsTest, OneToOneTermsCountMissingAndDuplicateCorrespondences) {
   // 3 left + 2 right blobs: |M_t| = 5.
-  const FramePairings frame = MakeFrame(
-      {Blob(0, 0), Blob(1, 0), Blob(2, 0)}, {Blob(0, 0), Blob(1, 0)},
-      {MakePairing(0, 0, 1, {}), MakePairing(1, 0, 1, {}), MakePairing(2, 1, 1, {})});
+  const FramePairings frame =
+      MakeFrame({Blob(0, 0), Blob(1, 0), Blob(2, 0)}, {Blob(0, 0), Blob(1, 0)},
+                {MakePairing(0, 0, 1, {}), MakePairing(1, 0, 1, {}), MakePairing(2, 1, 1, {})});
   double missing = 0, duplicate = 0;
   // Right blob 0 corresponds to two left blobs; left 2 and right 1 to none.
   OneToOneTerms(frame, {0, 1, kDummy}, &missing, &duplicate);
@@ -205,10 +205,10 @@ TEST(CostTermsTest, TotalCostCombinesTheWeightedTermsAndGates) {
 }
 
 TEST(CostTermsTest, SharingRules) {
-  const FramePairings frame = MakeFrame(
-      {Blob(0, 0, true), Blob(1, 0)}, {Blob(0, 0), Blob(1, 0), Blob(2, 0)},
-      {MakePairing(0, 0, 1, {}), MakePairing(0, 1, 1, {}), MakePairing(1, 1, 1, {}),
-       MakePairing(0, 2, 1, {})});
+  const FramePairings frame =
+      MakeFrame({Blob(0, 0, true), Blob(1, 0)}, {Blob(0, 0), Blob(1, 0), Blob(2, 0)},
+                {MakePairing(0, 0, 1, {}), MakePairing(0, 1, 1, {}), MakePairing(1, 1, 1, {}),
+                 MakePairing(0, 2, 1, {})});
   const SlotPairings merged_shared = {0, 1};  // left 0 (merged) serves two objects
   const SlotPairings plain_shared = {1, 2};   // right 1 (not merged) serves two
   const SlotPairings triple = {0, 1, 3};      // left 0 serves three

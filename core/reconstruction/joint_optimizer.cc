@@ -347,7 +347,8 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
     bool conflict = false;
     for (size_t b = 0; b < uses.size(); ++b) {
       if (uses[b] <= 1) continue;
-      const bool merged = b < left_count ? frame.left[b].merged : frame.right[b - left_count].merged;
+      const bool merged =
+          b < left_count ? frame.left[b].merged : frame.right[b - left_count].merged;
       if (merged && settings_.blob_sharing != BlobSharing::kNone) continue;
       price[b] += price_step;
       conflict = true;

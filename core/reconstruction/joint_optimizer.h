@@ -24,8 +24,8 @@ struct OptimizerSettings {
   int num_initial_assignments = 40;  // K at the first frame
   int commit_delay = 10;             // L
   BlobSharing blob_sharing = BlobSharing::kAny;
-  double sharing_price = 1.0;  // blob price step of the proposals, relative to gamma eta
-  int pricing_rounds = 3;      // re-solves that raise the prices of shared blobs
+  double sharing_price = 0.1;  // blob price step of the proposals, relative to gamma eta
+  int pricing_rounds = 5;      // re-solves that raise the prices of shared blobs
 
   static OptimizerSettings FromOptions(const ReconstructionOptions& options, int num_slots);
 };

@@ -119,9 +119,11 @@ RunStatus ReconstructionController::Run() {
   } catch (const Error& error) {
     status_ = RunStatus::kFailed;
     error_message_ = error.what();
+    error_code_ = error.code();
   } catch (const std::exception& error) {
     status_ = RunStatus::kFailed;
     error_message_ = error.what();
+    error_code_ = ErrorCode::kInternal;
   }
   stats_.seconds = SecondsSince(start);
   return status_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/geometry/stereo_rig.h"
+#include "core/io/error.h"
 #include "core/io/progress.h"
 #include "core/reconstruction/frame_pairings.h"
 #include "core/reconstruction/frame_source.h"
@@ -60,6 +61,9 @@ class ReconstructionController {
 
   RunStatus status() const { return status_; }
   const std::string& error_message() const { return error_message_; }
+  // Category of the failure (kInvalidArgument for bad options, kParse for a
+  // bad input file, ...); meaningful when status() is kFailed.
+  ErrorCode error_code() const { return error_code_; }
   // The finished trajectories (unless a track callback took them).
   const TrackSet& tracks() const { return tracks_; }
   TrackSet TakeTracks() { return std::move(tracks_); }
@@ -79,6 +83,7 @@ class ReconstructionController {
   StopToken stop_;
   RunStatus status_ = RunStatus::kFailed;
   std::string error_message_;
+  ErrorCode error_code_ = ErrorCode::kInternal;
   TrackSet tracks_;
   ReconstructionStats stats_;
   std::vector<std::vector<TrackPoint>> open_tracks_;  // per slot, the trajectory in progress

@@ -1,35 +1,261 @@
 #include "core/reconstruction/reconstruction_controller.h"
 
 #include "core/evaluation/evaluation.h"
+#include "core/geometry/protocol_rig.h"
 #include "core/simulation/simulator.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 namespace swarmtrack {
 namespace {
 
-TrackSet Reconstruct(const SimulationResult& sim, const ReconstructionOptions& options,
-                     const StereoRig& rig) {
-  DetectionSequenceSource source(sim.left, sim.right);
+struct RunResult {
+  RunStatus status = RunStatus::kFailed;
+  TrackSet tracks;
+  ReconstructionStats stats;
+};
+
+RunResult Reconstruct(const DetectionSequence& left, const DetectionSequence& right,
+                      const StereoRig& rig, const ReconstructionOptions& options) {
+  DetectionSequenceSource source(left, right);
   ReconstructionController controller(rig, options, &source);
-  EXPECT_EQ(controller.Run(), RunStatus::kSuccess) << controller.error_message();
-  return controller.TakeTracks();
+  RunResult result;
+  result.status = controller.Run();
+  EXPECT_EQ(result.status, RunStatus::kSuccess) << controller.error_message();
+  result.stats = controller.stats();
+  result.tracks = controller.TakeTracks();
+  return result;
 }
 
-TEST(ReconstructionControllerTest, ThirtyObjectsPaperProtocol) {
-  SimulationOptions sim_options;
-  sim_options.num_objects = 30;
-  sim_options.speed = 0.02;
-  sim_options.smoothness = 0.7;
-  sim_options.frames = 60;
-  sim_options.seed = 7;
-  const SimulationResult sim = Simulate(sim_options);
+SimulationResult ProtocolScenario(int objects, int frames, int64_t seed) {
+  SimulationOptions options;
+  options.num_objects = objects;
+  options.speed = 0.02;
+  options.smoothness = 0.7;
+  options.frames = frames;
+  options.seed = seed;
+  return Simulate(options);
+}
+
+// Projects world points into both views with seeded noise; centres closer
+// than 5 px merge into one detection at their mean, as in the protocol.
+void AddDetections(const StereoRig& rig, const std::vector<Eigen::Vector3d>& points,
+                   std::mt19937_64* rng, DetectionSequence* left, DetectionSequence* right) {
+  std::normal_distribution<double> noise(0.0, 0.3);
+  for (int view = 0; view < 2; ++view) {
+    const Camera& camera = view == 0 ? rig.left : rig.right;
+    std::vector<Eigen::Vector2d> centres;
+    for (const Eigen::Vector3d& p : points) centres.push_back(camera.Project(p));
+    std::vector<Detection> blobs;
+    std::vector<bool> used(centres.size(), false);
+    for (size_t i = 0; i < centres.size(); ++i) {
+      if (used[i]) continue;
+      Eigen::Vector2d sum = centres[i];
+      int members = 1;
+      for (size_t j = i + 1; j < centres.size(); ++j) {
+        if (!used[j] && (centres[j] - centres[i]).norm() < 5.0) {
+          used[j] = true;
+          sum += centres[j];
+          ++members;
+        }
+      }
+      Detection blob;
+      blob.x = sum.x() / members + noise(*rng);
+      blob.y = sum.y() / members + noise(*rng);
+      blob.merged = members > 1;
+      blobs.push_back(blob);
+    }
+    (view == 0 ? left : right)->frames.push_back(blobs);
+  }
+}
+
+// The paper's Fig. 3: objects in one epipolar plane (every left blob lies on
+// the epipolar line of every right blob: stereo matching alone cannot tell
+// them apart) whose images cross in both views.
+TEST(ReconstructionControllerTest, IdentitiesSurviveCrossingsWithEpipolarAmbiguity) {
+  const StereoRig rig = MakeProtocolRig();
+  const Eigen::Vector3d centre(0.5, 0.5, 0.5);
+  const Eigen::Vector3d baseline = (rig.right.Center() - rig.left.Center()).normalized();
+  const Eigen::Vector3d toward = centre - rig.left.Center();
+  const Eigen::Vector3d in_plane = (toward - toward.dot(baseline) * baseline).normalized();
+  const Eigen::Vector3d d1 = (baseline + 0.6 * in_plane).normalized();
+  const Eigen::Vector3d d2 = (-baseline + 0.9 * in_plane).normalized();
+  const Eigen::Vector3d out_of_plane = baseline.cross(in_plane);
+  const int frames = 30;
+  std::vector<std::vector<Eigen::Vector3d>> truth(3);
+  for (int t = 0; t < frames; ++t) {
+    const double s = 0.015 * (t - 15);
+    truth[0].push_back(centre + s * d1);
+    truth[1].push_back(centre + 0.08 * in_plane + s * d2);
+    // A third object crossing the other two in the left image only.
+    truth[2].push_back(centre + 0.1 * out_of_plane + s * (-d1 + out_of_plane).normalized());
+  }
+  // Preconditions: the left-image order of objects 0 and 1 swaps, and so
+  // does the right-image order (they cross in both views).
+  const auto order = [&](const Camera& camera, int t) {
+    return camera.Project(truth[0][t]).x() < camera.Project(truth[1][t]).x();
+  };
+  ASSERT_NE(order(rig.left, 0), order(rig.left, frames - 1));
+  ASSERT_NE(order(rig.right, 0), order(rig.right, frames - 1));
+
+  std::mt19937_64 rng(5);
+  DetectionSequence left, right;
+  for (int t = 0; t < frames; ++t) {
+    AddDetections(rig, {truth[0][t], truth[1][t], truth[2][t]}, &rng, &left, &right);
+  }
+  TrackSet truth_set;
+  for (int k = 0; k < 3; ++k) {
+    Track track;
+    track.id = k;
+    for (int t = 0; t < frames; ++t) {
+      TrackPoint point;
+      point.frame = t;
+      point.position = truth[k][t];
+      track.points.push_back(point);
+    }
+    truth_set.Add(track);
+  }
   ReconstructionOptions options;
-  const TrackSet tracks = Reconstruct(sim, options, sim.rig);
-  const EvaluationResult result = Evaluate(sim.truth, tracks, EvaluationOptions());
-  std::cout << FormatEvaluationSummary(result) << "\n";
-  EXPECT_GE(result.ct, 0.95);
-  EXPECT_GE(result.pr, 0.95);
+  options.kinetic_threshold = 0.05;
+  const RunResult result = Reconstruct(left, right, rig, options);
+  const EvaluationResult evaluation = Evaluate(truth_set, result.tracks, EvaluationOptions());
+  // Every object keeps one identity from the first to the last frame.
+  EXPECT_EQ(evaluation.complete_tracks, 3) << FormatEvaluationSummary(evaluation);
+  EXPECT_EQ(evaluation.false_tracks, 0);
+  EXPECT_EQ(evaluation.id_switches, 0);
+}
+
+// The protocol reports the mean over 3 seeds (benchmark-protocol.md).
+TEST(ReconstructionControllerTest, ThirtyObjectsPaperProtocol) {
+  double ct = 0, pr = 0;
+  for (int64_t seed : {1, 2, 3}) {
+    const SimulationResult sim = ProtocolScenario(30, 60, seed);
+    const RunResult result = Reconstruct(sim.left, sim.right, sim.rig, ReconstructionOptions());
+    const EvaluationResult evaluation = Evaluate(sim.truth, result.tracks, EvaluationOptions());
+    std::cout << "seed " << seed << ": " << FormatEvaluationSummary(evaluation) << "\n";
+    ct += evaluation.ct / 3;
+    pr += evaluation.pr / 3;
+    for (const Track& track : result.tracks.tracks()) {
+      for (const TrackPoint& point : track.points) {
+        ASSERT_TRUE(point.HasPosition());
+        ASSERT_GE(point.left_index, 0);
+        ASSERT_GE(point.right_index, 0);
+      }
+    }
+  }
+  EXPECT_GE(ct, 0.95);
+  EXPECT_GE(pr, 0.95);
+}
+
+TEST(ReconstructionControllerTest, WeakCalibrationWithImageSmoothMotionGives2DTracks) {
+  const SimulationResult sim = ProtocolScenario(30, 60, 7);
+  StereoRig weak;
+  weak.weak = true;
+  weak.F = sim.rig.F;
+  weak.left.width = weak.right.width = sim.rig.left.width;
+  weak.left.height = weak.right.height = sim.rig.left.height;
+  ReconstructionOptions options;
+  options.kinetic_model = KineticModel::kImageSmoothMotion;
+  const RunResult result = Reconstruct(sim.left, sim.right, weak, options);
+  ASSERT_FALSE(result.tracks.empty());
+  for (const Track& track : result.tracks.tracks()) {
+    for (const TrackPoint& point : track.points) {
+      ASSERT_FALSE(point.HasPosition());
+      ASSERT_TRUE(point.HasLeft() && point.HasRight());
+    }
+  }
+  EvaluationOptions image;
+  image.space = EvaluationSpace::kImage;
+  image.kappa_px = 4.0;
+  const EvaluationResult evaluation = Evaluate(sim.truth, result.tracks, image);
+  EXPECT_GE(evaluation.ct, 0.9) << FormatEvaluationSummary(evaluation);
+  EXPECT_GE(evaluation.pr, 0.9) << FormatEvaluationSummary(evaluation);
+
+  // NN and SM need 3D: the run fails with a message instead of guessing.
+  options.kinetic_model = KineticModel::kSmoothMotion;
+  DetectionSequenceSource source(sim.left, sim.right);
+  ReconstructionController controller(weak, options, &source);
+  EXPECT_EQ(controller.Run(), RunStatus::kFailed);
+  EXPECT_NE(controller.error_message().find("imsm"), std::string::npos);
+}
+
+TEST(ReconstructionControllerTest, InvalidOptionsFail) {
+  const SimulationResult sim = ProtocolScenario(5, 5, 1);
+  ReconstructionOptions options;
+  options.num_configurations = 0;
+  options.epipolar_threshold_px = -1;
+  EXPECT_EQ(options.Validate().size(), 2u);
+  DetectionSequenceSource source(sim.left, sim.right);
+  ReconstructionController controller(sim.rig, options, &source);
+  EXPECT_EQ(controller.Run(), RunStatus::kFailed);
+  EXPECT_NE(controller.error_message().find("num_configurations"), std::string::npos);
+}
+
+TEST(ReconstructionControllerTest, StopReturnsWithinOneFrame) {
+  const SimulationResult sim = ProtocolScenario(20, 40, 3);
+  DetectionSequenceSource source(sim.left, sim.right);
+  ReconstructionOptions options;
+  options.estimation_frames = 10;
+  ReconstructionController controller(sim.rig, options, &source);
+  StopToken stop;
+  controller.SetStopToken(stop);
+  std::vector<ReconstructionProgress> reports;
+  controller.SetProgressCallback([&](const ReconstructionProgress& progress) {
+    reports.push_back(progress);
+    if (progress.frame == 15) stop.RequestStop();
+  });
+  EXPECT_EQ(controller.Run(), RunStatus::kCancelled);
+  ASSERT_EQ(reports.size(), 15u);  // no frame solved after the request
+  EXPECT_EQ(controller.stats().frames, 15);
+  EXPECT_EQ(reports.back().total, 40);
+  EXPECT_GT(reports.back().live_configurations, 0);
+}
+
+TEST(ReconstructionControllerTest, SameTracksWithOneAndTwoThreads) {
+  const SimulationResult sim = ProtocolScenario(40, 30, 11);
+  ReconstructionOptions options;
+  options.num_threads = 1;
+  const RunResult one = Reconstruct(sim.left, sim.right, sim.rig, options);
+  options.num_threads = 2;
+  const RunResult two = Reconstruct(sim.left, sim.right, sim.rig, options);
+  ASSERT_FALSE(one.tracks.empty());
+  EXPECT_TRUE(one.tracks == two.tracks);
+}
+
+TEST(ReconstructionControllerTest, TracksStreamOutAndHistoryStaysBounded) {
+  const SimulationResult sim = ProtocolScenario(8, 400, 2);
+  ReconstructionOptions options;
+  options.num_configurations = 8;
+  options.num_initial_assignments = 8;
+  options.commit_delay = 6;
+  DetectionSequenceSource source(sim.left, sim.right);
+  ReconstructionController controller(sim.rig, options, &source);
+  std::vector<int64_t> progress_tracks;
+  std::vector<TrackId> streamed;
+  int64_t last_frame_when_streamed = -1;
+  int64_t solved = 0;
+  controller.SetProgressCallback([&](const ReconstructionProgress& progress) {
+    solved = progress.frame;
+    progress_tracks.push_back(progress.tracks);
+  });
+  controller.SetTrackCallback([&](Track&& track) {
+    streamed.push_back(track.id);
+    if (streamed.size() == 1) last_frame_when_streamed = solved;
+  });
+  ASSERT_EQ(controller.Run(), RunStatus::kSuccess) << controller.error_message();
+  ASSERT_GT(streamed.size(), 2u);
+  for (size_t i = 0; i < streamed.size(); ++i) EXPECT_EQ(streamed[i], static_cast<TrackId>(i));
+  // Tracks came out while later frames were still being solved.
+  EXPECT_LT(last_frame_when_streamed, 400);
+  EXPECT_TRUE(controller.tracks().empty());
+  // The tree never holds more than the beam times the commit window.
+  const ReconstructionStats& stats = controller.stats();
+  EXPECT_LE(stats.peak_live_nodes,
+            static_cast<int64_t>(options.num_configurations) * (options.commit_delay + 3));
+  EXPECT_EQ(stats.frames, 400);
 }
 
 }  // namespace

@@ -43,16 +43,16 @@ struct ReconstructionOptions {
   // phi_k. <= 0 means automatic: r_k * mean nearest-pairing distance.
   double kinetic_threshold = 0.0;
   // r_k of the automatic eps_k (> 1 in the paper).
-  double kinetic_threshold_ratio = 2.0;
+  double kinetic_threshold_ratio = 1.2;
   // Frames read ahead to estimate eps_k and the slot count N.
   int estimation_frames = 50;
   // eta / eps_k: the visibility switching penalty relative to the kinetic gate
   // (the paper wants eta > eps_k).
-  double switch_penalty_ratio = 1.2;
+  double switch_penalty_ratio = 1.5;
 
   // Relative weights alpha~, beta1~, beta2~, gamma~ of f_E, f_C1, f_C2, f_K.
   double epipolar_weight = 1.0;
-  double missing_match_weight = 4.0;
+  double missing_match_weight = 1.7;
   double duplicate_match_weight = 1.0;
   double kinetic_weight = 1.0;
   // phi_c, the normalizer of f_C1 and f_C2 (beta = beta~ / phi_c).
@@ -82,9 +82,9 @@ struct ReconstructionOptions {
   // Proposal step: price added per round to a blob that two objects share
   // (unless marked merged), relative to gamma eta; 0 = the paper's plain
   // assignment. Steers the K best proposals towards one object per blob.
-  double sharing_price = 1.0;
+  double sharing_price = 0.1;
   // Proposal step: re-solves that raise the prices of shared blobs.
-  int pricing_rounds = 3;
+  int pricing_rounds = 5;
   // Worker threads for the per-configuration expansion; 0 = all cores.
   // The result does not depend on it.
   int num_threads = 1;

@@ -1,0 +1,186 @@
+#include "app/cli/arg_parser.h"
+#include "app/cli/commands.h"
+#include "core/calibration/rig_io.h"
+#include "core/io/atomic_file.h"
+#include "core/io/csv.h"
+#include "core/io/error.h"
+#include "core/reconstruction/frame_source.h"
+#include "core/reconstruction/reconstruction_controller.h"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <sys/resource.h>
+#include <unistd.h>
+
+namespace swarmtrack::cli {
+namespace {
+
+// Peak resident memory in MiB: VmHWM from /proc, else getrusage.
+double PeakMemoryMiB() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+void WriteGroup(CsvWriter& csv, const double* values, int count) {
+  for (int i = 0; i < count; ++i) {
+    if (std::isnan(values[i])) {
+      csv.EmptyField();
+    } else {
+      csv.Field(values[i]);
+    }
+  }
+}
+
+// One track's rows in the column order of core/tracks/tracks_csv.h, so the
+// file can be written while later frames are still being solved.
+void WriteTrackRows(CsvWriter& csv, const Track& track) {
+  for (const TrackPoint& point : track.points) {
+    csv.Field(track.id).Field(point.frame);
+    WriteGroup(csv, point.position.data(), 3);
+    WriteGroup(csv, point.left.data(), 2);
+    WriteGroup(csv, point.right.data(), 2);
+    csv.Field(track.label).Field(FormatPointFlags(point.flags));
+    if (point.left_index < 0) {
+      csv.EmptyField();
+    } else {
+      csv.Field(point.left_index);
+    }
+    if (point.right_index < 0) {
+      csv.EmptyField();
+    } else {
+      csv.Field(point.right_index);
+    }
+    csv.EndRow();
+  }
+}
+
+}  // namespace
+
+int RunReconstructCommand(int argc, char** argv) {
+  ReconstructionOptions options;
+  std::string rig_path, left_path, right_path, out_path;
+  std::string kinetic = KineticModelName(options.kinetic_model);
+  std::string sharing = BlobSharingName(options.blob_sharing);
+  bool progress = false, stats = false;
+  ArgParser args("reconstruct",
+                 "Reconstruct trajectories from two cameras' detections by joint stereo "
+                 "matching and tracking (Zou & Chen). Tracks are written as they finish.");
+  args.Required("--rig", &rig_path, "FILE", "calibration (rig.yml, OpenCV stereo, P1/P2 or F)");
+  args.Required("--left", &left_path, "CSV", "left camera detections");
+  args.Required("--right", &right_path, "CSV", "right camera detections");
+  args.Required("--out", &out_path, "CSV", "output tracks");
+  args.AddChoice("--kinetic", &kinetic, {"nn", "sm", "imnn", "imsm"},
+                 "kinetic model: nn/sm in 3D, imnn/imsm on the image planes (F only)");
+  args.Add("--epipolar-threshold", &options.epipolar_threshold_px, "PX",
+           "eps_e: pairing gate on (L1+L2)/2, also phi_e");
+  args.Add("--kinetic-threshold", &options.kinetic_threshold, "D",
+           "eps_k: kinetic gate (world units or px); <= 0 = automatic");
+  args.Add("--kinetic-threshold-ratio", &options.kinetic_threshold_ratio, "R",
+           "r_k: automatic eps_k = r_k * mean nearest-pairing distance");
+  args.Add("--estimation-frames", &options.estimation_frames, "N",
+           "frames read ahead to estimate eps_k and N");
+  args.Add("--switch-penalty-ratio", &options.switch_penalty_ratio, "R",
+           "eta / eps_k: visibility switching penalty");
+  args.Add("--epipolar-weight", &options.epipolar_weight, "W", "alpha~, weight of f_E");
+  args.Add("--missing-match-weight", &options.missing_match_weight, "W",
+           "beta1~, weight of f_C1 (blobs without correspondence)");
+  args.Add("--duplicate-match-weight", &options.duplicate_match_weight, "W",
+           "beta2~, weight of f_C2 (blobs with several correspondences)");
+  args.Add("--kinetic-weight", &options.kinetic_weight, "W", "gamma~, weight of f_K");
+  args.Add("--match-normalizer", &options.match_normalizer, "X", "phi_c, normalizer of f_C");
+  args.Add("--slots", &options.num_slots, "N", "configuration slots N; 0 = estimated");
+  args.Add("--slot-margin-ratio", &options.slot_margin_ratio, "R",
+           "relative margin on the estimated N");
+  args.Add("--slot-margin", &options.slot_margin, "N", "absolute margin on the estimated N");
+  args.Add("--assignments", &options.num_assignments, "K",
+           "K: assignments ranked per configuration");
+  args.Add("--recompositions", &options.num_recompositions, "K'",
+           "K': recompositions of unmatched blobs per assignment");
+  args.Add("--configurations", &options.num_configurations, "K~",
+           "K~: configurations kept per frame");
+  args.Add("--initial-assignments", &options.num_initial_assignments, "K", "K at the first frame");
+  args.Add("--commit-delay", &options.commit_delay, "L",
+           "L: frames after which a frame is committed at the latest");
+  args.AddChoice("--blob-sharing", &sharing, {"any", "merged", "none"},
+                 "blobs that may serve two objects: any (paper), merged (marked by the "
+                 "detector), none");
+  args.Add("--sharing-price", &options.sharing_price, "X",
+           "blob price of the proposals, relative to gamma eta; 0 = plain assignment");
+  args.Add("--pricing-rounds", &options.pricing_rounds, "N", "re-solves raising blob prices");
+  args.Add("--threads", &options.num_threads, "N", "worker threads, 0 = all cores");
+  args.AddFlag("--progress", &progress, "show progress on the terminal (stderr)");
+  args.AddFlag("--stats", &stats, "print time per frame and peak memory");
+  if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
+
+  options.kinetic_model = *ParseKineticModel(kinetic);
+  options.blob_sharing = *ParseBlobSharing(sharing);
+  const std::vector<std::string> problems = options.Validate();
+  if (!problems.empty()) {
+    for (const std::string& problem : problems) {
+      std::cerr << "swarmtrack reconstruct: " << problem << "\n";
+    }
+    return kExitUsage;
+  }
+  const StereoRig rig = ReadRig(rig_path);
+  if (IsMetricModel(options.kinetic_model) && !rig.HasMetric()) {
+    std::cerr << "swarmtrack reconstruct: " << rig_path
+              << " holds only F (weak calibration); --kinetic " << kinetic
+              << " needs 3D: use --kinetic imnn or imsm\n";
+    return kExitUsage;
+  }
+  DetectionCsvSource source(left_path, right_path);
+  ReconstructionController controller(rig, options, &source);
+  const bool terminal = isatty(STDERR_FILENO);
+  if (progress) {
+    controller.SetProgressCallback([terminal](const ReconstructionProgress& report) {
+      std::cerr << "frame " << report.frame << "  configurations " << report.live_configurations
+                << "  tracks " << report.tracks << (terminal ? "   \r" : "\n");
+    });
+  }
+  RunStatus status = RunStatus::kFailed;
+  WriteFileAtomically(out_path, [&](std::ostream& out) {
+    CsvWriter csv(out);
+    for (const char* name : {"track_id", "frame", "x", "y", "z", "left_x", "left_y", "right_x",
+                             "right_y", "label", "flags", "left_index", "right_index"}) {
+      csv.Field(name);
+    }
+    csv.EndRow();
+    controller.SetTrackCallback([&csv](Track&& track) { WriteTrackRows(csv, track); });
+    status = controller.Run();
+    // A failed or stopped run leaves no output file behind.
+    if (status == RunStatus::kFailed) {
+      throw Error(controller.error_code(), controller.error_message());
+    }
+    if (status == RunStatus::kCancelled) throw Error(ErrorCode::kCancelled, "stopped");
+  });
+  if (progress && terminal) std::cerr << "\n";
+  const ReconstructionStats& figures = controller.stats();
+  std::cout << "reconstructed " << figures.tracks << " tracks from " << figures.frames
+            << " frames -> " << out_path << "\n";
+  if (stats) {
+    const double frames = std::max<int64_t>(1, figures.frames);
+    std::cout << "frames " << figures.frames << "\n"
+              << "seconds " << figures.seconds << "\n"
+              << "frames_per_second " << figures.frames / std::max(1e-9, figures.seconds) << "\n"
+              << "ms_per_frame " << 1000.0 * figures.seconds / frames << "\n"
+              << "max_ms_per_frame " << 1000.0 * figures.max_frame_seconds << "\n"
+              << "pairings_per_frame " << figures.pairings / frames << "\n"
+              << "slots " << figures.num_slots << "\n"
+              << "kinetic_threshold " << figures.kinetic_threshold << "\n"
+              << "peak_live_nodes " << figures.peak_live_nodes << "\n"
+              << "forced_commits " << figures.forced_commits << "\n"
+              << "peak_memory_mib " << PeakMemoryMiB() << "\n";
+  }
+  return kExitSuccess;
+}
+
+}  // namespace swarmtrack::cli
