@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace swarmtrack {
 namespace {
@@ -42,10 +43,13 @@ template <typename Pixel>
 void AccumulateAbsoluteDifferences(const cv::Mat& frame, const cv::Mat& background,
                                    std::vector<int64_t>* histogram) {
   // Every second pixel of every second row is plenty for a noise estimate.
+  // Clipped pixels (0 or full scale) carry no noise and would bias it low.
+  constexpr Pixel kMax = std::numeric_limits<Pixel>::max();
   for (int y = 0; y < frame.rows; y += 2) {
     const Pixel* a = frame.ptr<Pixel>(y);
     const Pixel* b = background.ptr<Pixel>(y);
     for (int x = 0; x < frame.cols; x += 2) {
+      if (a[x] == 0 || a[x] == kMax || b[x] == 0 || b[x] == kMax) continue;
       const int difference = static_cast<int>(a[x]) - static_cast<int>(b[x]);
       ++(*histogram)[difference < 0 ? -difference : difference];
     }
@@ -207,6 +211,7 @@ double EstimateNoiseSigma(const std::vector<cv::Mat>& frames) {
   }
   int64_t total = 0;
   for (int64_t count : histogram) total += count;
+  if (total == 0) return 0;  // every pixel clipped: no noise to measure
   const double half = total / 2.0;
   double cumulative = 0;
   double median = 0;

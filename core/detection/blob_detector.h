@@ -73,7 +73,8 @@ cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);
 // consecutive frames: 1.4826 x median |f[k+1] - f[k]| / sqrt(2). A static
 // background cancels and moving objects are outliers the median ignores.
 // Quantized differences are interpolated within their histogram bin, so
-// sigmas below one grey level are still resolved. Needs >= 2 frames.
+// sigmas below one grey level are still resolved. Clipped pixels (0 or full
+// scale) are left out; 0 when all are clipped. Needs >= 2 frames.
 double EstimateNoiseSigma(const std::vector<cv::Mat>& frames);
 
 // 255 for 8-bit images, 65535 for 16-bit: contrast is a fraction of it.

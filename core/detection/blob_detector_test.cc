@@ -77,6 +77,18 @@ TEST(NoiseTest, EstimatesTheSigmaOfEightAndSixteenBitFrames) {
   }
 }
 
+TEST(NoiseTest, IgnoresClippedPixels) {
+  SyntheticFrameOptions options;
+  options.size = {300, 200};
+  options.blob_count = 20;
+  auto frames = Images(RenderSyntheticSequence(options, 3, 5));
+  // A saturated left half, as an overexposed backlight gives.
+  for (cv::Mat& frame : frames) frame(cv::Rect(0, 0, 150, 200)).setTo(255);
+  EXPECT_NEAR(EstimateNoiseSigma(frames), 2.0, 0.2);
+  for (cv::Mat& frame : frames) frame.setTo(255);
+  EXPECT_EQ(EstimateNoiseSigma(frames), 0);
+}
+
 class DetectorTest : public ::testing::Test {
  protected:
   // Detects frames[k] against the median of all frames with a fixed threshold.
