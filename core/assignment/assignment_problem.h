@@ -102,13 +102,15 @@ std::optional<Assignment> SolveAssignment(const AssignmentProblem& problem);
 
 // The k best distinct assignments in non-decreasing cost order (fewer if fewer
 // exist, or if fewer cost at most options.max_cost). Assignment::cost is the
-// row-order sum of the chosen costs. Ties are broken deterministically.
+// row-order sum of the chosen costs. Ties are broken deterministically; which
+// of several equal-cost solutions is listed may depend on the options, the
+// costs never do. Throws Error(kInvalidArgument) for k < 0 or invalid options.
 std::vector<Assignment> RankAssignments(const AssignmentProblem& problem, int k,
                                         const RankOptions& options = {});
 
-// Holds the buffers of the free functions above so that repeated calls (e.g.
-// one solver per thread in a frame loop) allocate nothing once warmed up.
-// Not thread-safe: use one per thread.
+// The working buffers of the functions above, reused across calls: once warm,
+// a call allocates little more than its results. The free functions use one
+// solver per thread. An AssignmentSolver is not thread-safe: one per thread.
 class AssignmentSolver {
  public:
   AssignmentSolver();
