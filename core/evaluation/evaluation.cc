@@ -250,22 +250,27 @@ void ScoreClearMot(const std::vector<std::vector<FramePoint>>& truth_at,
                    const std::vector<std::vector<FramePoint>>& tracks_at,
                    const std::vector<std::vector<ClosePair>>& pairs_at, int num_truth,
                    int num_tracks, double kappa, EvaluationResult* result) {
-  std::vector<int> previous_truth_of_track(num_tracks, -1);  // matches of the previous frame
-  std::vector<int> last_track_of_truth(num_truth, -1);       // last match ever
-  std::vector<char> interrupted(num_truth, 0);               // matched before, unmatched since
+  // A track's last match and its frame: kept only if made in the previous frame.
+  std::vector<int> previous_truth_of_track(num_tracks, -1);
+  std::vector<int> previous_match_frame(num_tracks, -1);
+  std::vector<int> last_track_of_truth(num_truth, -1);  // last match ever
+  std::vector<char> interrupted(num_truth, 0);          // matched before, unmatched since
+  // This frame's matches; only the entries of present points are set, and
+  // they are cleared again at the end of the frame (cost per frame, not per track).
+  std::vector<int> truth_of_track(num_tracks, -1);
+  std::vector<char> truth_matched(num_truth, 0);
+  std::vector<double> match_distance(num_tracks, 0);
   double distance_sum = 0;
 
-  for (size_t frame = 0; frame < truth_at.size(); ++frame) {
+  for (int frame = 0; frame < static_cast<int>(truth_at.size()); ++frame) {
     const auto& truth = truth_at[frame];
     const auto& tracks = tracks_at[frame];
     const auto& pairs = pairs_at[frame];
-    std::vector<int> truth_of_track(num_tracks, -1);
-    std::vector<char> truth_matched(num_truth, 0);
-    std::vector<double> match_distance(num_tracks, 0);
 
     // Keep the previous frame's matches that are still within kappa.
     for (const ClosePair& pair : pairs) {
-      if (previous_truth_of_track[pair.track] == pair.truth) {
+      if (previous_match_frame[pair.track] == frame - 1 &&
+          previous_truth_of_track[pair.track] == pair.truth) {
         truth_of_track[pair.track] = pair.truth;
         truth_matched[pair.truth] = 1;
         match_distance[pair.track] = pair.distance;
@@ -316,6 +321,8 @@ void ScoreClearMot(const std::vector<std::vector<FramePoint>>& truth_at,
       const int g = truth_of_track[r.track];
       if (g < 0) continue;
       ++frame_matches;
+      previous_truth_of_track[r.track] = g;
+      previous_match_frame[r.track] = frame;
       distance_sum += match_distance[r.track];
       if (last_track_of_truth[g] >= 0 && last_track_of_truth[g] != r.track) {
         ++result->id_switches;
@@ -335,7 +342,8 @@ void ScoreClearMot(const std::vector<std::vector<FramePoint>>& truth_at,
     result->matches += frame_matches;
     result->misses += static_cast<int64_t>(truth.size()) - frame_matches;
     result->false_positives += static_cast<int64_t>(tracks.size()) - frame_matches;
-    previous_truth_of_track = std::move(truth_of_track);
+    for (const FramePoint& r : tracks) truth_of_track[r.track] = -1;
+    for (const FramePoint& g : truth) truth_matched[g.track] = 0;
   }
   const int64_t errors = result->misses + result->false_positives + result->id_switches;
   result->mota = 1.0 - static_cast<double>(errors) / std::max<int64_t>(result->truth_points, 1);
