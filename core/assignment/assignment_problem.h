@@ -108,6 +108,24 @@ std::optional<Assignment> SolveAssignment(const AssignmentProblem& problem);
 std::vector<Assignment> RankAssignments(const AssignmentProblem& problem, int k,
                                         const RankOptions& options = {});
 
+// One entry of a joint ranking over several hypotheses (e.g. the kept
+// configurations of a beam), each with its own problem and prior cost.
+struct HypothesisAssignment {
+  int hypothesis = 0;     // index into the problems given
+  double total_cost = 0;  // prior cost of the hypothesis + assignment.cost
+  Assignment assignment;
+};
+
+// The k best (hypothesis, assignment) pairs by prior_costs[h] + assignment
+// cost, in non-decreasing order; ties by hypothesis index, then rank. Every
+// hypothesis is solved once; only those whose optimum can still enter the
+// list are ranked, capped at the current k-th total. options.max_cost caps
+// the total. Throws Error(kInvalidArgument) if the sizes differ, a prior is
+// not finite, or k < 0.
+std::vector<HypothesisAssignment> RankHypotheses(
+    const std::vector<const AssignmentProblem*>& problems, const std::vector<double>& prior_costs,
+    int k, const RankOptions& options = {});
+
 // The working buffers of the functions above, reused across calls: once warm,
 // a call allocates little more than its results. The free functions use one
 // solver per thread. An AssignmentSolver is not thread-safe: one per thread.
@@ -121,6 +139,9 @@ class AssignmentSolver {
   std::optional<Assignment> Solve(const AssignmentProblem& problem);
   std::vector<Assignment> Rank(const AssignmentProblem& problem, int k,
                                const RankOptions& options = {});
+  std::vector<HypothesisAssignment> RankHypotheses(
+      const std::vector<const AssignmentProblem*>& problems, const std::vector<double>& prior_costs,
+      int k, const RankOptions& options = {});
 
  private:
   struct Impl;

@@ -2,12 +2,12 @@
 #include "core/assignment/murty_ranker.h"
 #include "core/io/error.h"
 
-#include <queue>
-
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
-#include <tuple>
+#include <string>
+#include <utility>
 
 namespace swarmtrack {
 namespace {
@@ -386,6 +386,65 @@ std::vector<Assignment> AssignmentSolver::Rank(const AssignmentProblem& problem,
   return impl_->RankByComponents(finalized, k, capped);
 }
 
+std::vector<HypothesisAssignment> AssignmentSolver::RankHypotheses(
+    const std::vector<const AssignmentProblem*>& problems, const std::vector<double>& prior_costs,
+    int k, const RankOptions& options) {
+  if (problems.size() != prior_costs.size()) {
+    throw Error(ErrorCode::kInvalidArgument,
+                "RankHypotheses needs one prior cost per problem, got " +
+                    std::to_string(prior_costs.size()) + " for " + std::to_string(problems.size()) +
+                    " problems");
+  }
+  for (size_t h = 0; h < problems.size(); ++h) {
+    if (!problems[h] || !std::isfinite(prior_costs[h])) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  "hypothesis " + std::to_string(h) + " has no problem or a non-finite prior cost");
+    }
+  }
+  if (k < 0) {
+    throw Error(ErrorCode::kInvalidArgument,
+                "the number of assignments to rank must be >= 0, got " + std::to_string(k));
+  }
+  std::vector<HypothesisAssignment> result;
+  if (k == 0) return result;
+
+  // Each hypothesis' optimum is a lower bound on all of its totals.
+  std::vector<std::pair<double, int>> order;  // (lower bound, hypothesis)
+  for (size_t h = 0; h < problems.size(); ++h) {
+    const std::optional<Assignment> best = Solve(*problems[h]);
+    if (best) order.emplace_back(prior_costs[h] + best->cost, static_cast<int>(h));
+  }
+  std::sort(order.begin(), order.end());
+  const auto before = [](const HypothesisAssignment& a, const HypothesisAssignment& b) {
+    return a.total_cost != b.total_cost ? a.total_cost < b.total_cost : a.hypothesis < b.hypothesis;
+  };
+  for (const auto& [lower_bound, h] : order) {
+    const bool full = static_cast<int>(result.size()) == k;
+    if (lower_bound > options.max_cost || (full && lower_bound > result.back().total_cost)) {
+      break;  // later hypotheses start even higher
+    }
+    RankOptions capped = options;
+    double cap = options.max_cost;
+    if (full) cap = std::min(cap, result.back().total_cost);
+    capped.max_cost = cap - prior_costs[h];
+    std::vector<Assignment> ranked = Rank(*problems[h], k, capped);
+    std::vector<HypothesisAssignment> merged;
+    merged.reserve(result.size() + ranked.size());
+    std::vector<HypothesisAssignment> fresh;
+    fresh.reserve(ranked.size());
+    for (Assignment& assignment : ranked) {
+      fresh.push_back({h, prior_costs[h] + assignment.cost, std::move(assignment)});
+    }
+    // Stable: equal totals keep earlier hypotheses first, then rank order.
+    std::merge(std::make_move_iterator(result.begin()), std::make_move_iterator(result.end()),
+               std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()),
+               std::back_inserter(merged), before);
+    if (static_cast<int>(merged.size()) > k) merged.resize(k);
+    result.swap(merged);
+  }
+  return result;
+}
+
 namespace {
 
 // One solver per thread keeps the free functions allocation-free once warm.
@@ -403,6 +462,12 @@ std::optional<Assignment> SolveAssignment(const AssignmentProblem& problem) {
 std::vector<Assignment> RankAssignments(const AssignmentProblem& problem, int k,
                                         const RankOptions& options) {
   return ThreadSolver().Rank(problem, k, options);
+}
+
+std::vector<HypothesisAssignment> RankHypotheses(
+    const std::vector<const AssignmentProblem*>& problems, const std::vector<double>& prior_costs,
+    int k, const RankOptions& options) {
+  return ThreadSolver().RankHypotheses(problems, prior_costs, k, options);
 }
 
 }  // namespace swarmtrack

@@ -395,6 +395,56 @@ TEST(AssignmentTest, ManyComponentsMatchWholeProblem) {
   }
 }
 
+TEST(AssignmentTest, RankHypothesesMatchesBruteForce) {
+  std::mt19937 rng(8080);
+  AssignmentSolver solver;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int count = std::uniform_int_distribution<int>(1, 5)(rng);
+    std::vector<AssignmentProblem> problems;
+    std::vector<const AssignmentProblem*> pointers;
+    std::vector<double> priors;
+    struct Entry {
+      double total;
+      int hypothesis;
+    };
+    std::vector<Entry> all;
+    for (int h = 0; h < count; ++h) {
+      problems.push_back(RandomProblem(&rng, {4, 4}));
+      priors.push_back(std::floor(std::uniform_real_distribution<double>(-3.0, 6.0)(rng)));
+    }
+    for (int h = 0; h < count; ++h) {
+      pointers.push_back(&problems[h]);
+      for (double cost : SolveByBruteForce(problems[h]).costs) all.push_back({priors[h] + cost, h});
+    }
+    std::sort(all.begin(), all.end(), [](const Entry& a, const Entry& b) {
+      return a.total != b.total ? a.total < b.total : a.hypothesis < b.hypothesis;
+    });
+    const int total = static_cast<int>(all.size());
+    for (int k : {1, 2, 3, 7, 20, total, total + 2}) {
+      if (k <= 0) continue;
+      const std::vector<HypothesisAssignment> ranked = solver.RankHypotheses(pointers, priors, k);
+      ASSERT_EQ(ranked.size(), static_cast<size_t>(std::min(k, total))) << "trial " << trial;
+      std::set<std::pair<int, std::vector<int>>> distinct;
+      for (size_t i = 0; i < ranked.size(); ++i) {
+        const HypothesisAssignment& entry = ranked[i];
+        ASSERT_NEAR(entry.total_cost, all[i].total, kTolerance) << "trial " << trial << " i " << i;
+        ASSERT_EQ(entry.hypothesis, all[i].hypothesis) << "ties go to the lower hypothesis";
+        const std::optional<double> cost =
+            EvaluateAssignment(problems[entry.hypothesis], entry.assignment.row_to_col);
+        ASSERT_TRUE(cost.has_value());
+        ASSERT_NEAR(*cost + priors[entry.hypothesis], entry.total_cost, kTolerance);
+        ASSERT_TRUE(distinct.insert({entry.hypothesis, entry.assignment.row_to_col}).second);
+      }
+    }
+  }
+  const AssignmentProblem p(1, 1);
+  EXPECT_THROW(RankHypotheses({&p}, {}, 3), Error);
+  EXPECT_THROW(RankHypotheses({&p}, {std::nan("")}, 3), Error);
+  EXPECT_THROW(RankHypotheses({nullptr}, {0.0}, 3), Error);
+  EXPECT_THROW(RankHypotheses({&p}, {0.0}, -1), Error);
+  EXPECT_TRUE(RankHypotheses({&p}, {0.0}, 3).empty());  // row 0 has no option at all
+}
+
 TEST(AssignmentTest, DeterministicAcrossCallsAndSolvers) {
   std::mt19937 rng(5);
   AssignmentSolver reused;
