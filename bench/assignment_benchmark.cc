@@ -125,6 +125,38 @@ void BM_RankClustered150K6(benchmark::State& state) {
 }
 BENCHMARK(BM_RankClustered150K6)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
+// A beam: 50 configurations (150 x 150 clustered problems, priors spread over
+// 0..2), the joint K = 6 best. Argument 0 ranks each configuration's K best
+// and keeps the K smallest totals; 1 uses RankHypotheses.
+void BM_RankHypotheses50x150K6(benchmark::State& state) {
+  std::vector<AssignmentProblem> problems;
+  std::vector<const AssignmentProblem*> pointers;
+  std::vector<double> priors;
+  int clusters = 0;
+  for (int h = 0; h < 50; ++h) {
+    problems.push_back(ClusteredProblem(150, 100 + h, &clusters));
+    priors.push_back(2.0 * h / 50.0);
+  }
+  for (const AssignmentProblem& p : problems) pointers.push_back(&p);
+  AssignmentSolver solver;
+  const bool joint = state.range(0) == 1;
+  for (auto _ : state) {
+    if (joint) {
+      benchmark::DoNotOptimize(solver.RankHypotheses(pointers, priors, 6));
+    } else {
+      std::vector<double> totals;
+      for (size_t h = 0; h < problems.size(); ++h) {
+        for (const Assignment& a : solver.Rank(problems[h], 6))
+          totals.push_back(priors[h] + a.cost);
+      }
+      std::partial_sort(totals.begin(), totals.begin() + 6, totals.end());
+      benchmark::DoNotOptimize(totals);
+    }
+  }
+  state.SetLabel(joint ? "RankHypotheses" : "per_configuration");
+}
+BENCHMARK(BM_RankHypotheses50x150K6)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+
 // The sparse 200 x 200 problem of the single solve, K = 100 (one big component).
 void BM_RankSparse200K100(benchmark::State& state) {
   const AssignmentProblem p = SparseProblem(200, 200, 8, 1);
