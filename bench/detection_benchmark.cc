@@ -138,6 +138,33 @@ void BM_ControllerStereo960x540(benchmark::State& state) {
 }
 BENCHMARK(BM_ControllerStereo960x540)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// End to end from PNG folders on disk: decoding (in parallel, image
+// sequences allow it) plus detection, both backgrounds included.
+void BM_ControllerStereoPngFolders960x540(benchmark::State& state) {
+  constexpr int kPairs = 128;
+  const fs::path dir =
+      fs::temp_directory_path() / ("swarmtrack_bench_png_" + std::to_string(getpid()));
+  for (const char* camera : {"left", "right"}) {
+    fs::create_directories(dir / camera);
+    const Camera& frames = std::string(camera) == "left" ? Left960() : Right960();
+    for (int k = 0; k < kPairs; ++k) {
+      cv::imwrite((dir / camera / (std::to_string(k) + ".png")).string(),
+                  frames.frames[k % kDistinctFrames]);
+    }
+  }
+  for (auto _ : state) {
+    StereoSource stereo(OpenFrameSource((dir / "left").string()),
+                        OpenFrameSource((dir / "right").string()));
+    DetectionController controller(DetectionOptions{});
+    if (controller.Run(stereo) != RunStatus::kSuccess) state.SkipWithError("run failed");
+  }
+  state.SetItemsProcessed(state.iterations() * kPairs);
+  state.counters["pairs_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * kPairs), benchmark::Counter::kIsRate);
+  fs::remove_all(dir);
+}
+BENCHMARK(BM_ControllerStereoPngFolders960x540)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Decoding alone: one camera's 960x540 PNG frames from memory buffers.
 void BM_DecodePng960x540(benchmark::State& state) {
   std::vector<std::vector<uint8_t>> encoded(kDistinctFrames);

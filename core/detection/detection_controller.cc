@@ -104,13 +104,23 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
       }
       auto item = std::make_shared<PipelineItem>();
       item->frame = next_frame++;
-      for (FrameSource* source : sources) item->images.push_back(source->Frame(item->frame));
+      // Stateful decoders (videos) read here, in order; the others decode in
+      // parallel in the detect stage.
+      item->images.resize(sources.size());
+      for (size_t camera = 0; camera < sources.size(); ++camera) {
+        if (!sources[camera]->SupportsConcurrentReads()) {
+          item->images[camera] = sources[camera]->Frame(item->frame);
+        }
+      }
       return item;
     };
     const auto detect = [&](Item item) -> Item {
       std::vector<DetectionWorkspace>& workspace = workspaces.local();
       item->detections.resize(sources.size());
       for (size_t camera = 0; camera < sources.size(); ++camera) {
+        if (item->images[camera].empty()) {
+          item->images[camera] = sources[camera]->Frame(item->frame);
+        }
         item->detections[camera] =
             detectors[camera].Detect(item->images[camera], &workspace[camera]);
       }

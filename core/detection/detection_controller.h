@@ -26,8 +26,9 @@ struct CameraDetectionSummary {
 
 // Turns one or two cameras' frames into detections: background, noise and
 // threshold per camera, then all frames of the range through a TBB pipeline
-// (serial in-order reading, parallel detection, in-order collection), so the
-// output does not depend on the thread count. Progress is reported from one
+// (videos read serially in order, image sequences decoded in parallel,
+// parallel detection, in-order collection), so the output does not depend on
+// the thread count. Progress is reported from one
 // thread at a time: stage "background" per sampled frame, then "detect" per
 // frame (pair). The stop token is checked before every frame is read.
 class DetectionController {

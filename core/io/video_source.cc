@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <list>
+#include <mutex>
 #include <system_error>
 #include <utility>
 
@@ -94,14 +95,24 @@ class CachedFrameSource : public FrameSource {
                   {path(), 0, ""});
     }
     const int raw_index = index + options_.frame_offset;
-    for (auto it = cache_.begin(); it != cache_.end(); ++it) {
-      if (it->first == raw_index) {
-        cache_.splice(cache_.begin(), cache_, it);
-        return cache_.front().second;
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
+      for (auto it = cache_.begin(); it != cache_.end(); ++it) {
+        if (it->first == raw_index) {
+          cache_.splice(cache_.begin(), cache_, it);
+          return cache_.front().second;
+        }
       }
     }
-    cv::Mat frame = CheckedDecode(index, raw_index);
+    cv::Mat frame;
+    if (SupportsConcurrentReads()) {
+      frame = CheckedDecode(index, raw_index);
+    } else {
+      std::lock_guard<std::mutex> lock(decode_mutex_);
+      frame = CheckedDecode(index, raw_index);
+    }
     if (options_.cache_frames > 0) {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
       cache_.emplace_front(raw_index, frame);
       if (static_cast<int>(cache_.size()) > options_.cache_frames) cache_.pop_back();
     }
@@ -183,7 +194,9 @@ class CachedFrameSource : public FrameSource {
   int raw_frame_count_ = 0;
   cv::Size size_;
   int depth_ = CV_8U;
+  std::mutex cache_mutex_;
   std::list<std::pair<int, cv::Mat>> cache_;  // most recently used first
+  std::mutex decode_mutex_;                   // for decoders with state
 };
 
 class VideoFileSource : public CachedFrameSource {
@@ -291,6 +304,8 @@ class ImageSequenceSource : public CachedFrameSource {
   }
 
   double Fps() const override { return 0; }
+  // Each image is decoded on its own: frames may be read from many threads.
+  bool SupportsConcurrentReads() const override { return true; }
 
  protected:
   cv::Mat Decode(int raw_index) override {

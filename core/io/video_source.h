@@ -15,7 +15,7 @@ namespace swarmtrack {
 // Frame() throws Error naming the file and the frame index when a frame cannot
 // be read (kParse for undecodable data, kValidation for a frame whose size or
 // depth differs from the first frame, kInvalidArgument for an index out of range).
-// Sources are not thread-safe: one reader at a time.
+// Sources are not thread-safe unless SupportsConcurrentReads() says so.
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
@@ -28,6 +28,10 @@ class FrameSource {
   virtual int Depth() const = 0;
   // The returned Mat may share memory with the cache: clone it before writing.
   virtual cv::Mat Frame(int index) = 0;
+  // True when Frame() may be called from several threads at once, in any
+  // order, at no extra cost (image sequences, memory). Video decoders have
+  // state and are read by one thread in order.
+  virtual bool SupportsConcurrentReads() const { return false; }
 
   const std::string& path() const { return path_; }
 
@@ -80,6 +84,7 @@ class MemoryFrameSource : public FrameSource {
   double Fps() const override { return fps_; }
   int Depth() const override;
   cv::Mat Frame(int index) override;
+  bool SupportsConcurrentReads() const override { return true; }
 
  private:
   std::vector<cv::Mat> frames_;

@@ -6,7 +6,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -103,6 +105,23 @@ TEST_F(VideoSourceTest, ImageSequenceUsesNaturalOrderAndRandomAccess) {
   for (int index : {0, 1, 2, 11, 10, 2, 1, 5, 5, 9}) {
     EXPECT_TRUE(SameImage(source->Frame(index), PatternFrame(index))) << "frame " << index;
   }
+}
+
+TEST_F(VideoSourceTest, ImageSequenceReadsConcurrently) {
+  const std::string folder =
+      WriteSequence("seq", 24, ".png", [](int i) { return PatternFrame(i); });
+  FrameSourceOptions options;
+  options.cache_frames = 5;
+  auto source = OpenFrameSource(folder, options);
+  ASSERT_TRUE(source->SupportsConcurrentReads());
+  std::atomic<int> wrong{0};
+  tbb::parallel_for(0, 200, [&](int k) {
+    const int index = (k * 7) % 24;
+    if (!SameImage(source->Frame(index), PatternFrame(index))) ++wrong;
+  });
+  EXPECT_EQ(wrong.load(), 0);
+  EXPECT_FALSE(OpenFrameSource(WriteVideo("v.avi", 3, cv::VideoWriter::fourcc('F', 'F', 'V', '1')))
+                   ->SupportsConcurrentReads());
 }
 
 TEST_F(VideoSourceTest, FrameOffsetSkipsLeadingFrames) {
