@@ -230,15 +230,19 @@ TEST(AssignmentTest, RankingMatchesBruteForceForEveryK) {
   std::mt19937 rng(777);
   AssignmentSolver solver;
   int checked_lists = 0;
+  int every_k = 0;
   for (int trial = 0; trial < 1500; ++trial) {
     const AssignmentProblem p = RandomProblem(&rng);
     const BruteForce brute = SolveByBruteForce(p);
     const int total = static_cast<int>(brute.costs.size());
     // All of them (and asking for more returns exactly all).
     ExpectRanking(p, brute, total + 3, solver.Rank(p, total + 3), "all");
+    // Every K up to the number of solutions when there are at most 120;
+    // beyond that (up to ~1500 solutions) K = 1..10 and 10 random K.
     std::vector<int> ks;
-    if (total <= 40) {
+    if (total <= 120) {
       for (int k = 1; k <= total; ++k) ks.push_back(k);
+      ++every_k;
     } else {
       for (int k = 1; k <= 10; ++k) ks.push_back(k);
       for (int i = 0; i < 10; ++i) {
@@ -253,6 +257,7 @@ TEST(AssignmentTest, RankingMatchesBruteForceForEveryK) {
     if (HasFatalFailure()) return;
   }
   EXPECT_GT(checked_lists, 5000);
+  EXPECT_GT(every_k, 1000);
 }
 
 TEST(AssignmentTest, EveryOptionCombinationGivesTheSameCosts) {
