@@ -23,8 +23,8 @@ struct GoaOptions {
   double max_displacement = 0.035;
   // phi_max: a track takes its missing option rather than a point costing more.
   double max_cost = 0.1;
-  // Weight of the direction change in the smooth-motion cost; the rest (1 - w)
-  // weighs the speed change. Veenman et al. use 0.1.
+  // Weight w of the direction change in the smooth-motion cost; the rest
+  // (1 - w) weighs the speed change.
   double direction_weight = 0.1;
   // Frames a track may go without a point before it ends; gaps are filled
   // by linear interpolation.
