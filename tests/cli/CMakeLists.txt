@@ -14,3 +14,15 @@ swarmtrack_add_test(detect_command_test.cc LIBS swarmtrack_detection swarmtrack_
 target_compile_definitions(cli_detect_command_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(cli_detect_command_test swarmtrack)
+
+swarmtrack_add_test(reconstruct_command_test.cc
+  LIBS swarmtrack_simulation swarmtrack_calibration swarmtrack_tracks swarmtrack_io)
+target_compile_definitions(cli_reconstruct_command_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
+add_dependencies(cli_reconstruct_command_test swarmtrack)
+
+swarmtrack_add_test(export_command_test.cc
+  LIBS swarmtrack_calibration swarmtrack_tracks swarmtrack_geometry swarmtrack_io)
+target_compile_definitions(cli_export_command_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
+add_dependencies(cli_export_command_test swarmtrack)
