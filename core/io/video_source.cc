@@ -113,6 +113,10 @@ class CachedFrameSource : public FrameSource {
     }
     if (options_.cache_frames > 0) {
       std::lock_guard<std::mutex> lock(cache_mutex_);
+      // Another thread may have decoded the same frame meanwhile.
+      for (const auto& entry : cache_) {
+        if (entry.first == raw_index) return frame;
+      }
       cache_.emplace_front(raw_index, frame);
       if (static_cast<int>(cache_.size()) > options_.cache_frames) cache_.pop_back();
     }
