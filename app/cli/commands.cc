@@ -13,6 +13,7 @@ const std::vector<Command>& Commands() {
       {"evaluate", "score tracks against ground truth (CT, CP, PR, MOTA, IDF1)", &RunEvaluateCommand},
       {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
       {"reconstruct", "reconstruct 3D trajectories from stereo detections (joint matching and tracking)", &RunReconstructCommand},
+      {"export", "export tracks as tracks CSV, DLTdv8 xypts/xyzpts or JSON", &RunExportCommand},
   };
   return commands;
 }

@@ -27,5 +27,6 @@ int RunSimulateCommand(int argc, char** argv);
 int RunEvaluateCommand(int argc, char** argv);
 int RunDetectCommand(int argc, char** argv);
 int RunReconstructCommand(int argc, char** argv);
+int RunExportCommand(int argc, char** argv);
 
 }  // namespace swarmtrack::cli

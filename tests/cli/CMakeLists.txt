@@ -26,3 +26,9 @@ swarmtrack_add_test(export_command_test.cc
 target_compile_definitions(cli_export_command_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(cli_export_command_test swarmtrack)
+
+swarmtrack_add_test(export_command_test.cc
+  LIBS swarmtrack_calibration swarmtrack_tracks swarmtrack_geometry swarmtrack_io)
+target_compile_definitions(cli_export_command_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
+add_dependencies(cli_export_command_test swarmtrack)
