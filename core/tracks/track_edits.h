@@ -79,8 +79,9 @@ TrackEdit MergeTracks(const TrackSet& tracks, TrackId a, TrackId b, const MergeO
                       const StereoRig* rig = nullptr);
 
 // Exchanges the points of tracks a and b at frames >= frame (the fix for an
-// identity switch). Labels stay with their ids. Throws when neither track
-// has a point at or after the frame.
+// identity switch). Labels stay with their ids. A track left without points
+// is removed (undo brings it back). Throws when neither track has a point at
+// or after the frame.
 TrackEdit SwapTracks(const TrackSet& tracks, TrackId a, TrackId b, FrameIndex frame);
 
 // Gives track `id` a new id (>= 0, not used by another track) and/or a new
