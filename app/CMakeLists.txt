@@ -10,10 +10,10 @@ target_link_libraries(swarmtrack_cli PUBLIC SwarmTrack::core)
 if(SWARMTRACK_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTORCC ON)
-  add_library(swarmtrack_app STATIC main_window.cc gui_main.cc resources_init.cc
+  add_library(swarmtrack_app STATIC main_window.cc gui_main.cc resources_init.cc bench_plots.cc
     ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   swarmtrack_set_compile_options(swarmtrack_app)
-  target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli Qt6::Svg)
+  target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli Qt6::Svg Qt6::Charts)
   vtk_module_autoinit(TARGETS swarmtrack_app MODULES ${VTK_LIBRARIES})
 
   add_executable(swarmtrack main.cc)

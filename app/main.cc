@@ -5,6 +5,8 @@
 
 #include "app/cli/commands.h"
 #ifndef SWARMTRACK_WITHOUT_GUI
+#include "app/bench_plots.h"
+#include "app/cli/bench_command.h"
 #include "app/gui_main.h"
 #endif
 #include "app/version.h"
@@ -27,6 +29,9 @@ void PrintHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifndef SWARMTRACK_WITHOUT_GUI
+  swarmtrack::cli::SetBenchPlotter(&swarmtrack::RenderBenchPlots);
+#endif
   if (argc > 1) {
     const std::string first = argv[1];
     if (const auto* command = swarmtrack::cli::FindCommand(first)) {

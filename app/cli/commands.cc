@@ -14,6 +14,8 @@ const std::vector<Command>& Commands() {
       {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
       {"reconstruct", "reconstruct 3D trajectories from stereo detections (joint matching and tracking)", &RunReconstructCommand},
       {"export", "export tracks as tracks CSV, DLTdv8 xypts/xyzpts or JSON", &RunExportCommand},
+      {"bench", "run the paper's experiments on simulated swarms: CSV tables and plots", &RunBenchCommand},
+      {"demo", "run detection, reconstruction and evaluation on the built-in demo swarm", &RunDemoCommand},
   };
   return commands;
 }

@@ -28,5 +28,7 @@ int RunEvaluateCommand(int argc, char** argv);
 int RunDetectCommand(int argc, char** argv);
 int RunReconstructCommand(int argc, char** argv);
 int RunExportCommand(int argc, char** argv);
+int RunBenchCommand(int argc, char** argv);
+int RunDemoCommand(int argc, char** argv);
 
 }  // namespace swarmtrack::cli

@@ -27,8 +27,13 @@ target_compile_definitions(cli_export_command_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(cli_export_command_test swarmtrack)
 
-swarmtrack_add_test(export_command_test.cc
-  LIBS swarmtrack_calibration swarmtrack_tracks swarmtrack_geometry swarmtrack_io)
-target_compile_definitions(cli_export_command_test PRIVATE
+swarmtrack_add_test(bench_command_test.cc LIBS ${OpenCV_LIBS} TIMEOUT 300)
+target_compile_definitions(cli_bench_command_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>"
+  $<$<BOOL:${SWARMTRACK_BUILD_GUI}>:SWARMTRACK_BENCH_PLOTS>)
+add_dependencies(cli_bench_command_test swarmtrack)
+
+swarmtrack_add_test(demo_command_test.cc TIMEOUT 300)
+target_compile_definitions(cli_demo_command_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
-add_dependencies(cli_export_command_test swarmtrack)
+add_dependencies(cli_demo_command_test swarmtrack)
