@@ -303,6 +303,22 @@ void RevertEdit(TrackSet* tracks, const TrackEdit& edit) {
   ApplyEdit(tracks, inverse);
 }
 
+TrackEdit ComposeEdits(const TrackEdit& first, const TrackEdit& second) {
+  std::unordered_set<TrackId> first_added, second_removed;
+  for (const Track& track : first.added) first_added.insert(track.id);
+  for (const Track& track : second.removed) second_removed.insert(track.id);
+  std::vector<Track> removed = first.removed;
+  for (const Track& track : second.removed) {
+    if (first_added.count(track.id) == 0) removed.push_back(track);
+  }
+  std::vector<Track> added;
+  for (const Track& track : first.added) {
+    if (second_removed.count(track.id) == 0) added.push_back(track);
+  }
+  added.insert(added.end(), second.added.begin(), second.added.end());
+  return MakeEdit(first.description, std::move(removed), std::move(added));
+}
+
 TrackEdit SplitTrack(const TrackSet& tracks, TrackId id, FrameIndex frame,
                      std::optional<TrackId> new_id) {
   const Track& track = RequireTrack(tracks, id);

@@ -42,6 +42,10 @@ struct TrackEdit {
 void ApplyEdit(TrackSet* tracks, const TrackEdit& edit);
 // Undoes an edit that was applied to this set.
 void RevertEdit(TrackSet* tracks, const TrackEdit& edit);
+// One edit with the effect of `first` followed by `second` (for merging a
+// drag's steps into one undo step, QUndoCommand::mergeWith). Keeps
+// first's description.
+TrackEdit ComposeEdits(const TrackEdit& first, const TrackEdit& second);
 
 // --- Structure ---
 

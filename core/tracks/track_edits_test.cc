@@ -404,6 +404,32 @@ TEST_F(TrackEditsTest, ApplyRefusesAnEditOfAnotherState) {
   EXPECT_EQ(tracks_, after);
 }
 
+TEST_F(TrackEditsTest, ComposedEditsUndoAsOne) {
+  // A drag of the left point in three steps along the right point's ray (so
+  // 2D and 3D stay consistent), then a split of the dragged track.
+  const Eigen::Vector3d centre = rig_.right.Center();
+  const Eigen::Vector3d start = original_.Find(1)->At(3)->position;
+  const auto left_at = [&](double s) { return rig_.left.Project(centre + s * (start - centre)); };
+  TrackEdit composed =
+      CorrectPoint(tracks_, rig_, 1, 3, View::kLeft, left_at(0.98), nullptr, {}).edit;
+  TrackSet scratch = tracks_;
+  ApplyEdit(&scratch, composed);
+  for (const double s : {1.01, 1.04}) {
+    const TrackEdit step =
+        CorrectPoint(scratch, rig_, 1, 3, View::kLeft, left_at(s), nullptr, {}).edit;
+    ApplyEdit(&scratch, step);
+    composed = ComposeEdits(composed, step);
+  }
+  const TrackEdit split = SplitTrack(scratch, 1, 5);
+  ApplyEdit(&scratch, split);
+  composed = ComposeEdits(composed, split);
+  EXPECT_EQ(composed.AffectedIds(), (std::vector<TrackId>{1, 5}));
+  const TrackSet edited = ApplyUndoRedo(composed);
+  EXPECT_EQ(edited, scratch);
+  EXPECT_EQ(edited.Find(1)->At(3)->left, left_at(1.04));
+  EXPECT_LT((edited.Find(1)->At(3)->position - (centre + 1.04 * (start - centre))).norm(), 1e-6);
+}
+
 // One random valid-or-invalid request on a random track.
 TrackEdit RandomEdit(const TrackSet& tracks, const StereoRig& rig, std::mt19937& random) {
   const auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(random); };
@@ -450,7 +476,7 @@ TrackEdit RandomEdit(const TrackSet& tracks, const StereoRig& rig, std::mt19937&
       const PointEditResult second =
           CorrectPoint(scratch, rig, a, f, OtherView(view),
                        CameraOf(rig, OtherView(view)).Project(target), nullptr, {});
-      return TrackEdit{"move", {first.edit.removed.front()}, {second.edit.added.front()}};
+      return ComposeEdits(first.edit, second.edit);
     }
     case 7: {
       const Eigen::Vector3d target(0.3 + 0.4 * pick(100) / 100.0, 0.5, 0.4);
