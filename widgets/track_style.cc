@@ -12,7 +12,7 @@ QColor TrackColor(TrackId id) {
   z ^= z >> 31;
   const int hue = static_cast<int>(z % 360);
   // Avoid the selection's yellow so highlighted tracks stand out.
-  const int shifted_hue = (hue >= 45 && hue < 65) ? hue + 40 : hue;
+  const int shifted_hue = (hue >= 35 && hue < 75) ? hue + 50 : hue;
   const int saturation = 170 + static_cast<int>((z >> 16) % 70);
   const int value = 200 + static_cast<int>((z >> 24) % 55);
   return QColor::fromHsv(shifted_hue, saturation, value);

@@ -19,3 +19,6 @@ swarmtrack_set_compile_options(swarmtrack_gui_fixture)
 target_link_libraries(swarmtrack_gui_fixture PUBLIC SwarmTrack::widgets)
 
 swarmtrack_add_test(document_test.cc QT LIBS swarmtrack_gui_fixture)
+
+swarmtrack_add_test(workspace_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_workspace_test MODULES ${VTK_LIBRARIES})
