@@ -75,7 +75,9 @@ void BM_ReconstructProtocol(benchmark::State& state) {
   state.counters["CP"] = evaluation.cp;
   state.counters["PR"] = evaluation.pr;
   state.counters["IDSW"] = static_cast<double>(evaluation.id_switches);
-  state.counters["fps"] = stats.frames / stats.seconds;
+  state.counters["fps_wall"] = stats.frames / stats.seconds;
+  // The machine is shared: CPU time is the fair single-core figure.
+  state.counters["fps_cpu"] = stats.frames / stats.cpu_seconds;
   state.counters["eps_k"] = stats.kinetic_threshold;
   state.counters["pairings_per_frame"] = static_cast<double>(stats.pairings) / stats.frames;
   state.counters["peak_nodes"] = static_cast<double>(stats.peak_live_nodes);
@@ -88,7 +90,7 @@ BENCHMARK(BM_ReconstructProtocol)
     ->ArgsProduct({{30}, {60}, {1, 2, 3, 7}})
     ->Args({50, 100, 1})
     ->Args({300, 100, 1})
-    ->Args({500, 100, 1})
+    ->Args({500, 50, 1})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -171,6 +171,9 @@ int RunReconstructCommand(int argc, char** argv) {
     std::cout << "frames " << figures.frames << "\n"
               << "seconds " << figures.seconds << "\n"
               << "frames_per_second " << figures.frames / std::max(1e-9, figures.seconds) << "\n"
+              << "cpu_seconds " << figures.cpu_seconds << "\n"
+              << "frames_per_cpu_second " << figures.frames / std::max(1e-9, figures.cpu_seconds)
+              << "\n"
               << "ms_per_frame " << 1000.0 * figures.seconds / frames << "\n"
               << "max_ms_per_frame " << 1000.0 * figures.max_frame_seconds << "\n"
               << "pairings_per_frame " << figures.pairings / frames << "\n"

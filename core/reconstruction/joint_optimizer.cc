@@ -77,6 +77,64 @@ class PairingIndex {
   std::vector<std::pair<int64_t, int>> entries_;  // (cell key, pairing), sorted
 };
 
+// The gated candidates of every distinct object history (last pairing,
+// older pairing) in the beam, computed once per frame: most configurations
+// share most objects' histories, so this saves K~-fold work.
+class HistoryCandidates {
+ public:
+  struct Entry {
+    KineticPosition predicted;                 // the model's prediction for frame t
+    std::vector<std::pair<int, double>> near;  // (pairing, deviation <= eps_k)
+  };
+
+  static uint64_t Key(int32_t last, int32_t older) {
+    return (static_cast<uint64_t>(static_cast<uint32_t>(last)) << 32) |
+           static_cast<uint32_t>(older);
+  }
+
+  HistoryCandidates(const std::vector<std::shared_ptr<ConfigurationNode>>& beam,
+                    const FramePairings& frame, KineticModel model, double threshold) {
+    const bool smooth = KineticHistory(model) == 2;
+    std::vector<std::pair<int32_t, int32_t>> histories;
+    for (const auto& node : beam) {
+      const ConfigurationNode* grand = node->parent.get();
+      for (size_t s = 0; s < node->slots.size(); ++s) {
+        const int32_t last = node->slots[s];
+        if (last == kDummy) continue;
+        const int32_t older = smooth && grand != nullptr ? SlotAt(grand->slots, s) : kDummy;
+        if (index_.emplace(Key(last, older), static_cast<int>(histories.size())).second) {
+          histories.emplace_back(last, older);
+        }
+      }
+    }
+    entries_.resize(histories.size());
+    if (beam.empty()) return;
+    const FramePairings& last_frame = *beam.front()->frame;
+    const ConfigurationNode* grand = beam.front()->parent.get();
+    const PairingIndex pairing_index(model, frame, threshold);
+    tbb::parallel_for(size_t(0), histories.size(), [&](size_t h) {
+      const auto [last, older] = histories[h];
+      Entry& entry = entries_[h];
+      const KineticPosition position = KineticPositionOf(model, last_frame, last);
+      entry.predicted = position;
+      if (older != kDummy) {
+        entry.predicted = 2.0 * position - KineticPositionOf(model, *grand->frame, older);
+      }
+      pairing_index.VisitNear(entry.predicted, threshold, [&](int p, double deviation) {
+        entry.near.emplace_back(p, deviation);
+      });
+    });
+  }
+
+  const Entry& Find(int32_t last, int32_t older) const {
+    return entries_[index_.at(Key(last, older))];
+  }
+
+ private:
+  std::unordered_map<uint64_t, int> index_;
+  std::vector<Entry> entries_;
+};
+
 namespace {
 
 // Hash of a slot vector that ignores trailing dummies (slot vectors of
@@ -273,17 +331,19 @@ void JointOptimizer::StartFirstFrame(const std::shared_ptr<const FramePairings>&
 
 void JointOptimizer::ExpandFrame(const std::shared_ptr<const FramePairings>& frame) {
   const std::vector<std::shared_ptr<ConfigurationNode>>& parents = beam_;
-  const PairingIndex index(parameters_.model, *frame, parameters_.kinetic_threshold);
+  const HistoryCandidates candidates(parents, *frame, parameters_.model,
+                                     parameters_.kinetic_threshold);
   std::vector<std::vector<Child>> children(parents.size());
   tbb::parallel_for(size_t(0), parents.size(), [&](size_t i) {
-    ExpandParent(*parents[i], *frame, index, &children[i]);
+    ExpandParent(*parents[i], *frame, candidates, &children[i]);
     for (Child& child : children[i]) child.parent = static_cast<int>(i);
   });
   SelectBeam(std::move(children), frame);
 }
 
 void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePairings& frame,
-                                  const PairingIndex& index, std::vector<Child>* children) const {
+                                  const HistoryCandidates& history_candidates,
+                                  std::vector<Child>* children) const {
   const CostParameters& cp = parameters_;
   const KineticModel model = cp.model;
   const ConfigurationNode* grand = parent.parent.get();
@@ -292,18 +352,13 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
   // Step 1: present objects -> pairings, by alpha rho + gamma f_k; a row
   // that takes its miss option becomes O and pays the switch penalty.
   std::vector<int> row_slot;
-  std::vector<KineticPosition> predicted;
+  std::vector<const HistoryCandidates::Entry*> row_entry;
   for (size_t s = 0; s < parent.slots.size(); ++s) {
     const int32_t previous = parent.slots[s];
     if (previous == kDummy) continue;
-    const KineticPosition last = KineticPositionOf(model, *parent.frame, previous);
-    KineticPosition prediction = last;
-    if (smooth && grand != nullptr) {
-      const int32_t older = SlotAt(grand->slots, s);
-      if (older != kDummy) prediction = 2.0 * last - KineticPositionOf(model, *grand->frame, older);
-    }
+    const int32_t older = smooth && grand != nullptr ? SlotAt(grand->slots, s) : kDummy;
     row_slot.push_back(static_cast<int>(s));
-    predicted.push_back(prediction);
+    row_entry.push_back(&history_candidates.Find(previous, older));
   }
   const int rows = static_cast<int>(row_slot.size());
   struct Candidate {
@@ -312,9 +367,9 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
   };
   std::vector<Candidate> candidates;
   for (int r = 0; r < rows; ++r) {
-    index.VisitNear(predicted[r], cp.kinetic_threshold, [&](int p, double deviation) {
+    for (const auto& [p, deviation] : row_entry[r]->near) {
       candidates.push_back({r, p, cp.alpha * frame.pairings[p].cost + cp.gamma * deviation});
-    });
+    }
   }
   // Objects choose pairings independently, so the plain assignment happily
   // puts two objects on one blob. Blob prices (a Lagrangian relaxation of
@@ -382,7 +437,9 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
       right_used[frame.pairings[p].right] = 1;
       ++present;
       rho_sum += frame.pairings[p].cost;
-      deviation_sum += KineticDistance(model, index.position(p), predicted[r]);
+      for (const auto& [q, deviation] : row_entry[r]->near) {
+        if (q == p) deviation_sum += deviation;
+      }
     }
     if (!SharingAllowed(settings_.blob_sharing, frame, base)) continue;
 

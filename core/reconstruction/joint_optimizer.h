@@ -12,7 +12,7 @@
 
 namespace swarmtrack {
 
-class PairingIndex;
+class HistoryCandidates;
 
 // The search settings of the optimizer (section "Cost function and
 // optimization method" of the paper plus the N-scan commit).
@@ -81,7 +81,8 @@ class JointOptimizer {
   void StartFirstFrame(const std::shared_ptr<const FramePairings>& frame);
   void ExpandFrame(const std::shared_ptr<const FramePairings>& frame);
   void ExpandParent(const ConfigurationNode& parent, const FramePairings& frame,
-                    const PairingIndex& index, std::vector<Child>* children) const;
+                    const HistoryCandidates& history_candidates,
+                    std::vector<Child>* children) const;
   void SelectBeam(std::vector<std::vector<Child>> children_per_parent,
                   const std::shared_ptr<const FramePairings>& frame);
   void CommitReadyFrames();

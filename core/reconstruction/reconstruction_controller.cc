@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 
 namespace swarmtrack {
@@ -94,6 +95,7 @@ void ReconstructionController::SetStopToken(StopToken token) { stop_ = std::move
 
 RunStatus ReconstructionController::Run() {
   const Clock::time_point start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
   tracks_ = TrackSet();
   stats_ = ReconstructionStats();
   open_tracks_.clear();
@@ -126,6 +128,7 @@ RunStatus ReconstructionController::Run() {
     error_code_ = ErrorCode::kInternal;
   }
   stats_.seconds = SecondsSince(start);
+  stats_.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return status_;
 }
 

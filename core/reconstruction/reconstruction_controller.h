@@ -38,6 +38,7 @@ struct ReconstructionStats {
   int64_t peak_live_nodes = 0;   // most configuration nodes alive at once
   int64_t forced_commits = 0;    // frames committed by the delay L, not by agreement
   double seconds = 0;            // wall time of Run()
+  double cpu_seconds = 0;        // process CPU time of Run() (all threads)
   double max_frame_seconds = 0;  // slowest frame
 };
 
