@@ -1,11 +1,13 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
 #include "core/calibration/rig_io.h"
+#include "core/evaluation/baselines.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/error.h"
 #include "core/reconstruction/frame_source.h"
 #include "core/reconstruction/reconstruction_controller.h"
+#include "core/tracks/tracks_csv.h"
 
 #include <cmath>
 #include <fstream>
@@ -70,6 +72,7 @@ int RunReconstructCommand(int argc, char** argv) {
   std::string rig_path, left_path, right_path, out_path;
   std::string kinetic = KineticModelName(options.kinetic_model);
   std::string sharing = BlobSharingName(options.blob_sharing);
+  std::string method = "joint";
   bool progress = false, stats = false;
   ArgParser args("reconstruct",
                  "Reconstruct trajectories from two cameras' detections by joint stereo "
@@ -78,6 +81,10 @@ int RunReconstructCommand(int argc, char** argv) {
   args.Required("--left", &left_path, "CSV", "left camera detections");
   args.Required("--right", &right_path, "CSV", "right camera detections");
   args.Required("--out", &out_path, "CSV", "output tracks");
+  args.AddChoice("--method", &method, {"joint", "rt", "tr", "trs"},
+                 "joint (the paper's method) or a baseline of core/evaluation with its "
+                 "default options: rt, tr, trs (metric rigs only; reconstruction options "
+                 "are ignored)");
   args.AddChoice("--kinetic", &kinetic, {"nn", "sm", "imnn", "imsm"},
                  "kinetic model: nn/sm in 3D, imnn/imsm on the image planes (F only)");
   args.Add("--epipolar-threshold", &options.epipolar_threshold_px, "PX",
@@ -136,6 +143,17 @@ int RunReconstructCommand(int argc, char** argv) {
               << " holds only F (weak calibration); --kinetic " << kinetic
               << " needs 3D: use --kinetic imnn or imsm\n";
     return kExitUsage;
+  }
+  if (method != "joint") {
+    const DetectionSequence left = ReadDetectionsCsv(left_path);
+    const DetectionSequence right = ReadDetectionsCsv(right_path);
+    const TrackSet tracks = method == "rt"   ? ReconstructRt(left, right, rig, RtOptions())
+                            : method == "tr" ? ReconstructTr(left, right, rig, TrOptions())
+                                             : ReconstructTrs(left, right, rig, TrsOptions());
+    WriteTracksCsv(out_path, tracks);
+    std::cout << "reconstructed " << tracks.size() << " tracks (" << method << ") -> " << out_path
+              << "\n";
+    return kExitSuccess;
   }
   DetectionCsvSource source(left_path, right_path);
   ReconstructionController controller(rig, options, &source);

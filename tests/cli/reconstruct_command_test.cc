@@ -88,6 +88,16 @@ TEST_F(ReconstructCommandTest, WritesTracksThatTheReaderAccepts) {
   EXPECT_TRUE(tracks.CheckInvariants().empty());
 }
 
+TEST_F(ReconstructCommandTest, BaselineMethods) {
+  for (const std::string method : {"rt", "tr", "trs"}) {
+    const fs::path out = dir_ / ("tracks_" + method + ".csv");
+    const Output output =
+        RunReconstruct(Inputs() + " --out \"" + out.string() + "\" --method " + method);
+    ASSERT_EQ(output.exit_code, 0) << method << ": " << output.err;
+    EXPECT_FALSE(ReadTracksCsv(out.string()).empty()) << method;
+  }
+}
+
 TEST_F(ReconstructCommandTest, BadOptionsAndInputsExitWithUsageCode) {
   const std::string out = " --out \"" + (dir_ / "bad.csv").string() + "\"";
   EXPECT_EQ(RunReconstruct(Inputs() + out + " --configurations 0").exit_code, 2);
