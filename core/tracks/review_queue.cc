@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <tuple>
-#include <unordered_map>
 
 namespace swarmtrack {
 namespace {
@@ -50,7 +49,8 @@ double InsideScore(const TrackPoint& point, const StereoRig* rig, const Eigen::V
 }
 
 // Kinetic deviation at points[i] (the paper's E_k), in units of its eps_k; NaN when undefined.
-double KineticScore(const Track& track, size_t i, const ReviewOptions& options) {
+double KineticScore(const Track& track, size_t i, const ReviewOptions& options, bool* in_image) {
+  *in_image = false;
   const int needed = options.kinetic_model == ReviewKineticModel::kNearestNeighbor ? 1 : 2;
   if (i < static_cast<size_t>(needed)) return std::nan("");
   for (int j = 1; j <= needed; ++j) {
@@ -66,6 +66,7 @@ double KineticScore(const Track& track, size_t i, const ReviewOptions& options) 
     return deviation(p0.position, p1.position, p2.position) / options.eps_k;
   }
   double score = std::nan("");
+  *in_image = true;
   if (p0.HasLeft() && p1.HasLeft() && p2.HasLeft()) {
     score = deviation(p0.left, p1.left, p2.left) / options.eps_k_px;
   }
@@ -76,113 +77,122 @@ double KineticScore(const Track& track, size_t i, const ReviewOptions& options) 
   return score;
 }
 
+// A per-frame finding before runs are merged; described only if it survives.
+struct RawItem {
+  ReviewKind kind;
+  FrameIndex frame;
+  TrackId a, b;   // b = a for one-track items
+  double score;   // the rank
+  double value;   // what was measured: deviation, error (px) or distance
+  bool in_image;  // value is in pixels (points without 3D)
+};
+
 // Keeps the worst item of each run of consecutive frames with the same kind and tracks.
-std::vector<ReviewItem> MergeRuns(std::vector<ReviewItem> items) {
-  std::sort(items.begin(), items.end(), [](const ReviewItem& a, const ReviewItem& b) {
-    return std::tie(a.kind, a.track_ids, a.frame) < std::tie(b.kind, b.track_ids, b.frame);
+std::vector<RawItem> MergeRuns(std::vector<RawItem> items) {
+  std::sort(items.begin(), items.end(), [](const RawItem& x, const RawItem& y) {
+    return std::tie(x.kind, x.a, x.b, x.frame) < std::tie(y.kind, y.a, y.b, y.frame);
   });
-  std::vector<ReviewItem> merged;
+  std::vector<RawItem> merged;
   FrameIndex run_end = 0;
-  for (ReviewItem& item : items) {
-    if (!merged.empty() && merged.back().kind == item.kind &&
-        merged.back().track_ids == item.track_ids && item.frame == run_end + 1) {
+  for (const RawItem& item : items) {
+    if (!merged.empty() && merged.back().kind == item.kind && merged.back().a == item.a &&
+        merged.back().b == item.b && item.frame == run_end + 1) {
       run_end = item.frame;
-      if (item.score > merged.back().score) merged.back() = std::move(item);
+      if (item.score > merged.back().score) merged.back() = item;
       continue;
     }
     run_end = item.frame;
-    merged.push_back(std::move(item));
+    merged.push_back(item);
   }
   return merged;
 }
 
-struct CellKey {
-  int64_t x, y, z;
-  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct CellHash {
-  size_t operator()(const CellKey& k) const {
-    return static_cast<size_t>(k.x * 73856093) ^ static_cast<size_t>(k.y * 19349663) ^
-           static_cast<size_t>(k.z * 83492791);
+ReviewItem Describe(const RawItem& raw) {
+  ReviewItem item;
+  item.kind = raw.kind;
+  item.frame = raw.frame;
+  item.score = raw.score;
+  item.track_ids =
+      raw.a == raw.b ? std::vector<TrackId>{raw.a} : std::vector<TrackId>{raw.a, raw.b};
+  const std::string name = "track " + std::to_string(raw.a);
+  const char* unit = raw.in_image ? " px" : "";
+  switch (raw.kind) {
+    case ReviewKind::kKineticOutlier:
+      item.description = name + " jumps " + Format("%.3g", raw.value) + unit + " (" +
+                         Format("%.2f", raw.score) + " x eps_k) at frame " +
+                         std::to_string(raw.frame);
+      break;
+    case ReviewKind::kReprojectionError:
+      item.description = name + " reprojects " + Format("%.2f", raw.value) +
+                         " px from its image positions at frame " + std::to_string(raw.frame);
+      break;
+    case ReviewKind::kCloseApproach:
+      item.description = "tracks " + Ids(item.track_ids) + " come within " +
+                         Format("%.3g", raw.value) + unit + " at frame " +
+                         std::to_string(raw.frame) + ": a possible identity swap";
+      break;
+    default:
+      break;
   }
-};
+  return item;
+}
 
-// An entry of one frame's spatial grid.
+// An entry of one frame's sweep: a track's point and its sort key.
 struct Present {
   TrackId id;
   const TrackPoint* point;
+  double key;  // x of the 3D point, or of the left image position
 };
 
+// Pairs closer than `threshold` among `present` (sorted by key): a sweep
+// over the key, so each frame costs O(n log n + close pairs in the window).
+template <typename Distance, typename Report>
+void SweepPairs(std::vector<Present>* present, double threshold, Distance distance, Report report) {
+  std::sort(present->begin(), present->end(),
+            [](const Present& a, const Present& b) { return a.key < b.key; });
+  for (size_t i = 0; i < present->size(); ++i) {
+    for (size_t j = i + 1; j < present->size() && (*present)[j].key - (*present)[i].key < threshold;
+         ++j) {
+      const double d = distance(*(*present)[i].point, *(*present)[j].point);
+      if (d < threshold) report((*present)[i], (*present)[j], d);
+    }
+  }
+}
+
 void FindCloseApproaches(const TrackSet& tracks, const ReviewOptions& options,
-                         std::vector<ReviewItem>* items) {
+                         std::vector<RawItem>* items) {
   const FrameIndex last = tracks.MaxFrame();
   if (last < 0) return;
-  std::vector<std::vector<Present>> frames(static_cast<size_t>(last) + 1);
+  std::vector<std::vector<Present>> in_3d(static_cast<size_t>(last) + 1);
+  std::vector<std::vector<Present>> in_2d(static_cast<size_t>(last) + 1);
   for (const Track& track : tracks.tracks()) {
-    for (const TrackPoint& point : track.points) frames[point.frame].push_back({track.id, &point});
+    for (const TrackPoint& point : track.points) {
+      if (point.HasPosition()) {
+        in_3d[point.frame].push_back({track.id, &point, point.position.x()});
+      } else if (point.HasLeft() && point.HasRight()) {
+        in_2d[point.frame].push_back({track.id, &point, point.left.x()});
+      }
+    }
   }
-  const auto report = [&](const Present& a, const Present& b, FrameIndex frame, double distance,
-                          double threshold, const char* unit) {
-    ReviewItem item;
-    item.kind = ReviewKind::kCloseApproach;
-    item.frame = frame;
-    item.track_ids = {std::min(a.id, b.id), std::max(a.id, b.id)};
-    item.score = threshold / std::max(distance, 1e-3 * threshold);
-    item.description = "tracks " + Ids(item.track_ids) + " come within " +
-                       Format("%.3g", distance) + unit + ": a possible identity swap";
-    items->push_back(std::move(item));
-  };
-  std::unordered_map<CellKey, std::vector<size_t>, CellHash> grid;
   for (FrameIndex frame = 0; frame <= last; ++frame) {
-    const std::vector<Present>& present = frames[frame];
-    grid.clear();
-    const double cell = options.close_distance;
-    // 3D points through the grid.
-    for (size_t i = 0; i < present.size(); ++i) {
-      const TrackPoint& p = *present[i].point;
-      if (!p.HasPosition()) continue;
-      const CellKey key{static_cast<int64_t>(std::floor(p.position.x() / cell)),
-                        static_cast<int64_t>(std::floor(p.position.y() / cell)),
-                        static_cast<int64_t>(std::floor(p.position.z() / cell))};
-      for (int64_t dx = -1; dx <= 1; ++dx) {
-        for (int64_t dy = -1; dy <= 1; ++dy) {
-          for (int64_t dz = -1; dz <= 1; ++dz) {
-            const auto it = grid.find({key.x + dx, key.y + dy, key.z + dz});
-            if (it == grid.end()) continue;
-            for (size_t j : it->second) {
-              const double distance = (present[j].point->position - p.position).norm();
-              if (distance < options.close_distance) {
-                report(present[j], present[i], frame, distance, options.close_distance, "");
-              }
-            }
-          }
-        }
-      }
-      grid[key].push_back(i);
-    }
-    // Points without 3D: close in both images (left-image grid).
-    grid.clear();
-    const double cell_px = options.close_distance_px;
-    for (size_t i = 0; i < present.size(); ++i) {
-      const TrackPoint& p = *present[i].point;
-      if (p.HasPosition() || !p.HasLeft() || !p.HasRight()) continue;
-      const CellKey key{static_cast<int64_t>(std::floor(p.left.x() / cell_px)),
-                        static_cast<int64_t>(std::floor(p.left.y() / cell_px)), 0};
-      for (int64_t dx = -1; dx <= 1; ++dx) {
-        for (int64_t dy = -1; dy <= 1; ++dy) {
-          const auto it = grid.find({key.x + dx, key.y + dy, 0});
-          if (it == grid.end()) continue;
-          for (size_t j : it->second) {
-            const TrackPoint& q = *present[j].point;
-            const double distance = std::max((q.left - p.left).norm(), (q.right - p.right).norm());
-            if (distance < options.close_distance_px) {
-              report(present[j], present[i], frame, distance, options.close_distance_px, " px");
-            }
-          }
-        }
-      }
-      grid[key].push_back(i);
-    }
+    const auto report = [&](bool in_image, double threshold) {
+      return [=](const Present& p, const Present& q, double distance) {
+        items->push_back({ReviewKind::kCloseApproach, frame, std::min(p.id, q.id),
+                          std::max(p.id, q.id), threshold / std::max(distance, 1e-3 * threshold),
+                          distance, in_image});
+      };
+    };
+    SweepPairs(
+        &in_3d[frame], options.close_distance,
+        [](const TrackPoint& p, const TrackPoint& q) { return (p.position - q.position).norm(); },
+        report(false, options.close_distance));
+    // Points without 3D: close in both images.
+    SweepPairs(
+        &in_2d[frame], options.close_distance_px,
+        [](const TrackPoint& p, const TrackPoint& q) {
+          return std::max((p.left - q.left).norm(), (p.right - q.right).norm());
+        },
+        report(true, options.close_distance_px));
   }
 }
 
@@ -257,7 +267,7 @@ std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig
     last_frame = std::max(last_frame, track.LastFrame());
   }
 
-  std::vector<ReviewItem> runs;    // merged per run of frames
+  std::vector<RawItem> runs;       // merged per run of frames
   std::vector<ReviewItem> single;  // one per track
   const bool metric = rig != nullptr && rig->HasMetric();
   for (const Track& track : tracks.tracks()) {
@@ -290,11 +300,11 @@ std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig
     }
     for (size_t i = 0; i < track.size(); ++i) {
       const TrackPoint& point = track.points[i];
-      const double kinetic = KineticScore(track, i, options);
+      bool in_image = false;
+      const double kinetic = KineticScore(track, i, options, &in_image);
       if (kinetic > 1) {
-        add(&runs, ReviewKind::kKineticOutlier, point.frame, kinetic,
-            name + " jumps " + Format("%.2f", kinetic) + " x eps_k at frame " +
-                std::to_string(point.frame));
+        runs.push_back({ReviewKind::kKineticOutlier, point.frame, track.id, track.id, kinetic,
+                        kinetic * (in_image ? options.eps_k_px : options.eps_k), in_image});
       }
       if (metric && point.HasPosition() && !point.HasFlag(kFlagInterpolated) &&
           rig->left.IsInFront(point.position) && rig->right.IsInFront(point.position)) {
@@ -304,15 +314,15 @@ std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig
           error = std::max(error, (rig->right.Project(point.position) - point.right).norm());
         }
         if (error > options.max_reprojection_px) {
-          add(&runs, ReviewKind::kReprojectionError, point.frame,
-              error / options.max_reprojection_px,
-              name + " reprojects " + Format("%.2f", error) + " px from its image positions");
+          runs.push_back({ReviewKind::kReprojectionError, point.frame, track.id, track.id,
+                          error / options.max_reprojection_px, error, true});
         }
       }
     }
   }
   FindCloseApproaches(tracks, options, &runs);
-  std::vector<ReviewItem> items = MergeRuns(std::move(runs));
+  std::vector<ReviewItem> items;
+  for (const RawItem& raw : MergeRuns(std::move(runs))) items.push_back(Describe(raw));
   items.insert(items.end(), std::make_move_iterator(single.begin()),
                std::make_move_iterator(single.end()));
   std::sort(items.begin(), items.end(), [](const ReviewItem& a, const ReviewItem& b) {

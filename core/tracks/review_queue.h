@@ -72,7 +72,7 @@ struct ReviewOptions {
 // Finds the suspicious places, ranked by score (highest first; ties by
 // frame, then kind). The rig (may be null) gives image borders and
 // reprojection errors. Throws Error(kInvalidArgument) for invalid options.
-// Cost: linear in the points, with a spatial grid for close approaches.
+// Cost: linear in the points, plus a per-frame sweep for close approaches.
 std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig* rig,
                                          const ReviewOptions& options);
 
