@@ -1,15 +1,17 @@
 #include "app/gui_main.h"
 
-#include <cstdlib>
-#include <iostream>
+#include "app/main_window.h"
+#include "app/version.h"
+#include "widgets/document.h"
+#include "widgets/vtk_view_widget.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
 
-#include "app/main_window.h"
-#include "app/version.h"
-#include "widgets/vtk_view_widget.h"
+#include <cstdlib>
+#include <iostream>
 
 namespace swarmtrack {
 namespace {
@@ -44,14 +46,31 @@ int RunGui(int argc, char** argv) {
   QCommandLineOption exit_after("exit-after", "Close the window after <ms> milliseconds.", "ms");
   QCommandLineOption screenshot("screenshot", "Save the window to <file> once shown, then quit.",
                                 "file");
+  QCommandLineOption open_demo("open-demo",
+                               "Open the built-in demo (generated on first use) at start.");
+  QCommandLineOption frame("frame", "Show frame <n> once data is open.", "n");
+  QCommandLineOption speed_colors("color-by-speed", "Colour the 3D tracks by speed.");
+  QCommandLineOption hover_track(
+      "hover-track", "Show track <id> as hovered in the left view (for documentation).", "id");
   parser.addOption(exit_after);
   parser.addOption(screenshot);
+  parser.addOption(open_demo);
+  parser.addOption(frame);
+  parser.addOption(speed_colors);
+  parser.addOption(hover_track);
   parser.process(app);
 
   MainWindow window;
+  if (parser.isSet(screenshot)) window.resize(1600, 1000);
   window.show();
 
-  if (parser.isSet(screenshot)) {
+  if (parser.isSet(speed_colors)) {
+    if (QAction* action = window.findChild<QAction*>("ColorBySpeedAction"))
+      action->setChecked(true);
+  }
+  const int start_frame = parser.value(frame).toInt();
+  auto take_screenshot = [&window, &parser, &screenshot] {
+    if (!parser.isSet(screenshot)) return;
     const QString path = parser.value(screenshot);
     // Give the GL view a few frames to render before grabbing.
     QTimer::singleShot(1500, &window, [&window, path] {
@@ -62,6 +81,31 @@ int RunGui(int argc, char** argv) {
       }
       window.close();
     });
+  };
+  if (parser.isSet(open_demo)) {
+    QObject::connect(&window, &MainWindow::demoOpened, &window,
+                     [&window, &parser, &hover_track, take_screenshot, start_frame](bool ok) {
+                       if (ok) window.document()->setCurrentFrame(start_frame);
+                       if (ok && parser.isSet(hover_track)) {
+                         Document* document = window.document();
+                         const Track* track =
+                             document->tracks().Find(parser.value(hover_track).toLongLong());
+                         const TrackPoint* point = track ? track->At(start_frame) : nullptr;
+                         if (point && point->HasLeft()) {
+                           HoverTarget hover;
+                           hover.kind = HoverTarget::Kind::kTrack;
+                           hover.view = View::kLeft;
+                           hover.track = track->id;
+                           hover.pixel = QPointF(point->left.x(), point->left.y());
+                           document->setSelection({track->id});
+                           document->setHover(hover);
+                         }
+                       }
+                       take_screenshot();
+                     });
+    QTimer::singleShot(0, &window, &MainWindow::openDemo);
+  } else {
+    take_screenshot();
   }
   if (parser.isSet(exit_after)) {
     bool ok = false;

@@ -5,7 +5,9 @@
 #include "core/io/detections.h"
 #include "core/io/error.h"
 #include "core/io/video_source.h"
+#include "core/simulation/demo_dataset.h"
 #include "core/tracks/tracks_csv.h"
+#include "widgets/background_task.h"
 #include "widgets/document.h"
 #include "widgets/rig_display.h"
 #include "widgets/scene_view.h"
@@ -20,6 +22,7 @@
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -29,9 +32,11 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QUndoStack>
 #include <opencv2/core/version.hpp>
@@ -142,6 +147,15 @@ void MainWindow::createMenus() {
       if (!path.isEmpty()) openDetections(view, path);
     });
   }
+  QAction* demo = file_menu->addAction(tr("Open &Demo"), this, &MainWindow::openDemo);
+  demo->setObjectName("OpenDemoAction");
+  demo->setToolTip(
+      tr("A simulated swarm of 150 objects over 200 frames, with its calibration "
+         "and ground truth; generated on first use"));
+  file_menu->addAction(tr("Open &Simulation Folder..."), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Simulation Folder"));
+    if (!dir.isEmpty()) openSimulationFolder(dir);
+  });
   recent_menu_ = file_menu->addMenu(tr("Open &Recent"));
   recent_menu_->setObjectName("RecentMenu");
   rebuildRecentMenu();
@@ -424,6 +438,86 @@ bool MainWindow::openProject(const QString& left_source, const QString& right_so
   return true;
 }
 
+bool MainWindow::openSimulationFolder(const QString& dir) {
+  const QDir folder(dir);
+  StereoRig rig;
+  std::shared_ptr<FrameSource> left, right;
+  DetectionSequence left_detections, right_detections;
+  TrackSet truth;
+  // Everything is read before anything is replaced.
+  const bool ok = tryLoad(tr("open the simulation folder"), dir, [&] {
+    rig = ReadRig(ToPath(folder.filePath("rig.yml")));
+    if (folder.exists("left")) {
+      left = OpenFrameSource(ToPath(folder.filePath("left")));
+      right = OpenFrameSource(ToPath(folder.filePath("right")));
+    }
+    left_detections = ReadDetectionsCsv(ToPath(folder.filePath("left.csv")));
+    right_detections = ReadDetectionsCsv(ToPath(folder.filePath("right.csv")));
+    truth = ReadTracksCsv(ToPath(folder.filePath("truth.csv")));
+  });
+  if (!ok) return false;
+  document_->setRig(std::move(rig), folder.filePath("rig.yml"));
+  scene_view_->setUnits(ToQString(document_->rig()->units));
+  document_->setFrameSources(std::move(left), std::move(right));
+  document_->loadDetections(View::kLeft, std::move(left_detections));
+  document_->loadDetections(View::kRight, std::move(right_detections));
+  document_->loadGroundTruth(truth);
+  document_->loadTracks(std::move(truth));
+  project_name_ = tr("%1 (ground truth shown as tracks)").arg(folder.dirName());
+  updateWindowTitle();
+  addRecentFile("simulation", dir);
+  return true;
+}
+
+QString MainWindow::demoDirectory() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("demo");
+}
+
+void MainWindow::openDemo() {
+  if (demo_task_ && demo_task_->isRunning()) return;
+  if (!demo_task_) {
+    demo_task_ = new BackgroundTask(this);
+    connect(demo_task_, &BackgroundTask::finished, this, &MainWindow::demoFinished);
+  }
+  const QString dir = demoDirectory();
+  auto* dialog = new QProgressDialog(tr("Preparing the demo..."), tr("Cancel"), 0, 0, this);
+  dialog->setObjectName("DemoProgress");
+  dialog->setWindowTitle(tr("Open Demo"));
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setMinimumDuration(300);
+  dialog->setWindowModality(Qt::WindowModal);
+  demo_dialog_ = dialog;
+  connect(dialog, &QProgressDialog::canceled, demo_task_, &BackgroundTask::cancel);
+  connect(demo_task_, &BackgroundTask::progress, dialog,
+          [dialog](const QString& stage, qint64 done, qint64 total, const QString&, double,
+                   double seconds_left) {
+            dialog->setMaximum(static_cast<int>(total));
+            dialog->setValue(static_cast<int>(done));
+            QString text = tr("Generating the demo: %1 %2 of %3").arg(stage).arg(done).arg(total);
+            if (seconds_left >= 0) text += tr(" (%1 s left)").arg(qRound(seconds_left));
+            dialog->setLabelText(text);
+          });
+  statusBar()->showMessage(tr("Preparing the demo in %1...").arg(dir));
+  demo_task_->start([path = ToPath(dir)](const ProgressCallback& progress, const StopToken& stop) {
+    DemoDataset dataset;
+    return EnsureDemoDataset(path, DemoDatasetOptions(), &dataset, progress, stop);
+  });
+}
+
+void MainWindow::demoFinished(RunStatus status, const QString& error) {
+  if (demo_dialog_) demo_dialog_->close();
+  bool ok = false;
+  if (status == RunStatus::kSuccess) {
+    ok = openSimulationFolder(demoDirectory());
+  } else if (status == RunStatus::kFailed) {
+    showError(tr("Could not generate the demo"),
+              tr("Could not generate the demo in\n%1\n\n%2").arg(demoDirectory(), error));
+  } else {
+    statusBar()->showMessage(tr("Demo generation cancelled."), 5000);
+  }
+  emit demoOpened(ok);
+}
+
 void MainWindow::newProjectDialog() {
   QDialog dialog(this);
   dialog.setWindowTitle(tr("New Project"));
@@ -487,6 +581,8 @@ void MainWindow::rebuildRecentMenu() {
     connect(action, &QAction::triggered, this, [this, kind, path] {
       if (kind == "calibration") {
         openCalibration(path);
+      } else if (kind == "simulation") {
+        openSimulationFolder(path);
       } else if (kind == "tracks") {
         openTracks(path);
       } else if (kind == "truth") {

@@ -1,8 +1,11 @@
 #pragma once
 
 #include "core/geometry/stereo_rig.h"
+#include "core/io/progress.h"
 
 #include <QMainWindow>
+#include <QPointer>
+#include <QProgressDialog>
 
 #include <functional>
 
@@ -14,6 +17,7 @@ class QUndoStack;
 
 namespace swarmtrack {
 
+class BackgroundTask;
 class Document;
 class RigDisplay;
 class SceneView;
@@ -53,6 +57,17 @@ class MainWindow : public QMainWindow {
   // Left and right videos or image folders plus a calibration, all or nothing.
   bool openProject(const QString& left_source, const QString& right_source,
                    const QString& calibration);
+  // A simulation folder (formats.md): rig, frames, detections and ground
+  // truth. Until a reconstruction has run, the ground truth is also shown as
+  // the tracks, and the title says so.
+  bool openSimulationFolder(const QString& dir);
+  // Generates the built-in demo on first use (in a worker thread, with a
+  // progress dialog and Cancel), then opens it. demoOpened() tells the end.
+  void openDemo();
+  static QString demoDirectory();
+
+ signals:
+  void demoOpened(bool ok);
 
  public slots:
   void showAbout();
@@ -76,6 +91,7 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QString& kind, const QString& path);
   void rebuildRecentMenu();
   void newProjectDialog();
+  void demoFinished(RunStatus status, const QString& error);
 
   Document* document_ = nullptr;
   SceneView* scene_view_ = nullptr;
@@ -88,6 +104,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* table_dock_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QString project_name_;
+  BackgroundTask* demo_task_ = nullptr;
+  QPointer<QProgressDialog> demo_dialog_;
 };
 
 }  // namespace swarmtrack

@@ -15,7 +15,8 @@ add_library(swarmtrack_widgets STATIC
   image_overlays.cc
   image_view.cc
   stereo_view_panel.cc
-  rig_display.cc)
+  rig_display.cc
+  background_task.cc)
 add_library(SwarmTrack::widgets ALIAS swarmtrack_widgets)
 swarmtrack_set_compile_options(swarmtrack_widgets)
 target_link_libraries(swarmtrack_widgets PUBLIC

@@ -157,10 +157,10 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
   scalar_bar_ = vtkSmartPointer<vtkScalarBarActor>::New();
   scalar_bar_->SetLookupTable(speed_lut_);
   scalar_bar_->SetNumberOfLabels(5);
-  scalar_bar_->SetMaximumWidthInPixels(70);
+  scalar_bar_->SetMaximumWidthInPixels(90);
   scalar_bar_->SetMaximumHeightInPixels(300);
-  scalar_bar_->SetPosition(0.90, 0.1);
-  scalar_bar_->SetWidth(0.08);
+  scalar_bar_->SetPosition(0.84, 0.08);
+  scalar_bar_->SetWidth(0.14);
   scalar_bar_->SetHeight(0.5);
   scalar_bar_->UnconstrainedFontSizeOn();
   scalar_bar_->GetTitleTextProperty()->SetFontSize(13);

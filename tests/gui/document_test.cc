@@ -1,16 +1,25 @@
 // The Document, its undo command and the track table model, without GL.
 #include "widgets/document.h"
 
+#include "core/io/error.h"
 #include "tests/gui/gui_fixture.h"
+#include "widgets/background_task.h"
 #include "widgets/point_grid.h"
 #include "widgets/track_style.h"
 #include "widgets/track_table_model.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
+#include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 namespace swarmtrack {
 namespace {
@@ -193,6 +202,71 @@ TEST(TrackTableModel, FollowsUndo) {
   EXPECT_EQ(model.rowCount(), 0);
   document.undoStack()->undo();
   EXPECT_EQ(model.rowCount(), 5);
+}
+
+// Work that reports each of `steps` units and checks the stop token.
+BackgroundTask::Work CountingWork(int steps, std::atomic<int>* done) {
+  return [steps, done](const ProgressCallback& progress, const StopToken& stop) {
+    for (int i = 0; i < steps; ++i) {
+      if (stop.StopRequested()) return RunStatus::kCancelled;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      ++*done;
+      progress({"count", i + 1, steps, ""});
+    }
+    return RunStatus::kSuccess;
+  };
+}
+
+TEST(BackgroundTask, ForwardsProgressAndFinishesWhileTheEventLoopRuns) {
+  BackgroundTask task;
+  std::atomic<int> done{0};
+  QSignalSpy progress(&task, &BackgroundTask::progress);
+  QSignalSpy finished(&task, &BackgroundTask::finished);
+  QElapsedTimer clock;
+  qint64 last_tick = 0, longest_gap = 0;
+  QTimer timer;
+  timer.setInterval(10);
+  QObject::connect(&timer, &QTimer::timeout, [&] {
+    longest_gap = std::max(longest_gap, clock.elapsed() - last_tick);
+    last_tick = clock.elapsed();
+  });
+  clock.start();
+  timer.start();
+  ASSERT_TRUE(task.start(CountingWork(40, &done)));
+  EXPECT_FALSE(task.start(CountingWork(1, &done))) << "one run at a time";
+  ASSERT_TRUE(finished.wait(10000));
+  EXPECT_EQ(finished.at(0).at(0).value<RunStatus>(), RunStatus::kSuccess);
+  EXPECT_EQ(done.load(), 40);
+  EXPECT_EQ(progress.count(), 40) << "every report arrives, before finished()";
+  EXPECT_EQ(progress.last().at(1).toLongLong(), 40);
+  EXPECT_LE(longest_gap, 100) << "the GUI thread kept answering";
+  EXPECT_FALSE(task.isRunning());
+}
+
+TEST(BackgroundTask, CancelStopsTheWorkSoon) {
+  BackgroundTask task;
+  std::atomic<int> done{0};
+  QSignalSpy finished(&task, &BackgroundTask::finished);
+  ASSERT_TRUE(task.start(CountingWork(100000, &done)));
+  QTest::qWait(50);
+  QElapsedTimer clock;
+  clock.start();
+  task.cancel();
+  ASSERT_TRUE(finished.wait(2000));
+  EXPECT_LT(clock.elapsed(), 1000);
+  EXPECT_EQ(finished.at(0).at(0).value<RunStatus>(), RunStatus::kCancelled);
+  EXPECT_LT(done.load(), 100000);
+}
+
+TEST(BackgroundTask, AnExceptionBecomesAFailureWithItsMessage) {
+  BackgroundTask task;
+  QSignalSpy finished(&task, &BackgroundTask::finished);
+  task.start([](const ProgressCallback&, const StopToken&) -> RunStatus {
+    throw Error(ErrorCode::kParse, "bad row", {"left.csv", 7, "x"});
+  });
+  ASSERT_TRUE(finished.wait(2000));
+  EXPECT_EQ(finished.at(0).at(0).value<RunStatus>(), RunStatus::kFailed);
+  EXPECT_TRUE(finished.at(0).at(1).toString().contains("left.csv:7"));
 }
 
 TEST(PointGrid, FindsTheNearestPointWithinTheRadius) {
