@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QLogValueAxis>
 #include <QPainter>
 #include <QPen>
 #include <QValueAxis>
@@ -29,14 +30,16 @@ constexpr int kTitleHeight = 44;
 struct Panel {
   QString title;
   double BenchmarkSummary::*metric;
-  bool unit_range;  // a ratio in [0, 1]
+  bool unit_range;         // a ratio in [0, 1]
+  bool log_scale = false;  // spans orders of magnitude (frames/s)
 };
 
 std::vector<Panel> PanelsFor(const std::string& experiment) {
   const Panel ct{"CT (correctness)", &BenchmarkSummary::ct, true};
   const Panel cp{"CP (completeness)", &BenchmarkSummary::cp, true};
   const Panel pr{"PR (precision)", &BenchmarkSummary::pr, true};
-  const Panel fps{"frames/s of the reconstruction", &BenchmarkSummary::frames_per_second, false};
+  const Panel fps{"frames/s of the reconstruction (log scale)",
+                  &BenchmarkSummary::frames_per_second, false, true};
   if (experiment == "scale") return {ct, cp, pr, fps};
   if (experiment == "length") {
     return {{"peak memory, MiB (VmHWM)", &BenchmarkSummary::peak_memory_mib, false},
@@ -64,7 +67,7 @@ QString ExperimentTitle(const std::string& experiment, const std::string& varian
   if (experiment == "scale") title = "Scale: v = 0.02, \u03b8 = 0.7";
   if (experiment == "length") title = "Length: N = 150, v = 0.02, \u03b8 = 0.7";
   if (title.isEmpty()) title = QString::fromStdString(experiment);
-  if (!variant.empty()) title += ", " + QString::fromStdString(variant);
+  if (!variant.empty()) title += ", " + QString::fromStdString(variant).replace("=", " = ");
   return title;
 }
 
@@ -110,7 +113,7 @@ void DrawPanel(const std::vector<const BenchmarkSummary*>& rows, const Panel& pa
 
   std::vector<std::string> order;
   std::map<std::string, QLineSeries*> series;
-  double x_min = INFINITY, x_max = -INFINITY, y_max = 0;
+  double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = 0;
   for (const BenchmarkSummary* row : rows) {
     if (row->runs == 0) continue;
     auto found = series.find(row->series);
@@ -126,28 +129,54 @@ void DrawPanel(const std::vector<const BenchmarkSummary*>& rows, const Panel& pa
     found->second->append(row->value, y);
     x_min = std::min(x_min, row->value);
     x_max = std::max(x_max, row->value);
+    y_min = std::min(y_min, y);
     y_max = std::max(y_max, y);
   }
   auto* x_axis = new QValueAxis();
-  auto* y_axis = new QValueAxis();
+  QAbstractAxis* y_axis = nullptr;
   x_axis->setTitleText(AxisTitle(parameter));
   if (!(x_max > x_min)) {
     x_min -= 1;
     x_max += 1;
   }
+  // Ticks on round multiples (1, 2 or 5 x 10^k), about five of them; the
+  // range is padded so the end points do not sit on the frame.
+  const double raw_step = (x_max - x_min) / 5;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw_step)));
+  double step = magnitude;
+  for (double factor : {1.0, 2.0, 5.0, 10.0}) {
+    if (factor * magnitude >= raw_step * 0.99) {
+      step = factor * magnitude;
+      break;
+    }
+  }
   const double pad = 0.03 * (x_max - x_min);
   x_axis->setRange(x_min - pad, x_max + pad);
-  x_axis->setTickCount(6);
-  x_axis->setLabelFormat(parameter == "speed" ? "%.3f"
-                                              : (parameter == "smoothness" ? "%.1f" : "%.0f"));
-  if (panel.unit_range) {
-    y_axis->setRange(0, 1);
-    y_axis->setTickCount(6);
-    y_axis->setLabelFormat("%.1f");
+  x_axis->setTickType(QValueAxis::TicksDynamic);
+  x_axis->setTickAnchor(0);
+  x_axis->setTickInterval(step);
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  x_axis->setLabelFormat(QString("%.%1f").arg(decimals));
+  if (panel.log_scale && y_min > 0) {
+    auto* axis = new QLogValueAxis();
+    axis->setBase(10);
+    axis->setRange(std::pow(10.0, std::floor(std::log10(y_min))),
+                   std::pow(10.0, std::ceil(std::log10(y_max))));
+    axis->setMinorTickCount(8);
+    axis->setLabelFormat("%g");
+    y_axis = axis;
   } else {
-    y_axis->setRange(0, y_max > 0 ? y_max * 1.1 : 1);
-    y_axis->applyNiceNumbers();
-    y_axis->setLabelFormat("%.0f");
+    auto* axis = new QValueAxis();
+    if (panel.unit_range) {
+      axis->setRange(0, 1);
+      axis->setTickCount(6);
+      axis->setLabelFormat("%.1f");
+    } else {
+      axis->setRange(0, y_max > 0 ? y_max * 1.1 : 1);
+      axis->applyNiceNumbers();
+      axis->setLabelFormat("%.0f");
+    }
+    y_axis = axis;
   }
   chart->addAxis(x_axis, Qt::AlignBottom);
   chart->addAxis(y_axis, Qt::AlignLeft);
