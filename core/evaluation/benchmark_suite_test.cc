@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-
 #include <unistd.h>
 
 namespace swarmtrack {
@@ -159,8 +158,7 @@ TEST(BenchmarkSuite, CsvFilesHaveTheDocumentedColumnsAndSummaryRoundTrips) {
   ASSERT_EQ(summaries.size(), 1u);
   EXPECT_EQ(summaries[0].runs, 2);
   EXPECT_NEAR(summaries[0].ct,
-              (controller.records()[0].metrics.ct + controller.records()[1].metrics.ct) / 2,
-              1e-12);
+              (controller.records()[0].metrics.ct + controller.records()[1].metrics.ct) / 2, 1e-12);
   WriteBenchmarkSummaryCsv(summary_path, summaries);
 
   CsvReader runs(runs_path);
