@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QTimer>
 
 #include <cstdlib>
@@ -58,6 +59,8 @@ int RunGui(int argc, char** argv) {
   parser.addOption(frame);
   parser.addOption(speed_colors);
   parser.addOption(hover_track);
+  QCommandLineOption statistics("statistics", "Raise the statistics dock.");
+  parser.addOption(statistics);
   parser.process(app);
 
   MainWindow window;
@@ -67,6 +70,13 @@ int RunGui(int argc, char** argv) {
   if (parser.isSet(speed_colors)) {
     if (QAction* action = window.findChild<QAction*>("ColorBySpeedAction"))
       action->setChecked(true);
+  }
+  if (parser.isSet(statistics)) {
+    // The statistics alone in the right dock area, wide enough to read.
+    if (QDockWidget* table = window.findChild<QDockWidget*>("TrackTableDock")) table->hide();
+    window.statisticsDock()->show();
+    window.statisticsDock()->raise();
+    window.resizeDocks({window.statisticsDock()}, {620}, Qt::Horizontal);
   }
   const int start_frame = parser.value(frame).toInt();
   auto take_screenshot = [&window, &parser, &screenshot] {

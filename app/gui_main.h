@@ -5,8 +5,8 @@ namespace swarmtrack {
 // Starts the GUI. Handles the GUI-only options: --exit-after MS (close the
 // window after MS milliseconds; used by tests) and --screenshot FILE (save
 // the window as a PNG once shown, then quit), --open-demo (open the built-in
-// demo at start; a screenshot then waits for it), --frame N and
-// --color-by-speed.
+// demo at start; a screenshot then waits for it), --frame N,
+// --color-by-speed, --hover-track ID and --statistics.
 int RunGui(int argc, char** argv);
 
 }  // namespace swarmtrack

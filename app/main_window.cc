@@ -11,6 +11,7 @@
 #include "widgets/document.h"
 #include "widgets/rig_display.h"
 #include "widgets/scene_view.h"
+#include "widgets/statistics_panel.h"
 #include "widgets/stereo_view_panel.h"
 #include "widgets/timeline_panel.h"
 #include "widgets/track_display.h"
@@ -112,6 +113,13 @@ void MainWindow::createDocks() {
   table_dock_->setObjectName("TrackTableDock");
   table_dock_->setWidget(track_table_);
   addDockWidget(Qt::RightDockWidgetArea, table_dock_);
+  statistics_dock_ = new QDockWidget(tr("Statistics"), this);
+  statistics_dock_->setObjectName("StatisticsDock");
+  statistics_ = new StatisticsPanel(document_, statistics_dock_);
+  statistics_dock_->setWidget(statistics_);
+  addDockWidget(Qt::RightDockWidgetArea, statistics_dock_);
+  tabifyDockWidget(table_dock_, statistics_dock_);
+  table_dock_->raise();
   resizeDocks({table_dock_}, {380}, Qt::Horizontal);
 }
 
@@ -293,6 +301,7 @@ void MainWindow::createViewMenu(QMenu* view_menu) {
   view_menu->addSeparator();
   view_menu->addAction(timeline_dock_->toggleViewAction());
   view_menu->addAction(table_dock_->toggleViewAction());
+  view_menu->addAction(statistics_dock_->toggleViewAction());
   QAction* full_screen = view_menu->addAction(tr("&Full Screen"));
   full_screen->setCheckable(true);
   full_screen->setShortcut(QKeySequence::FullScreen);

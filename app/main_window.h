@@ -21,6 +21,7 @@ class BackgroundTask;
 class Document;
 class RigDisplay;
 class SceneView;
+class StatisticsPanel;
 class StereoViewPanel;
 class TimelinePanel;
 class TrackDisplay;
@@ -43,6 +44,8 @@ class MainWindow : public QMainWindow {
   RigDisplay* rigDisplay() const { return rig_display_; }
   TimelinePanel* timeline() const { return timeline_; }
   TrackTablePanel* trackTable() const { return track_table_; }
+  StatisticsPanel* statistics() const { return statistics_; }
+  QDockWidget* statisticsDock() const { return statistics_dock_; }
   QUndoStack* undoStack() const;
 
   // "SwarmTrack 0.1.0" plus the Qt, VTK and OpenCV versions in use.
@@ -102,6 +105,8 @@ class MainWindow : public QMainWindow {
   TrackTablePanel* track_table_ = nullptr;
   QDockWidget* timeline_dock_ = nullptr;
   QDockWidget* table_dock_ = nullptr;
+  StatisticsPanel* statistics_ = nullptr;
+  QDockWidget* statistics_dock_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QString project_name_;
   BackgroundTask* demo_task_ = nullptr;

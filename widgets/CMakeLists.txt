@@ -16,11 +16,12 @@ add_library(swarmtrack_widgets STATIC
   image_view.cc
   stereo_view_panel.cc
   rig_display.cc
-  background_task.cc)
+  background_task.cc
+  statistics_panel.cc)
 add_library(SwarmTrack::widgets ALIAS swarmtrack_widgets)
 swarmtrack_set_compile_options(swarmtrack_widgets)
 target_link_libraries(swarmtrack_widgets PUBLIC
   SwarmTrack::core
-  Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
   ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS swarmtrack_widgets MODULES ${VTK_LIBRARIES})

@@ -5,11 +5,16 @@
 #include "tests/gui/gui_fixture.h"
 #include "widgets/background_task.h"
 #include "widgets/point_grid.h"
+#include "widgets/statistics_panel.h"
 #include "widgets/track_style.h"
 #include "widgets/track_table_model.h"
 
 #include <QApplication>
+#include <QBarSeries>
+#include <QBarSet>
+#include <QChart>
 #include <QElapsedTimer>
+#include <QLineSeries>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QTest>
@@ -267,6 +272,36 @@ TEST(BackgroundTask, AnExceptionBecomesAFailureWithItsMessage) {
   ASSERT_TRUE(finished.wait(2000));
   EXPECT_EQ(finished.at(0).at(0).value<RunStatus>(), RunStatus::kFailed);
   EXPECT_TRUE(finished.at(0).at(1).toString().contains("left.csv:7"));
+}
+
+TEST(StatisticsPanel, ChartsFollowTheData) {
+  Document document;
+  LoadFixture(MakeHelixFixture(12, 30, false), &document);
+  StatisticsPanel panel(&document);
+  // Lengths: one bar set whose bars add up to the number of tracks.
+  auto* bars = qobject_cast<QBarSeries*>(panel.lengthChart()->series().at(0));
+  ASSERT_NE(bars, nullptr);
+  double total = 0;
+  for (int i = 0; i < bars->barSets().at(0)->count(); ++i) total += bars->barSets().at(0)->at(i);
+  EXPECT_EQ(total, 12);
+  // Counts: objects per frame equal tracks present; blobs equal detections.
+  auto* objects = qobject_cast<QLineSeries*>(panel.countChart()->series().at(0));
+  auto* left = qobject_cast<QLineSeries*>(panel.countChart()->series().at(1));
+  ASSERT_NE(objects, nullptr);
+  ASSERT_EQ(objects->count(), 30);
+  for (int f : {0, 6, 29}) {
+    int present = 0;
+    for (const Track& track : document.tracks().tracks()) present += track.At(f) != nullptr;
+    EXPECT_EQ(objects->at(f).y(), present) << "frame " << f;
+    EXPECT_EQ(left->at(f).y(), static_cast<double>(document.detectionsAt(View::kLeft, f).size()));
+  }
+  // Speed: a median per frame with moving tracks, positive.
+  auto* median = qobject_cast<QLineSeries*>(panel.speedChart()->series().at(1));
+  ASSERT_NE(median, nullptr);
+  EXPECT_EQ(median->count(), 29);  // frame 0 has no previous point
+  EXPECT_GT(median->at(5).y(), 0);
+  document.loadTracks({});
+  EXPECT_EQ(qobject_cast<QLineSeries*>(panel.countChart()->series().at(0))->at(6).y(), 0);
 }
 
 TEST(PointGrid, FindsTheNearestPointWithinTheRadius) {
