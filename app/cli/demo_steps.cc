@@ -1,7 +1,7 @@
 #include "app/cli/demo_steps.h"
 
 #include "core/io/error.h"
-#include "core/reconstruction/frame_source.h"
+#include "core/reconstruction/stereo_detection_source.h"
 #include "core/reconstruction/reconstruction_controller.h"
 
 #include <algorithm>

@@ -6,11 +6,8 @@
 
 namespace swarmtrack::cli {
 
-// The joint reconstruction of the demo with default options, in its own
-// translation unit: core/io/video_source.h and core/reconstruction/
-// frame_source.h both declare a swarmtrack::FrameSource, so one file cannot
-// include both. Sets the frame rate of the reconstruction; throws
-// swarmtrack::Error when it fails.
+// The joint reconstruction of the demo with default options. Sets the frame
+// rate of the reconstruction; throws swarmtrack::Error when it fails.
 TrackSet ReconstructDemo(const StereoRig& rig, const DetectionSequence& left,
                          const DetectionSequence& right, double* frames_per_second);
 

@@ -4,7 +4,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/error.h"
-#include "core/reconstruction/frame_source.h"
+#include "core/reconstruction/stereo_detection_source.h"
 #include "core/reconstruction/reconstruction_controller.h"
 #include "core/tracks/tracks_csv.h"
 

@@ -1,5 +1,5 @@
 swarmtrack_core_library(reconstruction
-  SOURCES reconstruction_options.cc frame_pairings.cc cost_terms.cc frame_source.cc
+  SOURCES reconstruction_options.cc frame_pairings.cc cost_terms.cc stereo_detection_source.cc
           joint_optimizer.cc reconstruction_controller.cc
   DEPS swarmtrack_io swarmtrack_geometry swarmtrack_tracks swarmtrack_assignment TBB::tbb
        Eigen3::Eigen)

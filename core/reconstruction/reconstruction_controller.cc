@@ -80,7 +80,7 @@ std::optional<double> MeanNearestPairingDistance(KineticModel model,
 }
 
 ReconstructionController::ReconstructionController(StereoRig rig, ReconstructionOptions options,
-                                                   FrameSource* source)
+                                                   StereoDetectionSource* source)
     : rig_(std::move(rig)), options_(std::move(options)), source_(source) {}
 
 void ReconstructionController::SetProgressCallback(ReconstructionProgressCallback callback) {

@@ -4,7 +4,7 @@
 #include "core/io/error.h"
 #include "core/io/progress.h"
 #include "core/reconstruction/frame_pairings.h"
-#include "core/reconstruction/frame_source.h"
+#include "core/reconstruction/stereo_detection_source.h"
 #include "core/reconstruction/reconstruction_options.h"
 #include "core/tracks/track_set.h"
 
@@ -43,13 +43,13 @@ struct ReconstructionStats {
 };
 
 // The paper's joint stereo matching and tracking, as a controller: reads
-// frames from a FrameSource, streams finished trajectories out, runs in
+// frames from a StereoDetectionSource, streams finished trajectories out, runs in
 // bounded memory, can be stopped between frames, and gives the same tracks
 // for the same input and options whatever the thread count.
 class ReconstructionController {
  public:
   // `source` must outlive the controller.
-  ReconstructionController(StereoRig rig, ReconstructionOptions options, FrameSource* source);
+  ReconstructionController(StereoRig rig, ReconstructionOptions options, StereoDetectionSource* source);
 
   void SetProgressCallback(ReconstructionProgressCallback callback);
   // With a track callback, tracks are handed over and not kept in tracks().
@@ -78,7 +78,7 @@ class ReconstructionController {
 
   StereoRig rig_;
   ReconstructionOptions options_;
-  FrameSource* source_;
+  StereoDetectionSource* source_;
   ReconstructionProgressCallback progress_;
   TrackCallback on_track_;
   StopToken stop_;

@@ -4,6 +4,7 @@
 #include "core/geometry/protocol_rig.h"
 #include "core/simulation/simulator.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -17,9 +17,9 @@ struct StereoFrame {
 };
 
 // Frames in order, one at a time, so a recording never has to fit in memory.
-class FrameSource {
+class StereoDetectionSource {
  public:
-  virtual ~FrameSource() = default;
+  virtual ~StereoDetectionSource() = default;
   // Number of frames, or -1 when unknown (a stream).
   virtual int64_t FrameCount() const = 0;
   // Fills the next frame; false at the end.
@@ -28,7 +28,7 @@ class FrameSource {
 
 // Frames of two in-memory detection sequences; the shorter one is padded
 // with empty frames.
-class DetectionSequenceSource : public FrameSource {
+class DetectionSequenceSource : public StereoDetectionSource {
  public:
   // Keeps references: both sequences must outlive the source.
   DetectionSequenceSource(const DetectionSequence& left, const DetectionSequence& right);
@@ -44,7 +44,7 @@ class DetectionSequenceSource : public FrameSource {
 // Streams two detection CSV files (formats.md) frame by frame, with the same
 // checks as ReadDetectionsCsv; memory does not grow with the recording.
 // Throws Error(kFileNotFound / kParse) naming the file, line and column.
-class DetectionCsvSource : public FrameSource {
+class DetectionCsvSource : public StereoDetectionSource {
  public:
   DetectionCsvSource(const std::string& left_path, const std::string& right_path);
   ~DetectionCsvSource() override;

@@ -1,4 +1,4 @@
-#include "core/reconstruction/frame_source.h"
+#include "core/reconstruction/stereo_detection_source.h"
 
 #include "core/io/csv.h"
 #include "core/io/error.h"
