@@ -4,6 +4,7 @@
 #include "core/io/error.h"
 #include "core/simulation/random.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
