@@ -137,7 +137,24 @@ void SceneView::frameBounds(const std::array<double, 6>& bounds) {
   camera->SetFocalPoint(center.data());
   camera->SetPosition(position.data());
   renderer()->ResetCameraClippingRange();
+  framed_bounds_ = bounds;
+  refit_on_resize_ = true;
   requestRender();
+}
+
+void SceneView::resizeEvent(QResizeEvent* event) {
+  VtkViewWidget::resizeEvent(event);
+  if (refit_on_resize_) frameBounds(framed_bounds_);
+}
+
+void SceneView::mousePressEvent(QMouseEvent* event) {
+  refit_on_resize_ = false;
+  VtkViewWidget::mousePressEvent(event);
+}
+
+void SceneView::wheelEvent(QWheelEvent* event) {
+  refit_on_resize_ = false;
+  VtkViewWidget::wheelEvent(event);
 }
 
 void SceneView::viewFrom(const Eigen::Vector3d& center, const Eigen::Vector3d& forward,
@@ -153,6 +170,7 @@ void SceneView::viewFrom(const Eigen::Vector3d& center, const Eigen::Vector3d& f
   camera->SetViewUp(up.data());
   camera->SetViewAngle(view_angle_degrees);
   renderer()->ResetCameraClippingRange();
+  refit_on_resize_ = false;
   requestRender();
 }
 

@@ -45,10 +45,19 @@ class SceneView : public VtkViewWidget {
   // Keeps the direction of view and fits the box into the picture.
   void frameBounds(const std::array<double, 6>& bounds);
 
+ protected:
+  // Until the user moves the camera, a resize fits the framed box again, so
+  // the first picture is framed for the widget's real size.
+  void resizeEvent(QResizeEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
  private:
   void lookAlong(const Eigen::Vector3d& direction, const Eigen::Vector3d& up);
 
   std::array<double, 6> volume_{0, 1, 0, 1, 0, 1};
+  std::array<double, 6> framed_bounds_{0, 1, 0, 1, 0, 1};
+  bool refit_on_resize_ = true;
   QString units_;
   vtkSmartPointer<vtkActor> volume_actor_;
   vtkSmartPointer<vtkAxesActor> axes_actor_;
