@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace swarmtrack {
@@ -52,14 +53,22 @@ Eigen::MatrixXd ReadAnyMatrix(const cv::FileNode& map, const std::string& key,
       matrix(0, index++) = static_cast<double>(element);
     }
   } else if (node.isMap()) {
-    // OpenCV only asserts on a data count mismatch; say it in words.
-    if (node["rows"].isInt() && node["cols"].isInt() && node["data"].isSeq() &&
-        static_cast<int>(node["data"].size()) !=
-            static_cast<int>(node["rows"]) * static_cast<int>(node["cols"])) {
+    // OpenCV only asserts on a data count mismatch, and allocates rows x cols
+    // before reading the data: a corrupt size must fail here, in words.
+    const cv::FileNode rows_node = node["rows"];
+    const cv::FileNode cols_node = node["cols"];
+    const cv::FileNode data_node = node["data"];
+    if (!rows_node.isInt() || !cols_node.isInt() || !data_node.isSeq()) {
       Fail(ErrorCode::kParse, full_key,
-           "has " + std::to_string(node["data"].size()) + " data elements, but rows x cols = " +
-               std::to_string(static_cast<int>(node["rows"])) + "x" +
-               std::to_string(static_cast<int>(node["cols"])));
+           "not a valid !!opencv-matrix: expected integer rows and cols and a data list");
+    }
+    const int64_t rows = static_cast<int>(rows_node);
+    const int64_t cols = static_cast<int>(cols_node);
+    const int64_t count = static_cast<int64_t>(data_node.size());
+    if (rows <= 0 || cols <= 0 || rows * cols > count || count % (rows * cols) != 0) {
+      Fail(ErrorCode::kParse, full_key,
+           "has " + std::to_string(count) + " data elements, but rows x cols = " +
+               std::to_string(rows) + "x" + std::to_string(cols));
     }
     cv::Mat mat;
     try {

@@ -374,6 +374,9 @@ TEST(RigIo, BadFilesGetMessagesNamingTheProblem) {
       {"not_filestorage.yml", "", "%YAML:1.0"},
       {"string_matrix.yml", "cameras[0].R", "found a string, expected a 3x3 matrix"},
       {"element_count.yml", "cameras[0].K", "has 8 data elements, but rows x cols = 3x3"},
+      // A corrupt size must not make OpenCV allocate rows x cols first.
+      {"huge_matrix_size.yml", "cameras[0].R",
+       "has 9 data elements, but rows x cols = 2000000000x2000000000"},
       {"float_width.yml", "cameras[0].image_width", "found 800.5, expected an integer"},
       {"weak_missing_size.yml", "image_width", "missing key"},
       {"opencv_missing_T.yml", "T", "missing key"},
