@@ -1,3 +1,5 @@
+#include "tests/cli/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,18 +13,8 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Output {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ::swarmtrack::cli_test::Output;
+using ::swarmtrack::cli_test::ReadFile;
 
 class DemoCommandTest : public ::testing::Test {
  protected:
@@ -34,16 +26,7 @@ class DemoCommandTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   Output Run(const std::string& arguments) {
-    const fs::path out_path = dir_ / "stdout.txt";
-    const fs::path err_path = dir_ / "stderr.txt";
-    const std::string command = std::string("\"") + SWARMTRACK_EXECUTABLE + "\" demo " + arguments +
-                                " >\"" + out_path.string() + "\" 2>\"" + err_path.string() + "\"";
-    const int status = std::system(command.c_str());
-    Output output;
-    output.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    output.out = ReadFile(out_path);
-    output.err = ReadFile(err_path);
-    return output;
+    return ::swarmtrack::cli_test::RunSwarmtrack("demo " + arguments, dir_);
   }
 
   fs::path dir_;

@@ -1,3 +1,5 @@
+#include "tests/cli/cli_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +12,8 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ::swarmtrack::cli_test::Output;
+using ::swarmtrack::cli_test::ReadFile;
 
 fs::path TempDir() {
   const fs::path dir = fs::temp_directory_path() / "swarmtrack_cli_evaluate_test";
@@ -23,30 +27,8 @@ std::string WriteFile(const std::string& name, const std::string& text) {
   return path.string();
 }
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct Output {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 Output RunEvaluate(const std::string& arguments) {
-  const fs::path out_path = TempDir() / "stdout.txt";
-  const fs::path err_path = TempDir() / "stderr.txt";
-  const std::string command = std::string("\"") + SWARMTRACK_EXECUTABLE + "\" evaluate " +
-                              arguments + " >\"" + out_path.string() + "\" 2>\"" +
-                              err_path.string() + "\"";
-  const int status = std::system(command.c_str());
-  Output output;
-  output.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  output.out = ReadFile(out_path);
-  output.err = ReadFile(err_path);
-  return output;
+  return ::swarmtrack::cli_test::RunSwarmtrack("evaluate " + arguments, TempDir());
 }
 
 // Two ground-truth objects over 4 frames, far apart.

@@ -3,6 +3,7 @@
 #include "core/io/detections.h"
 #include "core/simulation/simulator.h"
 #include "core/tracks/tracks_csv.h"
+#include "tests/cli/cli_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,8 @@ namespace swarmtrack {
 namespace {
 
 namespace fs = std::filesystem;
+using ::swarmtrack::cli_test::Output;
+using ::swarmtrack::cli_test::ReadFile;
 
 fs::path TempDir() {
   const fs::path dir = fs::temp_directory_path() / "swarmtrack_cli_reconstruct_test";
@@ -23,30 +26,8 @@ fs::path TempDir() {
   return dir;
 }
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct Output {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 Output RunReconstruct(const std::string& arguments) {
-  const fs::path out_path = TempDir() / "stdout.txt";
-  const fs::path err_path = TempDir() / "stderr.txt";
-  const std::string command = std::string("\"") + SWARMTRACK_EXECUTABLE + "\" reconstruct " +
-                              arguments + " >\"" + out_path.string() + "\" 2>\"" +
-                              err_path.string() + "\"";
-  const int status = std::system(command.c_str());
-  Output output;
-  output.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  output.out = ReadFile(out_path);
-  output.err = ReadFile(err_path);
-  return output;
+  return ::swarmtrack::cli_test::RunSwarmtrack("reconstruct " + arguments, TempDir());
 }
 
 class ReconstructCommandTest : public ::testing::Test {

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace swarmtrack::cli_test {
+
+// What a run of the swarmtrack executable printed, and how it ended.
+struct Output {
+  int exit_code = -1;  // -1 when the process did not exit normally
+  std::string out, err;
+};
+
+std::string ReadFile(const std::filesystem::path& path);
+
+// Runs `swarmtrack <arguments>` (arguments already quoted as the shell needs)
+// and captures stdout and stderr through files in scratch_dir.
+Output RunSwarmtrack(const std::string& arguments, const std::filesystem::path& scratch_dir);
+
+}  // namespace swarmtrack::cli_test
