@@ -1,0 +1,99 @@
+#include "core/evaluation/reconstruction_method.h"
+
+#include "core/io/error.h"
+#include "core/simulation/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace swarmtrack {
+namespace {
+
+const SimulationResult& Scenario() {
+  static const SimulationResult result = [] {
+    SimulationOptions options;
+    options.num_objects = 10;
+    options.frames = 25;
+    options.speed = 0.02;
+    options.seed = 5;
+    return Simulate(options);
+  }();
+  return result;
+}
+
+TEST(ReconstructionMethod, NamesRoundTrip) {
+  for (const char* name : {"joint", "rt", "tr", "trs"}) {
+    const std::optional<ReconstructionMethod> method = ParseReconstructionMethod(name);
+    ASSERT_TRUE(method.has_value()) << name;
+    EXPECT_EQ(std::string(ReconstructionMethodName(*method)), name);
+  }
+  EXPECT_FALSE(ParseReconstructionMethod("goa").has_value());
+}
+
+TEST(ReconstructionMethod, JointReportsEveryFrame) {
+  const SimulationResult& s = Scenario();
+  std::vector<Progress> reports;
+  TrackSet tracks;
+  const RunStatus status =
+      ReconstructDetections(s.rig, s.left, s.right, ReconstructionRunOptions(), &tracks,
+                            [&](const Progress& p) { reports.push_back(p); });
+  ASSERT_EQ(status, RunStatus::kSuccess);
+  EXPECT_GE(tracks.size(), 8u);
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports.back().stage, "reconstruct");
+  EXPECT_EQ(reports.back().done, 25);
+  EXPECT_EQ(reports.back().total, 25);
+}
+
+TEST(ReconstructionMethod, BaselinesRun) {
+  const SimulationResult& s = Scenario();
+  for (ReconstructionMethod method :
+       {ReconstructionMethod::kRt, ReconstructionMethod::kTr, ReconstructionMethod::kTrs}) {
+    ReconstructionRunOptions options;
+    options.method = method;
+    TrackSet tracks;
+    EXPECT_EQ(ReconstructDetections(s.rig, s.left, s.right, options, &tracks), RunStatus::kSuccess);
+    EXPECT_FALSE(tracks.empty()) << ReconstructionMethodName(method);
+  }
+}
+
+TEST(ReconstructionMethod, StopKeepsTheTracksAndReturnsCancelled) {
+  const SimulationResult& s = Scenario();
+  TrackSet tracks;
+  tracks.Add(Track{42, "before", {}});
+  const TrackSet before = tracks;
+  StopToken stop;
+  stop.RequestStop();
+  for (ReconstructionMethod method : {ReconstructionMethod::kJoint, ReconstructionMethod::kRt}) {
+    ReconstructionRunOptions options;
+    options.method = method;
+    EXPECT_EQ(ReconstructDetections(s.rig, s.left, s.right, options, &tracks, {}, stop),
+              RunStatus::kCancelled);
+    EXPECT_EQ(tracks, before);
+  }
+}
+
+TEST(ReconstructionMethod, InvalidOptionsAndWeakRigsAreRefused) {
+  const SimulationResult& s = Scenario();
+  ReconstructionRunOptions options;
+  options.joint.num_configurations = 0;
+  EXPECT_FALSE(ValidateReconstructionRun(options, s.rig).empty());
+  TrackSet tracks;
+  EXPECT_THROW(ReconstructDetections(s.rig, s.left, s.right, options, &tracks), Error);
+
+  StereoRig weak = s.rig;
+  weak.weak = true;
+  options = ReconstructionRunOptions();
+  const std::vector<std::string> problems = ValidateReconstructionRun(options, weak);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("imnn"), std::string::npos);
+  options.joint.kinetic_model = KineticModel::kImageSmoothMotion;
+  EXPECT_TRUE(ValidateReconstructionRun(options, weak).empty());
+  options.method = ReconstructionMethod::kTrs;
+  EXPECT_EQ(ValidateReconstructionRun(options, weak).size(), 1u);
+}
+
+}  // namespace
+}  // namespace swarmtrack
