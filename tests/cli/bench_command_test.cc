@@ -1,31 +1,23 @@
+#include "tests/cli/cli_test_support.h"
+
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
+namespace swarmtrack {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using cli_test::Output;
+using cli_test::ReadFile;
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -44,18 +36,10 @@ class BenchCommandTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
+  // The plots need a Qt platform even without a display.
   Output Run(const std::string& arguments) {
-    const fs::path out_path = dir_ / "stdout.txt";
-    const fs::path err_path = dir_ / "stderr.txt";
-    const std::string command = std::string("QT_QPA_PLATFORM=offscreen \"") +
-                                SWARMTRACK_EXECUTABLE + "\" bench " + arguments + " >\"" +
-                                out_path.string() + "\" 2>\"" + err_path.string() + "\"";
-    const int status = std::system(command.c_str());
-    Output output;
-    output.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    output.out = ReadFile(out_path);
-    output.err = ReadFile(err_path);
-    return output;
+    setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    return cli_test::RunSwarmtrack("bench " + arguments, dir_);
   }
 
   fs::path dir_;
@@ -144,3 +128,4 @@ TEST_F(BenchCommandTest, BadOptionsAreUsageErrors) {
 }
 
 }  // namespace
+}  // namespace swarmtrack

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace swarmtrack::cli_test {
 
@@ -12,6 +13,15 @@ std::string ReadFile(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+std::filesystem::path ScratchDir(const std::string& suite, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("swarmtrack_cli_" + suite + "_" + std::to_string(getpid())) /
+                                    name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 Output RunSwarmtrack(const std::string& arguments, const std::filesystem::path& scratch_dir) {

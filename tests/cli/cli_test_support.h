@@ -13,6 +13,10 @@ struct Output {
 
 std::string ReadFile(const std::filesystem::path& path);
 
+// An empty folder for one test: <tmp>/swarmtrack_cli_<suite>_<pid>/<name>,
+// so parallel ctest runs and repeated runs never see each other's files.
+std::filesystem::path ScratchDir(const std::string& suite, const std::string& name);
+
 // Runs `swarmtrack <arguments>` (arguments already quoted as the shell needs)
 // and captures stdout and stderr through files in scratch_dir.
 Output RunSwarmtrack(const std::string& arguments, const std::filesystem::path& scratch_dir);

@@ -1,17 +1,14 @@
 #include "core/detection/synthetic_blobs.h"
 #include "core/io/detections.h"
+#include "tests/cli/cli_test_support.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -33,21 +30,10 @@ class DetectCommandTest : public ::testing::Test {
 
   // Runs swarmtrack; returns the exit code, with stdout and stderr captured.
   int Run(const std::string& arguments) {
-    const fs::path out_path = dir_ / "stdout.txt";
-    const fs::path err_path = dir_ / "stderr.txt";
-    const std::string command = std::string("\"") + SWARMTRACK_EXECUTABLE + "\" " + arguments +
-                                " >\"" + out_path.string() + "\" 2>\"" + err_path.string() + "\"";
-    const int status = std::system(command.c_str());
-    out_ = ReadText(out_path);
-    err_ = ReadText(err_path);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  static std::string ReadText(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    const cli_test::Output output = cli_test::RunSwarmtrack(arguments, dir_);
+    out_ = output.out;
+    err_ = output.err;
+    return output.exit_code;
   }
 
   // Writes a sequence of synthetic frames as numbered PNGs; returns the truth.

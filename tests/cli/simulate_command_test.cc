@@ -1,14 +1,13 @@
 #include "core/io/detections.h"
+#include "tests/cli/cli_test_support.h"
 #include "core/tracks/tracks_csv.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace swarmtrack {
@@ -17,25 +16,17 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "swarmtrack_cli_simulate_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir.parent_path());
+  const fs::path dir = cli_test::ScratchDir("simulate", name);
+  fs::remove_all(dir);  // the commands create their output folder themselves
   return dir;
 }
 
 // Runs swarmtrack with arguments; returns the exit code, stderr in *err.
 int RunSwarmtrack(const std::string& arguments, std::string* err = nullptr) {
-  const fs::path err_path = TempDir("stderr.txt");
-  const std::string command = std::string("\"") + SWARMTRACK_EXECUTABLE + "\" " + arguments +
-                              " >/dev/null 2>\"" + err_path.string() + "\"";
-  const int status = std::system(command.c_str());
-  if (err != nullptr) {
-    std::ifstream in(err_path);
-    std::stringstream text;
-    text << in.rdbuf();
-    *err = text.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const cli_test::Output output =
+      cli_test::RunSwarmtrack(arguments, cli_test::ScratchDir("simulate", "capture"));
+  if (err != nullptr) *err = output.err;
+  return output.exit_code;
 }
 
 TEST(SimulateCommand, ProtocolScenarioWritesTheFolder) {
