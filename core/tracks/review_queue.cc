@@ -159,10 +159,13 @@ void SweepPairs(std::vector<Present>* present, double threshold, Distance distan
   }
 }
 
-void FindCloseApproaches(const TrackSet& tracks, const ReviewOptions& options,
-                         std::vector<RawItem>* items) {
+bool Stopped(const StopToken* stop) { return stop != nullptr && stop->StopRequested(); }
+
+// False when stopped.
+bool FindCloseApproaches(const TrackSet& tracks, const ReviewOptions& options,
+                         const StopToken* stop, std::vector<RawItem>* items) {
   const FrameIndex last = tracks.MaxFrame();
-  if (last < 0) return;
+  if (last < 0) return true;
   std::vector<std::vector<Present>> in_3d(static_cast<size_t>(last) + 1);
   std::vector<std::vector<Present>> in_2d(static_cast<size_t>(last) + 1);
   for (const Track& track : tracks.tracks()) {
@@ -175,6 +178,7 @@ void FindCloseApproaches(const TrackSet& tracks, const ReviewOptions& options,
     }
   }
   for (FrameIndex frame = 0; frame <= last; ++frame) {
+    if (Stopped(stop)) return false;
     const auto report = [&](bool in_image, double threshold) {
       return [=](const Present& p, const Present& q, double distance) {
         items->push_back({ReviewKind::kCloseApproach, frame, std::min(p.id, q.id),
@@ -194,6 +198,7 @@ void FindCloseApproaches(const TrackSet& tracks, const ReviewOptions& options,
         },
         report(true, options.close_distance_px));
   }
+  return true;
 }
 
 }  // namespace
@@ -243,8 +248,12 @@ std::vector<std::string> ReviewOptions::Validate() const {
   return problems;
 }
 
-std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig* rig,
-                                         const ReviewOptions& options) {
+namespace {
+
+// False when stopped; then *out is left empty.
+bool Build(const TrackSet& tracks, const StereoRig* rig, const ReviewOptions& options,
+           const StopToken* stop, std::vector<ReviewItem>* out) {
+  out->clear();
   const std::vector<std::string> problems = options.Validate();
   if (!problems.empty()) throw Error(ErrorCode::kInvalidArgument, problems.front());
   Eigen::Vector3d lo = options.volume_min, hi = options.volume_max;
@@ -271,6 +280,7 @@ std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig
   std::vector<ReviewItem> single;  // one per track
   const bool metric = rig != nullptr && rig->HasMetric();
   for (const Track& track : tracks.tracks()) {
+    if (Stopped(stop)) return false;
     if (track.empty()) continue;
     const std::string name = "track " + std::to_string(track.id);
     const auto add = [&](std::vector<ReviewItem>* list, ReviewKind kind, FrameIndex frame,
@@ -320,7 +330,7 @@ std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig
       }
     }
   }
-  FindCloseApproaches(tracks, options, &runs);
+  if (!FindCloseApproaches(tracks, options, stop, &runs)) return false;
   std::vector<ReviewItem> items;
   for (const RawItem& raw : MergeRuns(std::move(runs))) items.push_back(Describe(raw));
   items.insert(items.end(), std::make_move_iterator(single.begin()),
@@ -332,7 +342,25 @@ std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig
   if (options.max_items > 0 && static_cast<int>(items.size()) > options.max_items) {
     items.resize(options.max_items);
   }
+  *out = std::move(items);
+  return true;
+}
+
+}  // namespace
+
+std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig* rig,
+                                         const ReviewOptions& options) {
+  std::vector<ReviewItem> items;
+  Build(tracks, rig, options, nullptr, &items);
   return items;
+}
+
+RunStatus BuildReviewQueue(const TrackSet& tracks, const StereoRig* rig,
+                           const ReviewOptions& options, const StopToken& stop,
+                           std::vector<ReviewItem>* items) {
+  if (Build(tracks, rig, options, &stop, items)) return RunStatus::kSuccess;
+  items->clear();
+  return RunStatus::kCancelled;
 }
 
 }  // namespace swarmtrack

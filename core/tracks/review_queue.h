@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/geometry/stereo_rig.h"
+#include "core/io/progress.h"
 #include "core/tracks/track_set.h"
 
 #include <Eigen/Core>
@@ -75,5 +76,12 @@ struct ReviewOptions {
 // Cost: linear in the points, plus a per-frame sweep for close approaches.
 std::vector<ReviewItem> BuildReviewQueue(const TrackSet& tracks, const StereoRig* rig,
                                          const ReviewOptions& options);
+
+// The same, stoppable (the GUI rebuilds in a worker thread and drops stale
+// builds): checks `stop` once per track and once per frame of the sweep.
+// Returns kCancelled with *items empty when stopped, else kSuccess.
+RunStatus BuildReviewQueue(const TrackSet& tracks, const StereoRig* rig,
+                           const ReviewOptions& options, const StopToken& stop,
+                           std::vector<ReviewItem>* items);
 
 }  // namespace swarmtrack

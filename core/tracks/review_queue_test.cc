@@ -141,6 +141,23 @@ TEST_F(ReviewQueueTest, ImageOnlyTracksUseTheImageThresholds) {
   EXPECT_TRUE(jump);
 }
 
+TEST_F(ReviewQueueTest, StopTokenCancelsElseGivesTheSameQueue) {
+  const std::vector<ReviewItem> expected = BuildReviewQueue(tracks_, &rig_, ReviewOptions());
+  std::vector<ReviewItem> items(3);  // replaced, not appended to
+  StopToken stop;
+  EXPECT_EQ(BuildReviewQueue(tracks_, &rig_, ReviewOptions(), stop, &items), RunStatus::kSuccess);
+  ASSERT_EQ(items.size(), expected.size());
+  for (size_t i = 0; i < items.size(); ++i) {
+    EXPECT_EQ(items[i].kind, expected[i].kind);
+    EXPECT_EQ(items[i].frame, expected[i].frame);
+    EXPECT_EQ(items[i].track_ids, expected[i].track_ids);
+    EXPECT_EQ(items[i].description, expected[i].description);
+  }
+  stop.RequestStop();
+  EXPECT_EQ(BuildReviewQueue(tracks_, &rig_, ReviewOptions(), stop, &items), RunStatus::kCancelled);
+  EXPECT_TRUE(items.empty());
+}
+
 TEST(ReviewOptions, ValidateNamesEachProblem) {
   EXPECT_TRUE(ReviewOptions().Validate().empty());
   ReviewOptions options;
