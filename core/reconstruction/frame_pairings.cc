@@ -1,7 +1,6 @@
 #include "core/reconstruction/frame_pairings.h"
 
 #include "core/geometry/epipolar.h"
-#include "core/geometry/triangulation.h"
 
 #include <Eigen/LU>
 
@@ -102,6 +101,32 @@ std::vector<Eigen::Vector2d> Undistort(const Camera& camera, const std::vector<D
   return ideal;
 }
 
+// Linear triangulation, inhomogeneous form (Hartley & Zisserman, 12.2): the
+// least-squares point of the four DLT equations with W = 1, by a 3x3 solve.
+// Hundreds of pairings per frame make the 4x4 SVD of TriangulateLinear the
+// costliest step of the reconstruction; the pairing point only feeds the
+// kinetic terms (emitted tracks are triangulated again, refined). False for
+// (near) parallel rays.
+bool LinearPoint(const StereoRig& rig, const Eigen::Vector2d& left, const Eigen::Vector2d& right,
+                 Eigen::Vector3d* point) {
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  const auto add = [&](const Camera& camera, const Eigen::Vector2d& x) {
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector3d row = x[i] * camera.R.row(2).transpose() - camera.R.row(i).transpose();
+      const double value = camera.t[i] - x[i] * camera.t[2];
+      normal += row * row.transpose();
+      rhs += row * value;
+    }
+  };
+  add(rig.left, left);
+  add(rig.right, right);
+  const double scale = normal.trace();
+  if (!(std::abs(normal.determinant()) > 1e-10 * scale * scale * scale)) return false;
+  *point = normal.inverse() * rhs;
+  return point->allFinite();
+}
+
 }  // namespace
 
 FramePairings FindPairings(const StereoRig& rig, int64_t frame, std::vector<Detection> left,
@@ -143,7 +168,7 @@ FramePairings FindPairings(const StereoRig& rig, int64_t frame, std::vector<Dete
             right_from_ideal *
             Eigen::Vector3d(result.right_ideal[r].x(), result.right_ideal[r].y(), 1.0);
         Eigen::Vector3d point;
-        if (!TriangulateLinear(rig, nl.head<2>() / nl.z(), nr.head<2>() / nr.z(), &point)) {
+        if (!LinearPoint(rig, nl.head<2>() / nl.z(), nr.head<2>() / nr.z(), &point)) {
           continue;
         }
         if (!rig.left.IsInFront(point) || !rig.right.IsInFront(point)) continue;

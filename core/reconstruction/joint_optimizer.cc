@@ -2,6 +2,7 @@
 
 #include "core/assignment/assignment_problem.h"
 #include "core/io/error.h"
+#include "core/reconstruction/pairing_index.h"
 
 #include <tbb/parallel_for.h>
 
@@ -13,69 +14,6 @@
 #include <unordered_map>
 
 namespace swarmtrack {
-
-// Spatial hash of a frame's pairings on their kinetic positions: 3D points
-// for NN/SM, left-image positions for IMNN/IMSM (the left term alone is a
-// lower bound of the image-plane distance). Cells are eps_k wide, so every
-// pairing within eps_k of a query lies in the 3^d cells around it.
-class PairingIndex {
- public:
-  PairingIndex(KineticModel model, const FramePairings& frame, double cell)
-      : model_(model), dims_(IsMetricModel(model) ? 3 : 2), cell_(cell) {
-    const int count = static_cast<int>(frame.pairings.size());
-    positions_.resize(count);
-    entries_.resize(count);
-    for (int p = 0; p < count; ++p) {
-      positions_[p] = KineticPositionOf(model, frame, p);
-      entries_[p] = {Key(Cell(positions_[p])), p};
-    }
-    std::sort(entries_.begin(), entries_.end());
-  }
-
-  const KineticPosition& position(int pairing) const { return positions_[pairing]; }
-
-  // Calls visit(pairing, distance) for every pairing within `radius` (<= cell) of `center`.
-  template <typename Visit>
-  void VisitNear(const KineticPosition& center, double radius, Visit visit) const {
-    const Eigen::Vector3i base = Cell(center);
-    const int dz_range = dims_ == 3 ? 1 : 0;
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dz = -dz_range; dz <= dz_range; ++dz) {
-          const int64_t key = Key(base + Eigen::Vector3i(dx, dy, dz));
-          auto it = std::lower_bound(entries_.begin(), entries_.end(),
-                                     std::make_pair(key, std::numeric_limits<int>::min()));
-          for (; it != entries_.end() && it->first == key; ++it) {
-            const double distance = KineticDistance(model_, positions_[it->second], center);
-            if (distance <= radius) visit(it->second, distance);
-          }
-        }
-      }
-    }
-  }
-
- private:
-  static constexpr int kCellBias = 1 << 20;
-
-  Eigen::Vector3i Cell(const KineticPosition& position) const {
-    Eigen::Vector3i cell = Eigen::Vector3i::Zero();
-    for (int d = 0; d < dims_; ++d) {
-      const double scaled = std::floor(position[d] / cell_);
-      cell[d] = static_cast<int>(std::clamp(scaled, -double(kCellBias - 2), double(kCellBias - 2)));
-    }
-    return cell;
-  }
-  static int64_t Key(const Eigen::Vector3i& cell) {
-    return (int64_t(cell.x() + kCellBias) << 42) | (int64_t(cell.y() + kCellBias) << 21) |
-           int64_t(cell.z() + kCellBias);
-  }
-
-  KineticModel model_;
-  int dims_;
-  double cell_;
-  std::vector<KineticPosition> positions_;
-  std::vector<std::pair<int64_t, int>> entries_;  // (cell key, pairing), sorted
-};
 
 // The gated candidates of every distinct object history (last pairing,
 // older pairing) in the beam, computed once per frame: most configurations
@@ -418,9 +356,8 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
     assignments = ThreadSolver().Rank(problem, settings_.num_assignments);
   }
 
-  const ConfigurationHistory history{parent.frame.get(), &parent.slots,
-                                     grand != nullptr ? grand->frame.get() : nullptr,
-                                     grand != nullptr ? &grand->slots : nullptr};
+  std::vector<int32_t> distinct;
+  std::vector<int> noc(price.size());
   const size_t base_size = std::max(static_cast<size_t>(num_slots_), parent.slots.size());
   const double blobs = std::max(1, frame.BlobCount());
   int order = 0;
@@ -442,6 +379,23 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
       }
     }
     if (!SharingAllowed(settings_.blob_sharing, frame, base)) continue;
+    // f_C of the base: NOC per blob over its distinct pairings.
+    distinct.clear();
+    for (int32_t p : base) {
+      if (p != kDummy) distinct.push_back(p);
+    }
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    std::fill(noc.begin(), noc.end(), 0);
+    for (int32_t p : distinct) {
+      ++noc[frame.pairings[p].left];
+      ++noc[left_count + frame.pairings[p].right];
+    }
+    int without = 0, extra = 0;
+    for (int count : noc) {
+      without += count == 0;
+      extra += std::max(0, count - 1);
+    }
 
     // Step 2: recompose with pairings of blobs no object explains, placed in
     // slots that are O at t-1 and t (so a new object never continues an old
@@ -465,6 +419,8 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
       Child child;
       child.slots = base;
       size_t free_slot = 0;
+      int added = 0;
+      double added_rho = 0;
       for (size_t row = 0; row < recomposition.row_to_col.size(); ++row) {
         const int right = recomposition.row_to_col[row];
         if (right < 0) continue;
@@ -473,11 +429,24 @@ void JointOptimizer::ExpandParent(const ConfigurationNode& parent, const FramePa
           ++free_slot;
         }
         if (free_slot >= child.slots.size()) child.slots.resize(free_slot + 1, kDummy);
-        child.slots[free_slot] = blob.PairingOf(static_cast<int>(row), right);
+        const int pairing = blob.PairingOf(static_cast<int>(row), right);
+        child.slots[free_slot] = pairing;
+        ++added;
+        added_rho += frame.pairings[pairing].cost;
       }
-      const FrameCost cost = EvaluateFrameCost(cp, frame, child.slots, history);
-      if (!cost.feasible) continue;
-      child.cost = parent.cost + cost.total;
+      // Delta E(X_t) from the parts: every pairing passed eps_e and every
+      // kept object eps_k (its candidates are gated), so the child is
+      // feasible; each added object covers two blobs no one explained, and
+      // is a visibility switch.
+      const int objects = present + added;
+      const int active = rows + added;
+      double total = 0;
+      if (objects > 0) total += cp.alpha * (rho_sum + added_rho) / objects;
+      total += (cp.beta1 * (without - 2 * added) + cp.beta2 * extra) / blobs;
+      if (active > 0) {
+        total += cp.gamma * (deviation_sum + cp.switch_penalty * (rows - present + added)) / active;
+      }
+      child.cost = parent.cost + total;
       child.order = order++;
       children->push_back(std::move(child));
     }
@@ -560,7 +529,7 @@ void JointOptimizer::CommitReadyFrames() {
 }
 
 void JointOptimizer::Commit(const std::shared_ptr<ConfigurationNode>& node) {
-  if (on_commit_) on_commit_(*node->frame, node->slots);
+  if (on_commit_) on_commit_(node->frame, node->slots);
   // Older history is no longer needed: free it.
   node->parent.reset();
 }

@@ -20,7 +20,7 @@ struct OptimizerSettings {
   int num_slots = 1;                 // N (grows when a frame needs more)
   int num_assignments = 6;           // K
   int num_recompositions = 2;        // K'
-  int num_configurations = 40;       // K~
+  int num_configurations = 20;       // K~
   int num_initial_assignments = 40;  // K at the first frame
   int commit_delay = 10;             // L
   BlobSharing blob_sharing = BlobSharing::kAny;
@@ -56,7 +56,8 @@ struct ConfigurationNode {
 class JointOptimizer {
  public:
   // Called once per frame, in frame order, with the chosen configuration.
-  using CommitCallback = std::function<void(const FramePairings& frame, const SlotPairings& slots)>;
+  using CommitCallback = std::function<void(const std::shared_ptr<const FramePairings>& frame,
+                                            const SlotPairings& slots)>;
 
   JointOptimizer(CostParameters parameters, OptimizerSettings settings, CommitCallback on_commit);
   ~JointOptimizer();

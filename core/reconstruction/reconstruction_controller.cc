@@ -4,6 +4,7 @@
 #include "core/io/error.h"
 #include "core/reconstruction/cost_terms.h"
 #include "core/reconstruction/joint_optimizer.h"
+#include "core/reconstruction/local_refiner.h"
 
 #include <tbb/task_arena.h>
 
@@ -158,10 +159,20 @@ void ReconstructionController::RunFrames() {
   }
   stats_.kinetic_threshold = kinetic_threshold;
 
-  JointOptimizer optimizer(
-      CostParameters::FromOptions(options_, kinetic_threshold),
-      OptimizerSettings::FromOptions(options_, EstimateSlots(options_, window)),
+  const CostParameters cost_parameters = CostParameters::FromOptions(options_, kinetic_threshold);
+  LocalRefiner refiner(
+      cost_parameters, RefinerSettings::FromOptions(options_),
       [this](const FramePairings& frame, const SlotPairings& slots) { EmitFrame(frame, slots); });
+  const bool refine = options_.refine_depth > 0;
+  JointOptimizer optimizer(
+      cost_parameters, OptimizerSettings::FromOptions(options_, EstimateSlots(options_, window)),
+      [&](const std::shared_ptr<const FramePairings>& frame, const SlotPairings& slots) {
+        if (refine) {
+          refiner.Push(frame, slots);
+        } else {
+          EmitFrame(*frame, slots);
+        }
+      });
 
   const auto solve = [&](FramePairings frame) {
     const Clock::time_point frame_start = Clock::now();
@@ -191,7 +202,10 @@ void ReconstructionController::RunFrames() {
     solve(FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right), eps_e));
   }
   optimizer.Finish();
+  refiner.Finish();
   CloseAllTracks();
+  stats_.refine_moves = refiner.AcceptedMoves();
+  stats_.refine_cost_reduction = refiner.CostReduction();
   stats_.num_slots = optimizer.NumSlots();
   stats_.peak_live_nodes = optimizer.PeakLiveNodes();
   stats_.forced_commits = optimizer.ForcedCommits();

@@ -4,8 +4,8 @@
 #include "core/io/error.h"
 #include "core/io/progress.h"
 #include "core/reconstruction/frame_pairings.h"
-#include "core/reconstruction/stereo_detection_source.h"
 #include "core/reconstruction/reconstruction_options.h"
+#include "core/reconstruction/stereo_detection_source.h"
 #include "core/tracks/track_set.h"
 
 #include <cstdint>
@@ -30,16 +30,18 @@ using TrackCallback = std::function<void(Track&&)>;
 
 // Figures of one run, for --stats and the benchmarks.
 struct ReconstructionStats {
-  int64_t frames = 0;            // frames solved
-  int num_slots = 0;             // N at the end (estimated, grown when needed)
-  double kinetic_threshold = 0;  // eps_k used (given or automatic)
-  int64_t pairings = 0;          // pairings over all frames
-  int64_t tracks = 0;            // trajectories emitted
-  int64_t peak_live_nodes = 0;   // most configuration nodes alive at once
-  int64_t forced_commits = 0;    // frames committed by the delay L, not by agreement
-  double seconds = 0;            // wall time of Run()
-  double cpu_seconds = 0;        // process CPU time of Run() (all threads)
-  double max_frame_seconds = 0;  // slowest frame
+  int64_t frames = 0;                // frames solved
+  int num_slots = 0;                 // N at the end (estimated, grown when needed)
+  double kinetic_threshold = 0;      // eps_k used (given or automatic)
+  int64_t pairings = 0;              // pairings over all frames
+  int64_t tracks = 0;                // trajectories emitted
+  int64_t peak_live_nodes = 0;       // most configuration nodes alive at once
+  int64_t forced_commits = 0;        // frames committed by the delay L, not by agreement
+  int64_t refine_moves = 0;          // moves the local refinement accepted
+  double refine_cost_reduction = 0;  // total cost E those moves removed
+  double seconds = 0;                // wall time of Run()
+  double cpu_seconds = 0;            // process CPU time of Run() (all threads)
+  double max_frame_seconds = 0;      // slowest frame
 };
 
 // The paper's joint stereo matching and tracking, as a controller: reads
@@ -49,7 +51,8 @@ struct ReconstructionStats {
 class ReconstructionController {
  public:
   // `source` must outlive the controller.
-  ReconstructionController(StereoRig rig, ReconstructionOptions options, StereoDetectionSource* source);
+  ReconstructionController(StereoRig rig, ReconstructionOptions options,
+                           StereoDetectionSource* source);
 
   void SetProgressCallback(ReconstructionProgressCallback callback);
   // With a track callback, tracks are handed over and not kept in tracks().

@@ -112,6 +112,8 @@ std::vector<std::string> ReconstructionOptions::Validate() const {
   RequireRange(num_configurations, 1, kMaxRanked, "num_configurations", &problems);
   RequireRange(num_initial_assignments, 1, kMaxRanked, "num_initial_assignments", &problems);
   RequireRange(commit_delay, 1, 100000, "commit_delay", &problems);
+  RequireRange(refine_depth, 0, 1000, "refine_depth", &problems);
+  RequireRange(refine_hold, 0, 1000, "refine_hold", &problems);
   RequireNonNegative(sharing_price, "sharing_price", &problems);
   RequireRange(pricing_rounds, 0, 100, "pricing_rounds", &problems);
   RequireRange(num_threads, 0, 1024, "num_threads", &problems);

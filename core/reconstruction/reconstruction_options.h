@@ -70,12 +70,19 @@ struct ReconstructionOptions {
   // K': recompositions of unmatched blobs into free slots per assignment.
   int num_recompositions = 2;
   // K~: configurations kept per frame.
-  int num_configurations = 40;
+  int num_configurations = 20;
   // K at the initial frame (left-right assignments).
   int num_initial_assignments = 40;
   // L: a frame is committed at the latest this many frames after it was
   // solved (N-scan pruning); earlier when all configurations agree on it.
   int commit_delay = 10;
+
+  // Local refinement of the committed configurations (LocalRefiner): frames
+  // revisited per new frame by cost-lowering moves; 0 = the paper's plain search.
+  int refine_depth = 3;
+  // Frames kept after their last revisit before they are emitted, so that a
+  // short ghost track can still be removed whole (memory grows with it).
+  int refine_hold = 8;
 
   // Which blobs may serve more than one object.
   BlobSharing blob_sharing = BlobSharing::kAny;

@@ -1,0 +1,277 @@
+#include "core/reconstruction/local_refiner.h"
+
+#include "core/reconstruction/cost_terms.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace swarmtrack {
+namespace {
+
+// A frame whose blob i of each view sees object i at `points[i]`; pairing
+// (i, j) exists for every listed pair and lies at the point of its left blob
+// unless `ghost_points` gives another one.
+struct FrameSpec {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<Eigen::Vector3d> pair_points;  // empty: the left blob's point
+  int right_blobs = -1;                      // -1: as many as points
+};
+
+std::shared_ptr<const FramePairings> MakeFrame(int64_t index, const FrameSpec& spec) {
+  auto frame = std::make_shared<FramePairings>();
+  frame->frame = index;
+  const size_t right_blobs = spec.right_blobs < 0 ? spec.points.size() : spec.right_blobs;
+  for (size_t i = 0; i < spec.points.size(); ++i) {
+    const Detection blob{100.0 + 10.0 * i, 50.0};
+    frame->left.push_back(blob);
+    frame->left_ideal.emplace_back(blob.x, blob.y);
+    if (i >= right_blobs) continue;
+    frame->right.push_back(blob);
+    frame->right_ideal.emplace_back(blob.x, blob.y);
+  }
+  for (size_t k = 0; k < spec.pairs.size(); ++k) {
+    Pairing pairing;
+    pairing.left = spec.pairs[k].first;
+    pairing.right = spec.pairs[k].second;
+    pairing.cost = 0.5;
+    pairing.point = spec.pair_points.empty() ? spec.points[pairing.left] : spec.pair_points[k];
+    frame->pairings.push_back(pairing);
+  }
+  return frame;
+}
+
+CostParameters TestParameters() {
+  CostParameters parameters;
+  parameters.model = KineticModel::kSmoothMotion;
+  parameters.epipolar_threshold = 5.0;
+  parameters.kinetic_threshold = 0.1;
+  parameters.switch_penalty = 0.15;
+  parameters.alpha = 0.05;
+  parameters.beta1 = 1.7;
+  parameters.beta2 = 1.0;
+  parameters.gamma = 10.0;
+  return parameters;
+}
+
+// Sum of Delta E over a configuration sequence, by cost_terms.
+double TotalCost(const CostParameters& parameters,
+                 const std::vector<std::shared_ptr<const FramePairings>>& frames,
+                 const std::vector<SlotPairings>& slots) {
+  double total = 0;
+  for (size_t t = 0; t < frames.size(); ++t) {
+    ConfigurationHistory history;
+    if (t >= 1) history = {frames[t - 1].get(), &slots[t - 1], nullptr, nullptr};
+    if (t >= 2) {
+      history.before_previous_frame = frames[t - 2].get();
+      history.before_previous_slots = &slots[t - 2];
+    }
+    const FrameCost cost = EvaluateFrameCost(parameters, *frames[t], slots[t], history);
+    EXPECT_TRUE(cost.feasible) << "frame " << t;
+    total += cost.total;
+  }
+  return total;
+}
+
+struct RefinedRun {
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> emitted;
+  int64_t moves = 0;
+  double reduction = 0;
+  int64_t most_buffered = 0;
+};
+
+RefinedRun Refine(const std::vector<std::shared_ptr<const FramePairings>>& frames,
+                  const std::vector<SlotPairings>& input, RefinerSettings settings) {
+  RefinedRun run;
+  run.frames = frames;
+  LocalRefiner refiner(TestParameters(), settings,
+                       [&](const FramePairings& frame, const SlotPairings& slots) {
+                         EXPECT_EQ(frame.frame, static_cast<int64_t>(run.emitted.size()));
+                         run.emitted.push_back(slots);
+                       });
+  for (size_t t = 0; t < frames.size(); ++t) {
+    refiner.Push(frames[t], input[t]);
+    run.most_buffered = std::max(run.most_buffered, refiner.BufferedFrames());
+  }
+  refiner.Finish();
+  run.moves = refiner.AcceptedMoves();
+  run.reduction = refiner.CostReduction();
+  return run;
+}
+
+TEST(LocalRefinerTest, UndoesAnIdentitySwapOfTwoCrossingObjects) {
+  // A and B fly side by side 0.03 apart; the input swaps their slots from
+  // frame 5 on, which the smooth-motion term pays at frames 5 and 6.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 12; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.1 * t, 0, 0), Eigen::Vector3d(0.1 * t, 0.03, 0)};
+    spec.pairs = {{0, 0}, {1, 1}};
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t < 5 ? SlotPairings{0, 1} : SlotPairings{1, 0});
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(SlotAt(run.emitted[t], 0), 0) << "frame " << t;
+    EXPECT_EQ(SlotAt(run.emitted[t], 1), 1) << "frame " << t;
+  }
+  const double before = TotalCost(TestParameters(), frames, input);
+  const double after = TotalCost(TestParameters(), frames, run.emitted);
+  // alpha rho at every frame, and at frame 1 the nearest-neighbour step 0.1 of both.
+  EXPECT_NEAR(after, 0.05 * 0.5 * frames.size() + 10.0 * 0.1, 1e-12);
+  EXPECT_LT(after, before);
+  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+  EXPECT_EQ(run.moves, 1);
+}
+
+TEST(LocalRefinerTest, LaterFramesFollowTheSwap) {
+  // The swap is found while later frames still arrive in the old numbering:
+  // the slot permutation must carry it over to them.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 40; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.1 * t, 0, 0), Eigen::Vector3d(0.1 * t, 0.03, 0)};
+    spec.pairs = {{0, 0}, {1, 1}};
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t < 5 ? SlotPairings{0, 1} : SlotPairings{1, 0});
+  }
+  RefinerSettings settings;
+  settings.depth = 2;
+  settings.hold = 0;
+  const RefinedRun run = Refine(frames, input, settings);
+  for (size_t t = 0; t < frames.size(); ++t) EXPECT_EQ(run.emitted[t], (SlotPairings{0, 1}));
+  EXPECT_LE(run.most_buffered, settings.depth + settings.hold + 5);  // bounded window
+}
+
+TEST(LocalRefinerTest, ReplacesAOneFrameGhostPairing) {
+  // Object 0 takes the ghost pairing (0, 1), 0.04 off its path, at frame 4;
+  // the blob-sharing pairing (0, 0) is its true position.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 10; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.5, 0)};
+    spec.pairs = {{0, 0}, {0, 1}, {1, 1}};
+    spec.pair_points = {spec.points[0], spec.points[0] + Eigen::Vector3d(0, 0.04, 0),
+                        spec.points[1]};
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t == 4 ? SlotPairings{1, 2} : SlotPairings{0, 2});
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  for (size_t t = 0; t < frames.size(); ++t) EXPECT_EQ(run.emitted[t], (SlotPairings{0, 2}));
+  const double before = TotalCost(TestParameters(), frames, input);
+  EXPECT_NEAR(run.reduction, before - TotalCost(TestParameters(), frames, run.emitted), 1e-9);
+}
+
+TEST(LocalRefinerTest, LinksATrackEndToTheBirthNextToIt) {
+  // The input breaks one straight trajectory into two slots at frame 6.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 12; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0)};
+    spec.pairs = {{0, 0}};
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t < 6 ? SlotPairings{0, kDummy} : SlotPairings{kDummy, 0});
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    const bool in_one_slot =
+        (SlotAt(run.emitted[t], 0) == 0 && SlotAt(run.emitted[t], 1) == kDummy);
+    EXPECT_TRUE(in_one_slot) << "frame " << t;
+  }
+}
+
+TEST(LocalRefinerTest, AccountsExactlyAndNeverRaisesTheCost) {
+  // Random swarms with ghost pairings and a perturbed truth as input: the
+  // cost removed must equal the cost difference computed by cost_terms.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int64_t moves = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const int objects = 12;
+    std::vector<Eigen::Vector3d> position(objects), velocity(objects);
+    for (int i = 0; i < objects; ++i) {
+      position[i] = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      velocity[i] = 0.02 * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+    }
+    std::vector<std::shared_ptr<const FramePairings>> frames;
+    std::vector<SlotPairings> input;
+    for (int t = 0; t < 30; ++t) {
+      FrameSpec spec;
+      for (int i = 0; i < objects; ++i) spec.points.push_back(position[i] + t * velocity[i]);
+      for (int l = 0; l < objects; ++l) {
+        for (int r = 0; r < objects; ++r) {
+          if (l != r && (spec.points[l] - spec.points[r]).norm() > 0.15) continue;
+          spec.pairs.push_back({l, r});
+          spec.pair_points.push_back(spec.points[l] + 0.2 * (spec.points[r] - spec.points[l]));
+        }
+      }
+      frames.push_back(MakeFrame(t, spec));
+      SlotPairings slots(objects + trial % 3, kDummy);  // slot counts that differ
+      for (int i = 0; i < objects; ++i) {
+        // The true pairing (i, i); sometimes a ghost that shares blob i.
+        int32_t chosen = kDummy;
+        for (size_t k = 0; k < frames.back()->pairings.size(); ++k) {
+          const Pairing& p = frames.back()->pairings[k];
+          if (p.left == i && p.right == i) chosen = static_cast<int32_t>(k);
+        }
+        if (t > 0 && t % 7 == i % 7) {
+          for (size_t k = 0; k < frames.back()->pairings.size(); ++k) {
+            const Pairing& p = frames.back()->pairings[k];
+            if (p.left == i && p.right != i) {
+              chosen = static_cast<int32_t>(k);
+            }
+          }
+        }
+        if (t > 3 && t % 11 == i % 11) chosen = kDummy;  // a gap that splits the track
+        slots[i] = chosen;
+      }
+      input.push_back(slots);
+    }
+    const CostParameters parameters = TestParameters();
+    const RefinedRun run = Refine(frames, input, RefinerSettings());
+    ASSERT_EQ(run.emitted.size(), frames.size());
+    const double before = TotalCost(parameters, frames, input);
+    const double after = TotalCost(parameters, frames, run.emitted);
+    EXPECT_LE(after, before + 1e-12) << "trial " << trial;
+    EXPECT_NEAR(run.reduction, before - after, 1e-9) << "trial " << trial;
+    moves += run.moves;
+  }
+  EXPECT_GT(moves, 10);
+}
+
+TEST(LocalRefinerTest, SharingRuleIsKept) {
+  // Object 1 leaves the right view at frame 5: from then on only the pairing
+  // (1, 0), which shares object 0's right blob, could continue it. That pays
+  // off (its left blob is explained) unless the rule forbids sharing.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 12; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.01, 0)};
+    spec.pairs = {{0, 0}, {1, 0}};
+    if (t < 5) spec.pairs.push_back({1, 1});
+    spec.pair_points = {spec.points[0], spec.points[1]};
+    if (t < 5) spec.pair_points.push_back(spec.points[1]);
+    spec.right_blobs = t < 5 ? 2 : 1;
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t < 5 ? SlotPairings{0, 2} : SlotPairings{0, kDummy});
+  }
+  RefinerSettings strict;
+  strict.blob_sharing = BlobSharing::kNone;
+  const RefinedRun kept = Refine(frames, input, strict);
+  for (size_t t = 0; t < frames.size(); ++t) EXPECT_EQ(kept.emitted[t], input[t]);
+  const RefinedRun shared = Refine(frames, input, RefinerSettings());
+  for (size_t t = 5; t < frames.size(); ++t) EXPECT_EQ(shared.emitted[t], (SlotPairings{0, 1}));
+}
+
+}  // namespace
+}  // namespace swarmtrack
