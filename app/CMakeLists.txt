@@ -11,10 +11,26 @@ if(SWARMTRACK_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTORCC ON)
   add_library(swarmtrack_app STATIC main_window.cc gui_main.cc resources_init.cc bench_plots.cc
+    language.cc preferences_dialog.cc main_toolbar.cc
     ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   swarmtrack_set_compile_options(swarmtrack_app)
   target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli Qt6::Svg Qt6::Charts)
   vtk_module_autoinit(TARGETS swarmtrack_app MODULES ${VTK_LIBRARIES})
+
+  # The catalogues, compiled into the library as :/i18n/swarmtrack_<lang>.qm.
+  # `update_translations` refreshes them from every source of app/ and
+  # widgets/ (scripts/update-translations also lists what is unfinished).
+  file(GLOB_RECURSE SWARMTRACK_TR_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/app/*.cc ${PROJECT_SOURCE_DIR}/app/*.h
+    ${PROJECT_SOURCE_DIR}/widgets/*.cc ${PROJECT_SOURCE_DIR}/widgets/*.h)
+  list(FILTER SWARMTRACK_TR_SOURCES EXCLUDE REGEX "_test\\.cc$")
+  qt_add_translations(swarmtrack_app
+    TS_FILES ${PROJECT_SOURCE_DIR}/translations/swarmtrack_de.ts
+             ${PROJECT_SOURCE_DIR}/translations/swarmtrack_zh_CN.ts
+    SOURCES ${SWARMTRACK_TR_SOURCES}
+    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+    LUPDATE_OPTIONS -no-obsolete -locations relative
+    RESOURCE_PREFIX /i18n)
 
   add_executable(swarmtrack main.cc)
   swarmtrack_set_compile_options(swarmtrack)

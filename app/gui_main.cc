@@ -1,5 +1,6 @@
 #include "app/gui_main.h"
 
+#include "app/language.h"
 #include "app/main_window.h"
 #include "app/version.h"
 #include "widgets/document.h"
@@ -39,6 +40,7 @@ int RunGui(int argc, char** argv) {
   QApplication::setOrganizationName("SwarmTrack");
   QApplication::setApplicationName("SwarmTrack");
   QApplication::setApplicationVersion(kSwarmTrackVersion);
+  QApplication::setDesktopFileName("swarmtrack");
 
   QCommandLineParser parser;
   parser.setApplicationDescription("SwarmTrack: 3D trajectories of swarms from stereo video.");
@@ -61,7 +63,23 @@ int RunGui(int argc, char** argv) {
   parser.addOption(hover_track);
   QCommandLineOption statistics("statistics", "Raise the statistics dock.");
   parser.addOption(statistics);
+  QCommandLineOption language_option(
+      "lang", "Use the interface language <name> for this run: en, de or zh_CN.", "name");
+  parser.addOption(language_option);
   parser.process(app);
+
+  // Before any widget exists: widgets translate their texts as they are built.
+  QString language = StoredLanguage();
+  if (parser.isSet(language_option)) {
+    language = parser.value(language_option);
+    const QStringList available = AvailableLanguages();
+    if (!available.contains(language)) {
+      std::cerr << "swarmtrack: --lang expects one of " << available.join(", ").toStdString()
+                << ", got '" << language.toStdString() << "'\n";
+      return 2;
+    }
+  }
+  InstallTranslators(language);
 
   MainWindow window;
   if (parser.isSet(screenshot)) window.resize(1600, 1000);

@@ -6,7 +6,8 @@ namespace swarmtrack {
 // window after MS milliseconds; used by tests) and --screenshot FILE (save
 // the window as a PNG once shown, then quit), --open-demo (open the built-in
 // demo at start; a screenshot then waits for it), --frame N,
-// --color-by-speed, --hover-track ID and --statistics.
+// --color-by-speed, --hover-track ID, --statistics and --lang NAME (the
+// interface language for this run instead of the stored or system one).
 int RunGui(int argc, char** argv);
 
 }  // namespace swarmtrack

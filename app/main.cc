@@ -23,7 +23,7 @@ void PrintHelp() {
     std::cout << "  " << name << command.summary << "\n";
   }
   std::cout << "\nRun 'swarmtrack <command> --help' for a command's options.\n"
-               "GUI options: --exit-after MS, --screenshot FILE, --help-gui.\n";
+               "GUI options: --exit-after MS, --screenshot FILE, --lang NAME, --help-gui.\n";
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "app/main_window.h"
 
+#include "app/main_toolbar.h"
+#include "app/preferences_dialog.h"
+#include "app/resources_init.h"
 #include "app/version.h"
 #include "core/calibration/rig_io.h"
 #include "core/io/detections.h"
@@ -9,6 +12,7 @@
 #include "core/tracks/tracks_csv.h"
 #include "widgets/background_task.h"
 #include "widgets/document.h"
+#include "widgets/error_text.h"
 #include "widgets/rig_display.h"
 #include "widgets/scene_view.h"
 #include "widgets/statistics_panel.h"
@@ -29,8 +33,10 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QIcon>
 #include <QKeySequence>
 #include <QLineEdit>
+#include <QMap>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
@@ -57,6 +63,8 @@ std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdSt
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("MainWindow");
+  InitResources();
+  setWindowIcon(QIcon(":/swarmtrack.svg"));
   document_ = new Document(this);
   createCentralWidgets();
   createDocks();
@@ -72,6 +80,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   updateWindowTitle();
   updateStatus();
   resize(1280, 800);
+  AddPreferencesAction(this);
+  // Last, so it finds every action; before restoreSettings() restores its place.
+  BuildMainToolBar(this);
   restoreSettings();
 }
 
@@ -147,11 +158,12 @@ void MainWindow::createMenus() {
     if (!path.isEmpty()) openGroundTruth(path);
   });
   for (View view : {View::kLeft, View::kRight}) {
-    const QString text =
-        view == View::kLeft ? tr("Open &Left Detections...") : tr("Open &Right Detections...");
-    file_menu->addAction(text, this, [this, view, text] {
-      const QString path = QFileDialog::getOpenFileName(
-          this, QString(text).remove('&').remove("..."), {}, tr("Detections CSV (*.csv);;All (*)"));
+    const bool left = view == View::kLeft;
+    const QString text = left ? tr("Open &Left Detections...") : tr("Open &Right Detections...");
+    const QString title = left ? tr("Open Left Detections") : tr("Open Right Detections");
+    file_menu->addAction(text, this, [this, view, title] {
+      const QString path =
+          QFileDialog::getOpenFileName(this, title, {}, tr("Detections CSV (*.csv);;All (*)"));
       if (!path.isEmpty()) openDetections(view, path);
     });
   }
@@ -283,7 +295,7 @@ void MainWindow::createViewMenu(QMenu* view_menu) {
   auto* window_group = new QActionGroup(this);
   for (int half_width : {0, 5, 10, 25, 50}) {
     QAction* action = window_menu->addAction(
-        half_width == 0 ? tr("Whole Tracks") : tr("\u00b1%1 Frames").arg(half_width));
+        half_width == 0 ? tr("Whole Tracks") : tr("\u00b1%n Frames", nullptr, half_width));
     action->setCheckable(true);
     action->setChecked(half_width == 0);
     window_group->addAction(action);
@@ -357,8 +369,7 @@ bool MainWindow::tryLoad(const QString& what, const QString& path,
     load();
     return true;
   } catch (const Error& error) {
-    problem = ToQString(error.what());
-    if (error.location().file.empty()) problem = tr("%1: %2").arg(path, problem);
+    problem = ErrorText(error, path);
   } catch (const std::exception& error) {
     problem = tr("%1: %2").arg(path, ToQString(error.what()));
   }
@@ -502,7 +513,7 @@ void MainWindow::openDemo() {
                    double seconds_left) {
             dialog->setMaximum(static_cast<int>(total));
             dialog->setValue(static_cast<int>(done));
-            QString text = tr("Generating the demo: %1 %2 of %3").arg(stage).arg(done).arg(total);
+            QString text = tr("Generating the demo: %1 %2 of %3").arg(StageText(stage)).arg(done).arg(total);
             if (seconds_left >= 0) text += tr(" (%1 s left)").arg(qRound(seconds_left));
             dialog->setLabelText(text);
           });
@@ -582,10 +593,15 @@ void MainWindow::addRecentFile(const QString& kind, const QString& path) {
 void MainWindow::rebuildRecentMenu() {
   recent_menu_->clear();
   const QStringList entries = QSettings().value(kRecentKey).toStringList();
+  const QMap<QString, QString> kind_names = {
+      {"calibration", tr("calibration")},         {"simulation", tr("simulation")},
+      {"tracks", tr("tracks")},                   {"truth", tr("ground truth")},
+      {"left-detections", tr("left detections")}, {"right-detections", tr("right detections")}};
   for (const QString& entry : entries) {
     const QString kind = entry.section('|', 0, 0);
     const QString path = entry.section('|', 1);
-    QAction* action = recent_menu_->addAction(tr("%1 (%2)").arg(QFileInfo(path).fileName(), kind));
+    QAction* action = recent_menu_->addAction(
+        tr("%1 (%2)").arg(QFileInfo(path).fileName(), kind_names.value(kind, kind)));
     action->setToolTip(path);
     connect(action, &QAction::triggered, this, [this, kind, path] {
       if (kind == "calibration") {

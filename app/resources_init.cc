@@ -6,6 +6,12 @@ static void InitSwarmTrackResources() { Q_INIT_RESOURCE(resources); }
 
 namespace swarmtrack {
 
-void InitResources() { InitSwarmTrackResources(); }
+void InitResources() {
+  static const bool initialized = [] {
+    InitSwarmTrackResources();
+    return true;
+  }();
+  (void)initialized;
+}
 
 }  // namespace swarmtrack

@@ -3,7 +3,8 @@
 namespace swarmtrack {
 
 // Registers the icons of resources/resources.qrc. The qrc is compiled into
-// a static library, so its initializer must be referenced explicitly.
+// a static library, so its initializer must be referenced explicitly. Safe to
+// call more than once.
 void InitResources();
 
 }  // namespace swarmtrack

@@ -17,7 +17,8 @@ add_library(swarmtrack_widgets STATIC
   stereo_view_panel.cc
   rig_display.cc
   background_task.cc
-  statistics_panel.cc)
+  statistics_panel.cc
+  error_text.cc)
 add_library(SwarmTrack::widgets ALIAS swarmtrack_widgets)
 swarmtrack_set_compile_options(swarmtrack_widgets)
 target_link_libraries(swarmtrack_widgets PUBLIC
@@ -25,3 +26,5 @@ target_link_libraries(swarmtrack_widgets PUBLIC
   Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
   ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS swarmtrack_widgets MODULES ${VTK_LIBRARIES})
+
+swarmtrack_add_test(error_text_test.cc QT LIBS swarmtrack_widgets)

@@ -1,0 +1,89 @@
+#include "app/language.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QPointer>
+#include <QSettings>
+#include <QTranslator>
+
+namespace swarmtrack {
+namespace {
+
+constexpr const char* kLanguageKey = "preferences/language";
+// qt_add_translations in app/CMakeLists.txt puts the catalogues here.
+constexpr const char* kCatalogueDir = ":/i18n";
+
+QPointer<QTranslator> app_translator;
+QPointer<QTranslator> qt_translator;
+
+void RemoveTranslator(QPointer<QTranslator>& translator) {
+  if (!translator) return;
+  QCoreApplication::removeTranslator(translator);
+  delete translator;
+}
+
+// Loads `catalogue` for `locale` from `dir` and installs it; nullptr when no
+// file fits the locale.
+QTranslator* LoadTranslator(const QLocale& locale, const QString& catalogue, const QString& dir) {
+  auto* translator = new QTranslator(QCoreApplication::instance());
+  if (!translator->load(locale, catalogue, "_", dir)) {
+    delete translator;
+    return nullptr;
+  }
+  QCoreApplication::installTranslator(translator);
+  return translator;
+}
+
+}  // namespace
+
+QStringList AvailableLanguages() {
+  QStringList languages = {"en"};
+  const QStringList files = QDir(kCatalogueDir).entryList({"swarmtrack_*.qm"}, QDir::Files);
+  for (const QString& file : files) {
+    languages << file.mid(QStringLiteral("swarmtrack_").size()).chopped(3);
+  }
+  return languages;
+}
+
+QString StoredLanguage() { return QSettings().value(kLanguageKey).toString(); }
+
+void StoreLanguage(const QString& language) {
+  QSettings settings;
+  if (language.isEmpty()) {
+    settings.remove(kLanguageKey);
+  } else {
+    settings.setValue(kLanguageKey, language);
+  }
+}
+
+QString LanguageDisplayName(const QString& language) {
+  const QLocale locale(language);
+  QString name = locale.nativeLanguageName();
+  if (locale.language() == QLocale::Chinese) {
+    // Tell the script, not the country: "简体中文".
+    name = locale.script() == QLocale::TraditionalChineseScript ? QStringLiteral("繁體中文")
+                                                                : QStringLiteral("简体中文");
+  } else if (!name.isEmpty()) {
+    name[0] = name[0].toUpper();  // "English", "Deutsch"
+  }
+  return name.isEmpty() ? language : name;
+}
+
+void InstallTranslators(const QString& language) {
+  RemoveTranslator(app_translator);
+  RemoveTranslator(qt_translator);
+  const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
+  QLocale::setDefault(locale);
+  // English is the source language: no catalogue, and Qt's own English
+  // strings must not be replaced by a catalogue of the system's language.
+  if (locale.language() == QLocale::English) return;
+  app_translator = LoadTranslator(locale, "swarmtrack", kCatalogueDir);
+  if (!app_translator) return;
+  // Qt's dialogs (file dialogs, standard buttons) from qt6-translations-l10n.
+  qt_translator =
+      LoadTranslator(locale, "qtbase", QLibraryInfo::path(QLibraryInfo::TranslationsPath));
+}
+
+}  // namespace swarmtrack

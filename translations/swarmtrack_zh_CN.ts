@@ -1,0 +1,3390 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>swarmtrack::DetectionOptionsPanel</name>
+    <message>
+        <location filename="../widgets/detection_options_panel.cc" line="+10"/>
+        <source>Objects</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Objects are</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whether the animals look darker than the background (backlit flies) or brighter (birds lit against a dark sky).</source>
+        <translation>动物看起来比背景暗（背光下的果蝇）还是比背景亮（暗色天空下被照亮的鸟）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>darker than the background</source>
+        <translation>比背景暗</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>brighter than the background</source>
+        <translation>比背景亮</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest blob (px)</source>
+        <translation>最小斑点（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blobs with fewer pixels are dropped as noise.</source>
+        <translation>像素更少的斑点作为噪声丢弃。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest blob (px)</source>
+        <translation>最大斑点（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blobs with more pixels are dropped (shadows, the edge of the tank).</source>
+        <translation>像素更多的斑点将被丢弃（阴影、容器边缘）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Opening radius (px)</source>
+        <translation>开运算半径（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Erodes then dilates the foreground by this radius to remove specks and thin bridges between animals; 0 = off.</source>
+        <translation>以此半径先腐蚀后膨胀前景，以去除斑点噪声和动物之间的细连接；0 = 关闭。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Background and threshold</source>
+        <translation>背景与阈值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Background frames</source>
+        <translation>背景帧数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many frames, spread over the whole recording, make the median background image. More frames remove slow animals better but take longer.</source>
+        <translation>从整段录像中均匀抽取多少帧来计算中值背景图像。帧数越多越能去除移动缓慢的动物，但耗时更长。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Threshold</source>
+        <translation>阈值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Automatic: a multiple of the image noise, measured per camera. Absolute: a fixed difference from the background in grey levels.</source>
+        <translation>自动：图像噪声的倍数，按相机分别测量。绝对：与背景的固定灰度差。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>automatic, from the image noise</source>
+        <translation>自动，依据图像噪声</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>absolute, in grey levels</source>
+        <translation>绝对，以灰度级计</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Noise factor</source>
+        <translation>噪声系数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The automatic threshold is this many times the noise level. Raise it when noise is detected as animals, lower it when faint animals are missed.</source>
+        <translation>自动阈值为噪声水平的此倍数。噪声被误检为动物时调高，暗淡的动物被漏检时调低。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Absolute threshold (grey levels)</source>
+        <translation>绝对阈值（灰度级）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A pixel is foreground when it differs from the background by at least this much (0..255 for 8-bit images, 0..65535 for 16-bit).</source>
+        <translation>像素与背景的差值至少为此值时视为前景（8 位图像为 0..255，16 位为 0..65535）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Touching animals</source>
+        <translation>相互接触的动物</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mark merged blobs</source>
+        <translation>标记合并斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Marks blobs much larger than usual as two or more animals seen as one, so the reconstruction may give them to several tracks.</source>
+        <translation>将明显大于常规的斑点标记为被视作一个的两只或多只动物，以便重建时可将其分配给多条轨迹。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Merged when area is x typical</source>
+        <translation>面积达到典型值的倍数时视为合并</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob is marked merged when its area is at least this many times the typical blob area.</source>
+        <translation>斑点面积至少为典型斑点面积的此倍数时标记为合并。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Typical blob area (px)</source>
+        <translation>典型斑点面积（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The area of one animal&apos;s blob; 0 = the median of all blobs of the camera.</source>
+        <translation>单只动物斑点的面积；0 = 该相机所有斑点面积的中位数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Frames</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>First frame</source>
+        <translation>起始帧</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The first frame to detect in, counted from 0.</source>
+        <translation>开始检测的帧，从 0 开始计数。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Last frame</source>
+        <translation>结束帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The last frame to detect in, included; -1 = the end of the recording.</source>
+        <translation>检测的最后一帧（含）；-1 = 录像末尾。</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::EditActions</name>
+    <message>
+        <location filename="../app/edit_actions.cc" line="+114"/>
+        <source>&amp;Undo</source>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;已打开&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Undo History</source>
+        <translation>撤销历史</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Undo &amp;History</source>
+        <translation>撤销历史(&amp;H)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;Tracks</source>
+        <translation>轨迹(&amp;K)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Split at Current Frame</source>
+        <translation>在当前帧拆分(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cut the selected track before the current frame into two tracks</source>
+        <translation>在当前帧之前将所选轨迹拆分为两条轨迹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Merge...</source>
+        <translation>合并(&amp;M)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Join the two selected tracks into one</source>
+        <translation>将所选的两条轨迹合并为一条</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>S&amp;wap Identities from Current Frame</source>
+        <translation>从当前帧起交换身份(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exchange the two selected tracks from the current frame on (fixes an identity switch)</source>
+        <translation>从当前帧起交换所选的两条轨迹（修正身份互换）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Relabel...</source>
+        <translation>重新标注(&amp;R)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Give the selected track a new id or a label</source>
+        <translation>为所选轨迹指定新编号或标签</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Mark &amp;Verified</source>
+        <translation>标记为已核验(&amp;V)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Mark the selected tracks as checked by a person (again: unverified); re-runs keep verified tracks</source>
+        <translation>将所选轨迹标记为已人工核验（再次执行则取消）；重新运行时保留已核验的轨迹</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Interpolate Gap</source>
+        <translation>插值填补间隙(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fill the selected track&apos;s gap around the current frame with the chosen method</source>
+        <translation>用所选方法填补所选轨迹在当前帧附近的间隙</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Interpolation &amp;Method</source>
+        <translation>插值方法(&amp;M)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Linear</source>
+        <translation>线性(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Cubic (Catmull-Rom)</source>
+        <translation>三次 (Catmull-Rom)(&amp;C)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Natural Cubic Spline</source>
+        <translation>自然三次样条(&amp;N)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+99"/>
+        <source>&amp;Delete Track</source>
+        <translation>删除轨迹(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="-96"/>
+        <source>Delete &amp;Points in Range...</source>
+        <translation>删除范围内的点(&amp;P)...</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Add Point</source>
+        <translation>添加点(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Click the object in the left view, then on its epipolar curve in the right view</source>
+        <translation>先在左视图中点击目标，再在右视图中点击其极线上的位置</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Ground-Truth Mode</source>
+        <translation>真值模式(&amp;G)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Click left, then right: the point is added and the frame advances</source>
+        <translation>先点左、再点右：添加该点并前进到下一帧</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;New Track</source>
+        <translation>新建轨迹(&amp;N)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The next point you add starts a new track</source>
+        <translation>下一个添加的点将开始一条新轨迹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Go To</source>
+        <translation>转到(&amp;G)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Next Frame</source>
+        <translation>下一帧</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Previous Frame</source>
+        <translation>上一帧</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Next Track</source>
+        <translation>下一条轨迹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Previous Track</source>
+        <translation>上一条轨迹</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start of Selected Track</source>
+        <translation>所选轨迹的起点</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>End of Selected Track</source>
+        <translation>所选轨迹的终点</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>键盘快捷键(&amp;K)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+42"/>
+        <source>&amp;Delete %n Tracks</source>
+        <translation>
+            <numerusform>删除 %n 条轨迹(&amp;D)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Edit refused</source>
+        <translation>编辑被拒绝</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Split track %1 at frame %2</source>
+        <translation>在第 %2 帧拆分轨迹 %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Merge track %1 into track %2</source>
+        <translation>将轨迹 %1 合并到轨迹 %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Swap tracks %1 and %2 from frame %3</source>
+        <translation>从第 %3 帧起交换轨迹 %1 和 %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Relabel track %1 as %2</source>
+        <translation>将轨迹 %1 重新标注为 %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Relabel track %1</source>
+        <translation>重新标注轨迹 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> &apos;%1&apos;</source>
+        <translation> “%1”</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Delete track %1</source>
+        <translation>删除轨迹 %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Delete %n tracks</source>
+        <translation>
+            <numerusform>删除 %n 条轨迹</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Delete frames %1-%2 of track %3</source>
+        <translation>删除轨迹 %3 的第 %1–%2 帧</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>track %1</source>
+        <translation>轨迹 %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n tracks</source>
+        <translation>
+            <numerusform>%n 条轨迹</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Verify %1</source>
+        <translation>核验%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Unverify %1</source>
+        <translation>取消核验%1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>linear</source>
+        <translation>线性</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>cubic</source>
+        <translation>三次</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Interpolate the gap of track %1 at frame %2 (%3)</source>
+        <translation>插值填补轨迹 %1 在第 %2 帧的间隙（%3）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Merge Tracks</source>
+        <translation>合并轨迹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Merge track %1 into track %2 (the result keeps id %2).
+Where both have a point:</source>
+        <translation>将轨迹 %1 合并到轨迹 %2（结果保留编号 %2）。
+两条轨迹都有点的帧：</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+1"/>
+        <source>Keep track %1&apos;s point</source>
+        <translation>保留轨迹 %1 的点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Average the two (3D mean, re-projected)</source>
+        <translation>取两者平均（三维均值，重新投影）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Join the gap between them by interpolation</source>
+        <translation>通过插值连接两者之间的间隙(&amp;J)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Linear</source>
+        <translation>线性</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cubic (Catmull-Rom)</source>
+        <translation>三次 (Catmull-Rom)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Natural cubic spline</source>
+        <translation>自然三次样条</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Relabel Track %1</source>
+        <translation>重新标注轨迹 %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Id:</source>
+        <translation>编号(&amp;I)：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>free text, e.g. a category</source>
+        <translation>自由文本，例如类别</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Label:</source>
+        <translation>标签(&amp;L)：</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Track %1 already exists: choose a free id (next free: %2).</source>
+        <translation>轨迹 %1 已存在：请选择未使用的编号（下一个可用：%2）。</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Delete Points of Track %1</source>
+        <translation>删除轨迹 %1 的点</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;From frame:</source>
+        <translation>起始帧(&amp;F)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;To frame:</source>
+        <translation>结束帧(&amp;T)：</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Track %1 (frames %2-%3)</source>
+        <translation>轨迹 %1（第 %2–%3 帧）</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source> or </source>
+        <translation> 或 </translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Filter</source>
+        <translation>筛选</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Drag a track&apos;s marker: correct the point (re-triangulated, snaps to a detection)</source>
+        <translation>拖动轨迹标记：修正该点（重新三角化，吸附到检测结果）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left drag</source>
+        <translation>左键拖动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag a marker without snapping</source>
+        <translation>拖动标记但不吸附</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Shift+Left drag</source>
+        <translation>Shift+左键拖动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a track / add it to the selection</source>
+        <translation>选择轨迹 / 添加到选择</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Click / Ctrl+Click</source>
+        <translation>单击 / Ctrl+单击</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pan / zoom the image</source>
+        <translation>平移 / 缩放图像</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Drag off the markers / Wheel</source>
+        <translation>在标记外拖动 / 滚轮</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adding a point: take back the left click</source>
+        <translation>添加点时：撤回左视图中的点击</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right click</source>
+        <translation>右键单击</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Menu</source>
+        <translation>菜单</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Command</source>
+        <translation>命令</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Shortcut</source>
+        <translation>快捷键</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Image views</source>
+        <translation>图像视图</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ErrorText</name>
+    <message>
+        <location filename="../widgets/error_text.cc" line="+11"/>
+        <source>A value or an option is not valid.</source>
+        <translation>某个数值或选项无效。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The file does not exist or cannot be opened.</source>
+        <translation>文件不存在或无法打开。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The file is not in the expected format.</source>
+        <translation>文件格式不符合要求。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The file is readable, but its content is not valid.</source>
+        <translation>文件可以读取，但内容无效。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The file was written by a newer version of SwarmTrack.</source>
+        <translation>该文件由更新版本的 SwarmTrack 写入。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reading or writing the file failed.</source>
+        <translation>读取或写入文件失败。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The operation was cancelled.</source>
+        <translation>操作已取消。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SwarmTrack hit an internal error. Please report it.</source>
+        <translation>SwarmTrack 发生内部错误，请报告此问题。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>An unknown error occurred.</source>
+        <translation>发生未知错误。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>line %1</source>
+        <translation>第 %1 行</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>field “%1”</source>
+        <comment>a key of a YAML/JSON file or a CSV column</comment>
+        <translation>字段“%1”</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>, </source>
+        <comment>between parts of a location</comment>
+        <translation>，</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Location: %1</source>
+        <translation>位置：%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Details: %1</source>
+        <translation>详细信息：%1</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::EvaluationPanel</name>
+    <message>
+        <location filename="../widgets/evaluation_panel.cc" line="+200"/>
+        <source>Load Ground Truth...</source>
+        <translation>加载真值...</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World (3D)</source>
+        <translation>世界坐标（三维）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Images (2D)</source>
+        <translation>图像（二维）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Where distances are measured; automatic uses 3D when every point has a position</source>
+        <translation>在何处度量距离；自动模式在每个点都有三维位置时使用三维</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>A track point within this 3D distance of a truth point matches it</source>
+        <translation>与真值点的三维距离在此范围内的轨迹点视为匹配</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> px</source>
+        <translation> 像素</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The match threshold in both images, for image space</source>
+        <translation>图像空间中两幅图像的匹配阈值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Space:</source>
+        <translation>空间：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>kappa:</source>
+        <translation>kappa：</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Only tracks with errors</source>
+        <translation>仅显示有误的轨迹</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>No ground truth: load one to evaluate the tracks.</source>
+        <translation>没有真值：请加载真值以评估轨迹。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No tracks to evaluate.</source>
+        <translation>没有可评估的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Evaluating...</source>
+        <translation>正在评估...</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Could not evaluate: %1</source>
+        <translation>无法评估：%1</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>CT</source>
+        <translation>CT</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Correctness: frames of correct tracks / frames of ground truth</source>
+        <translation>正确率：正确轨迹的帧数 / 真值帧数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CP</source>
+        <translation>CP</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Completeness: complete tracks / ground-truth tracks</source>
+        <translation>完整率：完整轨迹数 / 真值轨迹数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PR</source>
+        <translation>PR</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Precision: frames of correct tracks / frames of all tracks</source>
+        <translation>精确率：正确轨迹的帧数 / 所有轨迹的帧数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MOTA</source>
+        <translation>MOTA</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CLEAR-MOT accuracy: 1 - (misses + false positives + ID switches) / ground-truth points</source>
+        <translation>CLEAR-MOT 准确度：1 - (漏检 + 误检 + 身份切换) / 真值点数</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>IDF1</source>
+        <translation>IDF1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Identity F1 score of the best one-to-one track matching</source>
+        <translation>最佳一对一轨迹匹配的身份 F1 分数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ID switches</source>
+        <translation>身份切换</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>A truth matched to another track than at its last match</source>
+        <translation>真值轨迹匹配到的轨迹与上次不同</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fragments</source>
+        <translation>碎片</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>A truth that was tracked, lost, then tracked again</source>
+        <translation>真值轨迹被跟踪、丢失后又被重新跟踪</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>False pos.</source>
+        <translation>误检</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Track points without a ground-truth match</source>
+        <translation>没有匹配真值的轨迹点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Misses</source>
+        <translation>漏检</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ground-truth points without a track match</source>
+        <translation>没有匹配轨迹的真值点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MOTP</source>
+        <translation>MOTP</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Mean distance of the matched points</source>
+        <translation>匹配点的平均距离</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>The figures keep the last valid options: %1</source>
+        <translation>数值沿用上次有效的选项：%1</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not load the ground truth: %1</source>
+        <translation>无法加载真值：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Could not load the ground truth</source>
+        <translation>无法加载真值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not load the ground truth from
+%1
+
+%2
+
+Nothing was changed.</source>
+        <translation>无法从以下文件加载真值：
+%1
+
+%2
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Load Ground Truth</source>
+        <translation>加载真值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tracks CSV (*.csv);;All (*)</source>
+        <translation>轨迹 CSV (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Ground truth: none</source>
+        <translation>真值：无</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>Ground truth: %n track(s)</source>
+        <translation>
+            <numerusform>真值：%n 条轨迹</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Ground truth: %n track(s) from %1</source>
+        <translation>
+            <numerusform>真值：%n 条轨迹，来自 %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>units</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>px</source>
+        <translation>像素</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n track(s): %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</source>
+        <translation>
+            <numerusform>%n 条轨迹：%1 条完整，%2 条正确，%3 条重复，%4 条错误；真值轨迹 %5 条</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Evaluated in %1 s, kappa %2 %3 (%4). Click a track to see its first error.</source>
+        <translation>评估用时 %1 秒，kappa %2 %3（%4）。点击轨迹可查看其第一个错误。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>3D</source>
+        <translation>三维</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>images</source>
+        <translation>图像</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ExportDialog</name>
+    <message>
+        <location filename="../app/export_dialog.cc" line="+38"/>
+        <location line="+72"/>
+        <source>Export Tracks</source>
+        <translation>导出轨迹</translation>
+    </message>
+    <message>
+        <location line="-67"/>
+        <source>Tracks CSV</source>
+        <translation>轨迹 CSV</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>DLTdv8 xyzpts CSV (3D points)</source>
+        <translation>DLTdv8 xyzpts CSV（三维点）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>DLTdv8 xypts CSV (image points)</source>
+        <translation>DLTdv8 xypts CSV（图像点）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>JSON with metadata (rig, units, parameters, version)</source>
+        <translation>带元数据的 JSON（相机组、单位、参数、版本）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Needs a calibration (the image heights)</source>
+        <translation>需要标定（图像高度）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Format:</source>
+        <translation>格式(&amp;F)：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;All tracks</source>
+        <translation>全部轨迹(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Selected tracks</source>
+        <translation>所选轨迹(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Verified points only</source>
+        <translation>仅已核验的点(&amp;V)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Tracks:</source>
+        <translation>轨迹：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>F&amp;ile:</source>
+        <translation>文件(&amp;I)：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Export (*%1)</source>
+        <translation>导出 (*%1)</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ImageView</name>
+    <message>
+        <location filename="../widgets/image_view.cc" line="+49"/>
+        <location line="+82"/>
+        <source>No images</source>
+        <translation>无图像</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Frame %1 cannot be read</source>
+        <translation>无法读取第 %1 帧</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::MainToolBar</name>
+    <message>
+        <location filename="../app/main_toolbar.cc" line="+36"/>
+        <source>Main Toolbar</source>
+        <translation>主工具栏</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::MainWindow</name>
+    <message>
+        <location filename="../app/main_window.cc" line="+134"/>
+        <source>Timeline</source>
+        <translation>时间轴</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Tracks</source>
+        <translation>轨迹</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Statistics</source>
+        <translation>统计</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;New Project...</source>
+        <translation>新建项目(&amp;N)...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open &amp;Calibration...</source>
+        <translation>打开标定(&amp;C)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open Calibration</source>
+        <translation>打开标定</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+434"/>
+        <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
+        <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="-431"/>
+        <source>Open &amp;Tracks...</source>
+        <translation>打开轨迹(&amp;T)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open Tracks</source>
+        <translation>打开轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+5"/>
+        <source>Tracks CSV (*.csv);;All (*)</source>
+        <translation>轨迹 CSV (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Open &amp;Ground Truth...</source>
+        <translation>打开真值(&amp;G)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open Ground Truth</source>
+        <translation>打开真值</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Open &amp;Left Detections...</source>
+        <translation>打开左视图检测结果(&amp;L)...</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Open &amp;Right Detections...</source>
+        <translation>打开右视图检测结果(&amp;R)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open Left Detections</source>
+        <translation>打开左视图检测结果</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Open Right Detections</source>
+        <translation>打开右视图检测结果</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Detections CSV (*.csv);;All (*)</source>
+        <translation>检测结果 CSV (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open &amp;Demo</source>
+        <translation>打开演示(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A simulated swarm of 150 objects over 200 frames, with its calibration and ground truth; generated on first use</source>
+        <translation>一个包含 150 个目标、共 200 帧的模拟群体，附带标定和真值；首次使用时生成</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open &amp;Simulation Folder...</source>
+        <translation>打开模拟文件夹(&amp;S)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open Simulation Folder</source>
+        <translation>打开模拟文件夹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Save Tracks As...</source>
+        <translation>轨迹另存为(&amp;S)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save Tracks</source>
+        <translation>保存轨迹</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tracks CSV (*.csv)</source>
+        <translation>轨迹 CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>save the tracks</source>
+        <translation>保存轨迹</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Select &amp;None</source>
+        <translation>取消选择(&amp;N)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;About SwarmTrack</source>
+        <translation>关于 SwarmTrack(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About &amp;Qt</source>
+        <translation>关于 Qt(&amp;Q)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Images</source>
+        <translation>图像(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Fit to Window</source>
+        <translation>适应窗口(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Actual Size (1:1)</source>
+        <translation>实际大小 (1:1)(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Synced Zoom</source>
+        <translation>同步缩放(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&amp;Detections</source>
+        <translation>检测结果(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Track &amp;Markers</source>
+        <translation>轨迹标记(&amp;M)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Trails</source>
+        <translation>尾迹(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Epipolar Curve on Hover</source>
+        <translation>悬停时显示极线(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Track &amp;Ids</source>
+        <translation>轨迹编号(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Trail &amp;Length</source>
+        <translation>尾迹长度(&amp;L)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n frame(s)</source>
+        <translation>
+            <numerusform>%n 帧</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;3D View</source>
+        <translation>三维视图(&amp;3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Reset Camera</source>
+        <translation>重置相机(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Front</source>
+        <translation>前视图(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Top</source>
+        <translation>顶视图(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From &amp;Left Camera</source>
+        <translation>从左相机看(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>From R&amp;ight Camera</source>
+        <translation>从右相机看(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Colour by &amp;Speed</source>
+        <translation>按速度着色(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Time &amp;Window</source>
+        <translation>时间窗口(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Whole Tracks</source>
+        <translation>完整轨迹</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+0"/>
+        <source>±%n Frames</source>
+        <translation>
+            <numerusform>±%n 帧</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>F&amp;rame</source>
+        <translation>帧(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Full Screen</source>
+        <translation>全屏(&amp;F)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+26"/>
+        <source>Frame %1 of %2  |  %n track(s)</source>
+        <translation>
+            <numerusform>第 %1 帧，共 %2 帧  |  %n 条轨迹</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>  |  %n selected</source>
+        <translation>
+            <numerusform>  |  已选 %n 条</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1[*] - SwarmTrack</source>
+        <translation>%1[*] - SwarmTrack</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Could not %1.</source>
+        <translation>无法%1。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not %1</source>
+        <translation>无法%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Could not %1 from
+%2
+
+%3
+
+Nothing was changed.</source>
+        <translation>无法从以下文件%1：
+%2
+
+%3
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+41"/>
+        <source>open the calibration</source>
+        <translation>打开标定</translation>
+    </message>
+    <message>
+        <location line="-31"/>
+        <source>open the tracks</source>
+        <translation>打开轨迹</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>open the ground truth</source>
+        <translation>打开真值</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>open the detections</source>
+        <translation>打开检测结果</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>open the left images</source>
+        <translation>打开左图像</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>open the right images</source>
+        <translation>打开右图像</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Images do not match the calibration</source>
+        <translation>图像与标定不匹配</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 has %2x%3 images, but the calibration %4 expects %5x%6 for the %7 camera.
+
+Nothing was changed.</source>
+        <translation>%1 的图像尺寸为 %2x%3，但标定 %4 要求%7相机的图像为 %5x%6。
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>open the simulation folder</source>
+        <translation>打开模拟文件夹</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>%1 (ground truth shown as tracks)</source>
+        <translation>%1（真值显示为轨迹）</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Preparing the demo...</source>
+        <translation>正在准备演示...</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open Demo</source>
+        <translation>打开演示</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Generating the demo: %1 %2 of %3</source>
+        <translation>正在生成演示：%1 %2/%3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (%1 s left)</source>
+        <translation>（剩余 %1 秒）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Preparing the demo in %1...</source>
+        <translation>正在 %1 中准备演示...</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Could not generate the demo</source>
+        <translation>无法生成演示</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not generate the demo in
+%1
+
+%2</source>
+        <translation>无法在以下位置生成演示：
+%1
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Demo generation cancelled.</source>
+        <translation>已取消生成演示。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>New Project</source>
+        <translation>新建项目</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Video</source>
+        <translation>视频</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Image Sequence Folder</source>
+        <translation>图像序列文件夹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Calibration</source>
+        <translation>标定</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov)</source>
+        <translation>视频 (*.avi *.mp4 *.mkv *.mov)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left video or image folder:</source>
+        <translation>左视频或图像文件夹：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Right video or image folder:</source>
+        <translation>右视频或图像文件夹：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibration:</source>
+        <translation>标定：</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>calibration</source>
+        <translation>标定</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>simulation</source>
+        <translation>模拟</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>project</source>
+        <translation>项目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>tracks</source>
+        <translation>轨迹</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>ground truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left detections</source>
+        <translation>左视图检测结果</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right detections</source>
+        <translation>右视图检测结果</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>SwarmTrack %1
+Qt %2 (built with %3)
+VTK %4
+OpenCV %5</source>
+        <translation>SwarmTrack %1
+Qt %2（编译时版本 %3）
+VTK %4
+OpenCV %5</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>About SwarmTrack</source>
+        <translation>关于 SwarmTrack</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;3D trajectories of swarms from two synchronized, calibrated cameras, by joint stereo matching and tracking.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;通过联合立体匹配与跟踪，从两台同步且已标定的相机重建群体的三维轨迹。&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::OptionsForm</name>
+    <message>
+        <location filename="../widgets/options_form.cc" line="+75"/>
+        <source>&apos;%1&apos; is not a number</source>
+        <translation>“%1”不是数字</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>&apos;%1&apos; is not a whole number</source>
+        <translation>“%1”不是整数</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::OptionsPanel</name>
+    <message>
+        <location line="+153"/>
+        <source>&amp;Defaults</source>
+        <translation>默认值(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Put every option back to its default value</source>
+        <translation>将所有选项恢复为默认值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Run</source>
+        <translation>运行(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Start the run in the background</source>
+        <translation>在后台开始运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fix the marked options first:
+%1</source>
+        <translation>请先修正标记的选项：
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::PointEditTool</name>
+    <message>
+        <location filename="../widgets/point_edit_tool.cc" line="+30"/>
+        <source>no 3D</source>
+        <translation>无三维点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 / %2 px</source>
+        <translation>%1 / %2 像素</translation>
+    </message>
+    <message>
+        <location line="+162"/>
+        <source>Open a calibration first: points are moved in both views.</source>
+        <translation>请先打开标定：点会在两个视图中同时移动。</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>cannot triangulate</source>
+        <translation>无法三角化</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Move the %1 point of track %2 at frame %3</source>
+        <translation>移动轨迹 %2 在第 %3 帧的%1点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left</source>
+        <translation>左视图</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right</source>
+        <translation>右视图</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>  (snapped)</source>
+        <translation>  （已吸附）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Track %1, frame %2: reprojection error %3 (Shift: no snapping)</source>
+        <translation>轨迹 %1，第 %2 帧：重投影误差 %3（Shift：不吸附）</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>a new track</source>
+        <translation>新轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>track %1</source>
+        <translation>轨迹 %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Add to %1: click the object in the left view (Shift: no snapping)</source>
+        <translation>添加到%1：在左视图中点击目标（Shift：不吸附）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add to %1: click it in the right view, on the epipolar curve (right click: redo the left click)</source>
+        <translation>添加到%1：在右视图的极线上点击该目标（右键：重新在左视图点击）</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Adding points needs a metric calibration.</source>
+        <translation>添加点需要度量标定。</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Click the object in the left view first.</source>
+        <translation>请先在左视图中点击目标。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Add a point to track %1 at frame %2</source>
+        <translation>在第 %2 帧为轨迹 %1 添加点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Create track %1 at frame %2</source>
+        <translation>在第 %2 帧创建轨迹 %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Added track %1 at frame %2: reprojection error %3</source>
+        <translation>已在第 %2 帧添加轨迹 %1：重投影误差 %3</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::PreferencesDialog</name>
+    <message>
+        <location filename="../app/preferences_dialog.cc" line="+20"/>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>System Default (%1)</source>
+        <translation>系统默认（%1）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The new language is used when SwarmTrack is started next time.</source>
+        <translation>新语言将在下次启动 SwarmTrack 时生效。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Language:</source>
+        <translation>语言(&amp;L)：</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>&amp;Preferences...</source>
+        <translation>首选项(&amp;P)...</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ProjectActions</name>
+    <message>
+        <location filename="../app/project_actions.cc" line="+76"/>
+        <source>&amp;Open Project...</source>
+        <translation>打开项目(&amp;O)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Open a SwarmTrack project (.swarmproj)</source>
+        <translation>打开 SwarmTrack 项目 (.swarmproj)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Save Project</source>
+        <translation>保存项目(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save the project and its tracks</source>
+        <translation>保存项目及其轨迹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save Project &amp;As...</source>
+        <translation>项目另存为(&amp;A)...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Save Project As</source>
+        <translation>项目另存为</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+132"/>
+        <source>SwarmTrack projects (*.swarmproj)</source>
+        <translation>SwarmTrack 项目 (*.swarmproj)</translation>
+    </message>
+    <message>
+        <location line="-126"/>
+        <source>&amp;Export...</source>
+        <translation>导出(&amp;E)...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export tracks as tracks CSV, DLTdv8 xypts/xyzpts CSV or JSON with metadata</source>
+        <translation>将轨迹导出为轨迹 CSV、DLTdv8 xypts/xyzpts CSV 或带元数据的 JSON</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Import Tracks...</source>
+        <translation>导入轨迹(&amp;I)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Replace the tracks with a tracks CSV or DLTdv8 xyzpts/xypts file (undoable)</source>
+        <translation>用轨迹 CSV 或 DLTdv8 xyzpts/xypts 文件替换当前轨迹（可撤销）</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Open Project</source>
+        <translation>打开项目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SwarmTrack projects (*.swarmproj);;All files (*)</source>
+        <translation>SwarmTrack 项目 (*.swarmproj);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+20"/>
+        <source>Could not open the project</source>
+        <translation>无法打开项目</translation>
+    </message>
+    <message>
+        <location line="-19"/>
+        <source>Could not open the project %1:
+
+%2
+
+Nothing was changed.</source>
+        <translation>无法打开项目 %1：
+
+%2
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Opened %1.</source>
+        <translation>已打开 %1。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Could not open the project %1: a file it refers to is not usable.
+
+%2
+
+Nothing was changed.</source>
+        <translation>无法打开项目 %1：其引用的某个文件不可用。
+
+%2
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Save Project</source>
+        <translation>保存项目</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Could not save the project</source>
+        <translation>无法保存项目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not save the project %1:
+
+%2
+
+The files on disk were not replaced.</source>
+        <translation>无法保存项目 %1：
+
+%2
+
+磁盘上的文件未被替换。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Saved %1.</source>
+        <translation>已保存 %1。</translation>
+    </message>
+    <message>
+        <location line="+81"/>
+        <source>%1: cannot write: %2</source>
+        <translation>%1：无法写入：%2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: writing failed: %2</source>
+        <translation>%1：写入失败：%2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The untitled project</source>
+        <translation>未命名项目</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Unsaved Changes</source>
+        <translation>未保存的更改</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 has unsaved changes.</source>
+        <translation>%1 有未保存的更改。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save them before going on?</source>
+        <translation>继续之前是否保存？</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>Could not export the tracks</source>
+        <translation>无法导出轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not export the tracks to %1:
+
+%2</source>
+        <translation>无法将轨迹导出到 %1：
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exported to %1 (%2).</source>
+        <translation>已导出到 %1（%2）。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <location line="+25"/>
+        <source>Import Tracks</source>
+        <translation>导入轨迹</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>Tracks CSV or DLTdv8 xyzpts/xypts (*.csv);;JSON tracks (*.json);;All files (*)</source>
+        <translation>轨迹 CSV 或 DLTdv8 xyzpts/xypts (*.csv);;JSON 轨迹 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+14"/>
+        <source>Could not import the tracks</source>
+        <translation>无法导入轨迹</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>%1 is neither a tracks CSV (header track_id,frame,...) nor a DLTdv8 file (pt1_X,... or pt1_cam1_X,...).
+
+Nothing was changed.</source>
+        <translation>%1 既不是轨迹 CSV（表头 track_id,frame,...），也不是 DLTdv8 文件（pt1_X,... 或 pt1_cam1_X,...）。
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Could not import the tracks from %1:
+
+%2
+
+Nothing was changed.</source>
+        <translation>无法从 %1 导入轨迹：
+
+%2
+
+未做任何更改。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>Imported %n track(s) from %1.</source>
+        <translation>
+            <numerusform>已从 %1 导入 %n 条轨迹。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Autosave failed: cannot create %1</source>
+        <translation>自动保存失败：无法创建 %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Could not restore the unsaved work</source>
+        <translation>无法恢复未保存的工作</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The recovery file %1 cannot be read:
+
+%2</source>
+        <translation>无法读取恢复文件 %1：
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Restore Unsaved Work</source>
+        <translation>恢复未保存的工作</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SwarmTrack did not close properly. Restore the unsaved changes of %1 from %2?</source>
+        <translation>SwarmTrack 上次未正常关闭。是否从 %2 恢复 %1 的未保存更改？</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>an untitled project</source>
+        <translation>未命名项目</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Restore</source>
+        <translation>恢复(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Discard</source>
+        <translation>丢弃(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Restored the unsaved work from %1.</source>
+        <translation>已从 %1 恢复未保存的工作。</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ReconstructionOptionsPanel</name>
+    <message>
+        <location filename="../widgets/reconstruction_options_panel.cc" line="+13"/>
+        <location line="+2"/>
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joint: the paper&apos;s method, which matches the two cameras and tracks in one step. The others are the baselines it is compared with, with their default settings: RT matches then tracks in 3D, TR tracks in each image then matches the tracks, TRS also cuts ambiguous 2D tracks and stitches the 3D pieces.</source>
+        <translation>联合：论文中的方法，一步完成两台相机间的匹配与跟踪。其余为用于对比的基线方法（使用默认设置）：RT 先匹配再在三维中跟踪；TR 先在各图像中跟踪再匹配轨迹；TRS 还会切断有歧义的二维轨迹并拼接三维片段。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>joint matching and tracking</source>
+        <translation>联合匹配与跟踪</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RT: reconstruct, then track</source>
+        <translation>RT：先重建，后跟踪</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TR: track, then reconstruct</source>
+        <translation>TR：先跟踪，后重建</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TRS: track, reconstruct, stitch</source>
+        <translation>TRS：跟踪、重建、拼接</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Motion model</source>
+        <translation>运动模型</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How an animal&apos;s next position is predicted. Smooth motion suits flying animals that keep their speed; nearest neighbour suits erratic motion. The image-plane models work when the calibration holds only the fundamental matrix.</source>
+        <translation>如何预测动物的下一个位置。平滑运动适合保持速度的飞行动物；最近邻适合不规则运动。当标定只包含基础矩阵时可使用图像平面模型。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>smooth motion, 3D (SM)</source>
+        <translation>平滑运动，三维 (SM)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nearest neighbour, 3D (NN)</source>
+        <translation>最近邻，三维 (NN)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>smooth motion, image planes (IMSM)</source>
+        <translation>平滑运动，图像平面 (IMSM)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nearest neighbour, image planes (IMNN)</source>
+        <translation>最近邻，图像平面 (IMNN)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frames</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run on</source>
+        <translation>运行范围</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>All frames, or a range: then only the tracks&apos; points inside the range are replaced. Verified tracks are never changed, and the blobs they use are left out of the run.</source>
+        <translation>全部帧或某个范围：选择范围时只替换范围内的轨迹点。已核验的轨迹不会被修改，其使用的斑点也不参与运行。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>all frames</source>
+        <translation>全部帧</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>a frame range</source>
+        <translation>帧范围</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>First frame</source>
+        <translation>起始帧</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>First frame of the range, counted from 0.</source>
+        <translation>范围的起始帧，从 0 开始计数。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Last frame</source>
+        <translation>结束帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last frame of the range, included; -1 = the end of the recording.</source>
+        <translation>范围的最后一帧（含）；-1 = 录像末尾。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Detect blobs first</source>
+        <translation>先检测斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Detect the blobs in the images again (with the options of Tools &gt; Detect) before reconstructing; the new detections replace the loaded ones.</source>
+        <translation>重建前重新检测图像中的斑点（使用“工具 &gt; 检测”中的选项）；新的检测结果将替换已加载的结果。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gates</source>
+        <translation>门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Epipolar gate (px)</source>
+        <translation>极线门限（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far (in pixels) a blob may lie from the epipolar line of a blob in the other camera and still be paired with it (eps_e). Raise it for a less accurate calibration.</source>
+        <translation>斑点距另一相机中斑点的极线多远（像素）时仍可与之配对 (eps_e)。标定精度较低时应调高。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Motion gate</source>
+        <translation>运动门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far an animal may move from its predicted position between two frames (eps_k), in world units (3D models) or pixels (image models). 0 = automatic, from the typical distance between blobs of consecutive frames.</source>
+        <translation>两帧之间动物可偏离其预测位置的最大距离 (eps_k)，单位为世界单位（三维模型）或像素（图像模型）。0 = 自动，依据相邻帧斑点间的典型距离。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Automatic motion gate ratio</source>
+        <translation>自动运动门限倍率</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The automatic motion gate is this many times the typical frame-to-frame distance (r_k, above 1).</source>
+        <translation>自动运动门限为帧间典型距离的此倍数（r_k，大于 1）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Estimation frames</source>
+        <translation>估计帧数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames read ahead to estimate the motion gate and the number of animals.</source>
+        <translation>预先读取的帧数，用于估计运动门限和动物数量。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Appear/disappear penalty</source>
+        <translation>出现/消失惩罚</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The cost of an animal appearing or vanishing, relative to the motion gate (eta / eps_k). Higher values keep tracks alive through short occlusions.</source>
+        <translation>动物出现或消失的代价，相对于运动门限 (eta / eps_k)。值越高，轨迹越能在短暂遮挡中保持。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cost weights</source>
+        <translation>代价权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Epipolar weight</source>
+        <translation>极线权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the stereo-matching error in the cost (alpha~).</source>
+        <translation>代价中立体匹配误差的权重 (alpha~)。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Unmatched blob weight</source>
+        <translation>未匹配斑点权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Penalty for a blob left without a partner in the other camera (beta1~).</source>
+        <translation>斑点在另一相机中没有配对时的惩罚 (beta1~)。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shared blob weight</source>
+        <translation>共享斑点权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Penalty for a blob used by more than one animal (beta2~).</source>
+        <translation>斑点被多只动物共用时的惩罚 (beta2~)。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Motion weight</source>
+        <translation>运动权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the motion prediction error in the cost (gamma~).</source>
+        <translation>代价中运动预测误差的权重 (gamma~)。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Match cost scale</source>
+        <translation>匹配代价尺度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scale of the unmatched and shared blob penalties (phi_c).</source>
+        <translation>未匹配与共享斑点惩罚的尺度 (phi_c)。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Search</source>
+        <translation>搜索</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Animals (slots)</source>
+        <translation>动物数（槽位）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many animals the search follows at most (N). 0 = estimated from the largest number of blobs seen in one image; it grows when needed.</source>
+        <translation>搜索最多跟踪的动物数 (N)。0 = 根据单幅图像中出现的最多斑点数估计；需要时会自动增加。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slot margin (relative)</source>
+        <translation>槽位余量（相对）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extra slots on top of the estimate, as a fraction of it.</source>
+        <translation>在估计值之上额外增加的槽位，按估计值的比例计。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Slot margin</source>
+        <translation>槽位余量</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Extra slots on top of the estimate.</source>
+        <translation>在估计值之上额外增加的槽位。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Assignments per hypothesis</source>
+        <translation>每个假设的分配数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many ways of continuing each hypothesis are tried per frame (K). More is slower and more thorough.</source>
+        <translation>每帧为每个假设尝试的延续方式数 (K)。越多越慢，也越彻底。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Recompositions</source>
+        <translation>重组数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many ways of starting new tracks from unmatched blobs are tried per assignment (K&apos;).</source>
+        <translation>每次分配尝试用未匹配斑点开始新轨迹的方式数 (K&apos;)。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Hypotheses kept</source>
+        <translation>保留假设数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many competing hypotheses are kept per frame (K~). More is slower and recovers better from mistakes.</source>
+        <translation>每帧保留的竞争假设数 (K~)。越多越慢，但更能从错误中恢复。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Hypotheses at the first frame</source>
+        <translation>首帧假设数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many left-right pairings are tried at the first frame.</source>
+        <translation>首帧尝试的左右配对数。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Decision delay (frames)</source>
+        <translation>决策延迟（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A frame is decided at the latest this many frames later (L); earlier when all hypotheses agree. Longer delays fix more mistakes and use more memory.</source>
+        <translation>每帧最迟在此帧数之后确定 (L)；所有假设一致时会更早确定。延迟越长，修正的错误越多，占用的内存也越多。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Shared blobs</source>
+        <translation>共享斑点</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Blobs shared by animals</source>
+        <translation>动物共享的斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Which blobs may stand for two animals at once: any (the paper; penalized), only those the detector marked merged, or none.</source>
+        <translation>哪些斑点可同时代表两只动物：任意斑点（论文做法，带惩罚）、仅检测器标记为合并的斑点，或都不可以。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>any blob, penalized</source>
+        <translation>任意斑点，带惩罚</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>only merged blobs</source>
+        <translation>仅合并斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sharing price</source>
+        <translation>共享价格</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steers the proposals towards one animal per blob; 0 = the paper&apos;s plain assignment.</source>
+        <translation>引导候选方案趋向每个斑点一只动物；0 = 论文中的普通分配。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pricing rounds</source>
+        <translation>定价轮数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How often the proposals are re-solved with raised prices for shared blobs.</source>
+        <translation>以提高的共享斑点价格重新求解候选方案的次数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Performance</source>
+        <translation>性能</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Threads</source>
+        <translation>线程数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Worker threads; 0 = all cores. The result is the same for any number.</source>
+        <translation>工作线程数；0 = 使用全部核心。线程数不影响结果。</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ReviewActions</name>
+    <message>
+        <location filename="../widgets/review_actions.cc" line="+43"/>
+        <source>Review</source>
+        <translation>审查</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Evaluation</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>&amp;Review Queue</source>
+        <translation>审查队列(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the ranked queue of suspicious places</source>
+        <translation>显示按优先级排序的可疑位置队列</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Next Suspicious</source>
+        <translation>下一个可疑位置(&amp;N)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Go to the next suspicious place that is not yet reviewed, select its tracks and frame them (N)</source>
+        <translation>转到下一个尚未审查的可疑位置，选中并框显其轨迹（N）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Previous Suspicious</source>
+        <translation>上一个可疑位置(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Go to the previous suspicious place (Shift+N)</source>
+        <translation>转到上一个可疑位置（Shift+N）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Evaluate...</source>
+        <translation>评估(&amp;E)...</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Score the tracks against a ground truth: CT, CP, PR, MOTA, IDF1 and each track&apos;s first error</source>
+        <translation>对照真值为轨迹评分：CT、CP、PR、MOTA、IDF1 以及每条轨迹的首个错误</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ReviewQueueModel</name>
+    <message>
+        <location filename="../widgets/review_queue_model.cc" line="+20"/>
+        <source>Start</source>
+        <translation>起点</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>End</source>
+        <translation>终点</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Jump</source>
+        <translation>跳变</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reprojection</source>
+        <translation>重投影</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Close approach</source>
+        <translation>近距离接近</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Short track</source>
+        <translation>短轨迹</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>✓ %1</source>
+        <translation>✓ %1</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1
+Reviewed: every track involved is verified.</source>
+        <translation>%1
+已审查：涉及的所有轨迹均已核验。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frame</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tracks</source>
+        <translation>轨迹</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Score</source>
+        <translation>分数</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reason</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How far beyond its threshold (1 = at it); the queue&apos;s rank</source>
+        <translation>超出阈值的程度（1 = 恰好等于阈值）；即队列中的排序依据</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ReviewQueuePanel</name>
+    <message>
+        <location filename="../widgets/review_queue_panel.cc" line="+65"/>
+        <source>▲ Previous</source>
+        <translation>▲ 上一个</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Previous suspicious place (Shift+N)</source>
+        <translation>上一个可疑位置（Shift+N）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>▼ Next</source>
+        <translation>▼ 下一个</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Next suspicious place that is not yet reviewed (N)</source>
+        <translation>下一个尚未审查的可疑位置（N）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Thresholds</source>
+        <translation>阈值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>What counts as suspicious</source>
+        <translation>判定为可疑的条件</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>No tracks to review.</source>
+        <translation>没有需要审查的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Updating the queue...</source>
+        <translation>正在更新队列...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Could not build the queue: %1</source>
+        <translation>无法构建队列：%1</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Smooth motion</source>
+        <translation>平滑运动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Nearest neighbour</source>
+        <translation>最近邻</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source> px</source>
+        <translation> 像素</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Jump model:</source>
+        <translation>跳变模型：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Jump beyond (eps_k):</source>
+        <translation>跳变阈值 (eps_k)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Jump in images:</source>
+        <translation>图像中的跳变：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close approach within:</source>
+        <translation>近距离接近阈值：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close in images:</source>
+        <translation>图像中的接近：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reprojection error over:</source>
+        <translation>重投影误差超过：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Expected near image border:</source>
+        <translation>靠近图像边缘时视为正常：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Expected near volume face:</source>
+        <translation>靠近体积边界时视为正常：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Short track below (points):</source>
+        <translation>短轨迹阈值（点数）：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A 3D deviation from the motion model larger than this is a jump</source>
+        <translation>与运动模型的三维偏差大于此值即视为跳变</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Two tracks closer than this in 3D at the same frame may have swapped</source>
+        <translation>同一帧中三维距离小于此值的两条轨迹可能发生了互换</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tracks that start or end this close to an image border are expected</source>
+        <translation>在距图像边缘此距离内开始或结束的轨迹视为正常</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tracks that start or end this close to a face of the tracks&apos; volume are expected</source>
+        <translation>在距轨迹体积边界此距离内开始或结束的轨迹视为正常</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>The queue keeps its last thresholds: %1</source>
+        <translation>队列沿用上次的阈值：%1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+45"/>
+        <source>Verified %1 of %n track(s)  ·  %2 of %3 place(s) left</source>
+        <translation>
+            <numerusform>已核验 %1/%n 条轨迹  ·  剩余 %2/%3 个位置</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>No places to review</source>
+        <translation>没有需要审查的位置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 of %2 places reviewed</source>
+        <translation>已审查 %1/%2 个位置</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+23"/>
+        <source>%n suspicious place(s), found in %1 s</source>
+        <translation>
+            <numerusform>%n 个可疑位置，用时 %1 秒</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The queue is being built...</source>
+        <translation>正在构建队列...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The queue is empty.</source>
+        <translation>队列为空。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Every place in the queue is reviewed.</source>
+        <translation>队列中的所有位置均已审查。</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Place %1 of %2: %3</source>
+        <translation>位置 %1/%2：%3</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::RunActions</name>
+    <message>
+        <location filename="../app/run_actions.cc" line="+68"/>
+        <source>&amp;Detect...</source>
+        <translation>检测(&amp;D)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Detect the blobs in both cameras&apos; images</source>
+        <translation>在两台相机的图像中检测斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Reconstruct...</source>
+        <translation>重建(&amp;R)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reconstruct the 3D tracks from the detections</source>
+        <translation>根据检测结果重建三维轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the run; the tracks stay as they were</source>
+        <translation>停止运行；轨迹保持原样</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+113"/>
+        <source>Detect</source>
+        <translation>检测</translation>
+    </message>
+    <message>
+        <location line="-109"/>
+        <location line="+149"/>
+        <location line="+49"/>
+        <source>Reconstruct</source>
+        <translation>重建</translation>
+    </message>
+    <message>
+        <location line="-155"/>
+        <source>Stopping the run...</source>
+        <translation>正在停止运行...</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>A run is going</source>
+        <translation>有任务正在运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 cannot start while another run goes. Cancel it first.</source>
+        <translation>另一个任务正在运行，无法开始%1。请先取消它。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 runs in the background...</source>
+        <translation>%1正在后台运行...</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Cannot detect</source>
+        <translation>无法检测</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Detection needs the left and right images: open a project with images first.</source>
+        <translation>检测需要左右图像：请先打开包含图像的项目。</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
+        <translation>重建需要标定：请先打开项目或标定文件。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Blobs can be detected only in images: open a project with images first.</source>
+        <translation>只能在图像中检测斑点：请先打开包含图像的项目。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot reconstruct</source>
+        <translation>无法重建</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>%1 failed; nothing was changed.</source>
+        <translation>%1失败；未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 failed</source>
+        <translation>%1失败</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 failed:
+
+%2
+
+Nothing was changed.</source>
+        <translation>%1失败：
+
+%2
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 cancelled; the tracks stay as they were.</source>
+        <translation>%1已取消；轨迹保持原样。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Reconstructed: %n track(s).</source>
+        <translation>
+            <numerusform>已重建：%n 条轨迹。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n detection(s) of verified tracks were left out.</source>
+        <translation>
+            <numerusform>已排除已核验轨迹的 %n 个检测结果。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Detected %1 blobs on the left, %2 on the right.</source>
+        <translation>检测到左侧 %1 个斑点，右侧 %2 个。</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::RunProgressWidget</name>
+    <message>
+        <location filename="../widgets/run_progress_widget.cc" line="+16"/>
+        <source>%1 s left</source>
+        <translation>剩余 %1 秒</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 min %2 s left</source>
+        <translation>剩余 %1 分 %2 秒</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Estimating the background</source>
+        <translation>正在估计背景</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Detecting blobs</source>
+        <translation>正在检测斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reconstructing</source>
+        <translation>正在重建</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Writing</source>
+        <translation>正在写入</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rendering</source>
+        <translation>正在渲染</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: starting...</source>
+        <translation>%1：正在启动...</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>: frame %1 of %2</source>
+        <translation>：第 %1/%2 帧</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>, %1 frames/s</source>
+        <translation>，%1 帧/秒</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::StageText</name>
+    <message>
+        <location filename="../widgets/error_text.cc" line="+8"/>
+        <source>background estimation</source>
+        <translation>背景估计</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>detection</source>
+        <translation>检测</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>reconstruction</source>
+        <translation>重建</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rendering</source>
+        <translation>渲染</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>writing</source>
+        <translation>写入</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::StatisticsPanel</name>
+    <message>
+        <location filename="../widgets/statistics_panel.cc" line="+59"/>
+        <source>Track lengths</source>
+        <translation>轨迹长度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Speed per frame</source>
+        <translation>每帧速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Objects and blobs per frame</source>
+        <translation>每帧目标与斑点数</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Lengths</source>
+        <translation>长度</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Counts</source>
+        <translation>数量</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Tracks</source>
+        <translation>轨迹</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>length up to (frames)</source>
+        <translation>长度上限（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>tracks</source>
+        <translation>轨迹</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>median</source>
+        <translation>中位数</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>10-90 %</source>
+        <translation>10–90 %</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>units</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+36"/>
+        <source>frame</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <location line="-34"/>
+        <source>speed (%1/frame)</source>
+        <translation>速度（%1/帧）</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>reconstructed objects</source>
+        <translation>重建目标</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>blobs, left</source>
+        <translation>斑点（左）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>blobs, right</source>
+        <translation>斑点（右）</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>count</source>
+        <translation>数量</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::TimelinePanel</name>
+    <message>
+        <location filename="../widgets/timeline_panel.cc" line="+128"/>
+        <source>Current frame</source>
+        <translation>当前帧</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source> fps</source>
+        <translation> 帧/秒</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Playback rate in frames per second</source>
+        <translation>播放速率（帧/秒）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+79"/>
+        <source>&amp;Play</source>
+        <translation>播放(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="-76"/>
+        <source>Play or pause (Space)</source>
+        <translation>播放或暂停（空格键）</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Previous Frame</source>
+        <translation>上一帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Next Frame</source>
+        <translation>下一帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back Ten Frames</source>
+        <translation>后退十帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Forward Ten Frames</source>
+        <translation>前进十帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>First Frame</source>
+        <translation>第一帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Last Frame</source>
+        <translation>最后一帧</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>/ %1</source>
+        <translation>/ %1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>&amp;Pause</source>
+        <translation>暂停(&amp;P)</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::TrackDiagnosisModel</name>
+    <message>
+        <location filename="../widgets/evaluation_panel.cc" line="-491"/>
+        <source>Complete</source>
+        <translation>完整</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Correct</source>
+        <translation>正确</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Duplicate</source>
+        <translation>重复</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>False</source>
+        <translation>错误</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Track %1 is first wrong at frame %2: click to go there</source>
+        <translation>轨迹 %1 在第 %2 帧首次出错：点击跳转</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Track %1 follows its ground truth on every frame</source>
+        <translation>轨迹 %1 在每一帧都与其真值一致</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Track</source>
+        <translation>轨迹</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Verdict</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Matched</source>
+        <translation>匹配</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>First error</source>
+        <translation>首个错误</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mean dist.</source>
+        <translation>平均距离</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Mean dist. (%1)</source>
+        <translation>平均距离（%1）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The ground-truth track it follows (for false tracks: the one it is most often close to)</source>
+        <translation>其跟随的真值轨迹（对错误轨迹：最常与之接近的真值轨迹）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Frames within kappa of that truth / frames of the track</source>
+        <translation>与该真值距离在 kappa 以内的帧数 / 轨迹帧数</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>First frame where the track is not credited: too far from its truth, the truth absent, or already credited to another track</source>
+        <translation>轨迹首次未被计入的帧：距真值过远、真值缺失，或已计入另一条轨迹</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::TrackDisplay</name>
+    <message>
+        <location filename="../widgets/track_display.cc" line="+234"/>
+        <source>units</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Speed
+(%1/frame)</source>
+        <translation>速度
+（%1/帧）</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::TrackLanesWidget</name>
+    <message>
+        <location filename="../widgets/timeline_panel.cc" line="-147"/>
+        <source>Select tracks to see when they are present</source>
+        <translation>选择轨迹以查看其出现的时间段</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>+%1 more</source>
+        <translation>另有 %1 条</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::TrackTableModel</name>
+    <message>
+        <location filename="../widgets/track_table_model.cc" line="+206"/>
+        <source>Id</source>
+        <translation>编号</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Label</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>First</source>
+        <translation>首帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Last</source>
+        <translation>末帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Length</source>
+        <translation>长度</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reproj. error</source>
+        <translation>重投影误差</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Flags</source>
+        <translation>标记</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Track id, stable across edits</source>
+        <translation>轨迹编号，编辑后保持不变</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>First frame in which the track is present</source>
+        <translation>轨迹出现的第一帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Last frame in which the track is present</source>
+        <translation>轨迹出现的最后一帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Number of frames with a point</source>
+        <translation>含有点的帧数</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mean 3D speed, in world units per frame</source>
+        <translation>平均三维速度（世界单位/帧）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mean distance in pixels between the 3D point&apos;s projections and the image positions it was made from</source>
+        <translation>三维点的投影与其来源图像位置之间的平均距离（像素）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Flags of any point: manual, interpolated, verified</source>
+        <translation>各点的标记：手动、插值、已核验</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::TrackTablePanel</name>
+    <message>
+        <location filename="../widgets/track_table_panel.cc" line="+27"/>
+        <source>Filter by id, label or flags</source>
+        <translation>按编号、标签或标记筛选</translation>
+    </message>
+</context>
+</TS>
