@@ -31,6 +31,20 @@ if(SWARMTRACK_BUILD_GUI)
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
     LUPDATE_OPTIONS -no-obsolete -locations relative
     RESOURCE_PREFIX /i18n)
+  # English is the source language: its catalogue holds only the plural
+  # forms ("%n track(s)" -> "1 track", "2 tracks").
+  set(SWARMTRACK_EN_TS ${PROJECT_SOURCE_DIR}/translations/swarmtrack_en.ts)
+  set(SWARMTRACK_EN_QM ${CMAKE_CURRENT_BINARY_DIR}/swarmtrack_en.qm)
+  qt_add_lupdate(swarmtrack_app_plurals
+    TS_FILES ${SWARMTRACK_EN_TS}
+    SOURCES ${SWARMTRACK_TR_SOURCES}
+    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+    OPTIONS -pluralonly -no-obsolete -locations relative)
+  add_custom_command(OUTPUT ${SWARMTRACK_EN_QM}
+    COMMAND Qt6::lrelease -silent ${SWARMTRACK_EN_TS} -qm ${SWARMTRACK_EN_QM}
+    DEPENDS ${SWARMTRACK_EN_TS} Qt6::lrelease VERBATIM)
+  qt_add_resources(swarmtrack_app swarmtrack_app_plurals PREFIX /i18n
+    BASE ${CMAKE_CURRENT_BINARY_DIR} FILES ${SWARMTRACK_EN_QM})
 
   add_executable(swarmtrack main.cc)
   swarmtrack_set_compile_options(swarmtrack)

@@ -42,7 +42,8 @@ QStringList AvailableLanguages() {
   QStringList languages = {"en"};
   const QStringList files = QDir(kCatalogueDir).entryList({"swarmtrack_*.qm"}, QDir::Files);
   for (const QString& file : files) {
-    languages << file.mid(QStringLiteral("swarmtrack_").size()).chopped(3);
+    const QString language = file.mid(QStringLiteral("swarmtrack_").size()).chopped(3);
+    if (!languages.contains(language)) languages << language;
   }
   return languages;
 }
@@ -76,14 +77,18 @@ void InstallTranslators(const QString& language) {
   RemoveTranslator(qt_translator);
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
   QLocale::setDefault(locale);
-  // English is the source language: no catalogue, and Qt's own English
-  // strings must not be replaced by a catalogue of the system's language.
-  if (locale.language() == QLocale::English) return;
-  app_translator = LoadTranslator(locale, "swarmtrack", kCatalogueDir);
-  if (!app_translator) return;
-  // Qt's dialogs (file dialogs, standard buttons) from qt6-translations-l10n.
-  qt_translator =
-      LoadTranslator(locale, "qtbase", QLibraryInfo::path(QLibraryInfo::TranslationsPath));
+  if (locale.language() != QLocale::English) {
+    app_translator = LoadTranslator(locale, "swarmtrack", kCatalogueDir);
+  }
+  if (app_translator) {
+    // Qt's dialogs (file dialogs, standard buttons) from qt6-translations-l10n.
+    qt_translator =
+        LoadTranslator(locale, "qtbase", QLibraryInfo::path(QLibraryInfo::TranslationsPath));
+    return;
+  }
+  // English, also for languages without a catalogue. Its catalogue holds only
+  // the plural forms; Qt's own texts stay English too.
+  app_translator = LoadTranslator(QLocale(QLocale::English), "swarmtrack", kCatalogueDir);
 }
 
 }  // namespace swarmtrack

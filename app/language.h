@@ -22,8 +22,8 @@ QString LanguageDisplayName(const QString& language);
 // Installs SwarmTrack's catalogue and, when Qt's translations are installed,
 // Qt's own (qtbase) for `language` (empty = the system locale), replacing the
 // ones installed before, and makes it QLocale's default. A language without
-// a catalogue leaves the interface English. Needs a QCoreApplication; call it
-// before creating widgets.
+// a catalogue gets the English one (plural forms only). Needs a
+// QCoreApplication; call it before creating widgets.
 void InstallTranslators(const QString& language);
 
 }  // namespace swarmtrack

@@ -4,6 +4,7 @@ endif()
 set(CMAKE_AUTOMOC ON)
 set(SWARMTRACK_TS_FILES
   ${PROJECT_SOURCE_DIR}/translations/swarmtrack_de.ts
+  ${PROJECT_SOURCE_DIR}/translations/swarmtrack_en.ts
   ${PROJECT_SOURCE_DIR}/translations/swarmtrack_zh_CN.ts)
 
 # The catalogues against the sources: lupdate runs on temporary copies and

@@ -54,6 +54,20 @@ TEST_F(LanguageTest, CataloguesAreBuiltIn) {
   EXPECT_EQ(LanguageDisplayName("en"), "English");
 }
 
+// English needs a catalogue for its plurals only.
+TEST_F(LanguageTest, EnglishPluralForms) {
+  InstallTranslators("en");
+  const char* context = "swarmtrack::MainWindow";
+  EXPECT_EQ(QCoreApplication::translate(context, "%n frame(s)", nullptr, 1), "1 frame");
+  EXPECT_EQ(QCoreApplication::translate(context, "%n frame(s)", nullptr, 25), "25 frames");
+  InstallTranslators("de");
+  EXPECT_EQ(QCoreApplication::translate(context, "%n frame(s)", nullptr, 1), "1 Frame");
+  EXPECT_EQ(QCoreApplication::translate(context, "%n frame(s)", nullptr, 25), "25 Frames");
+  InstallTranslators("zh_CN");
+  EXPECT_EQ(QCoreApplication::translate(context, "%n frame(s)", nullptr, 25),
+            QString::fromUtf8("25 帧"));
+}
+
 TEST_F(LanguageTest, GermanMenuTitles) {
   const QMap<QString, QString> titles = MenuTitles("de");
   EXPECT_EQ(titles.value("FileMenu"), "&Datei");

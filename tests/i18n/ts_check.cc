@@ -167,7 +167,10 @@ int main(int argc, char** argv) {
     if (!QFile::copy(ts, copy)) return Fail(ts + ": cannot copy to " + copy);
     QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
     QProcess process;
-    process.start(lupdate, {"-silent", "-I", source_dir, "@" + list.fileName(), "-ts", copy});
+    QStringList lupdate_args = {"-silent", "-I", source_dir, "@" + list.fileName(), "-ts", copy};
+    // English is the source language: its catalogue holds only plural forms.
+    if (ts.endsWith("_en.ts")) lupdate_args.prepend("-pluralonly");
+    process.start(lupdate, lupdate_args);
     if (!process.waitForFinished(120000) || process.exitCode() != 0) {
       return Fail(lupdate + " failed on " + ts + ":\n" +
                   QString::fromLocal8Bit(process.readAllStandardError()));
