@@ -1,17 +1,19 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/detection_args.h"
 #include "core/calibration/rig_io.h"
 #include "core/evaluation/baselines.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/error.h"
-#include "core/reconstruction/stereo_detection_source.h"
 #include "core/reconstruction/reconstruction_controller.h"
+#include "core/reconstruction/stereo_detection_source.h"
 #include "core/tracks/tracks_csv.h"
 
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <sys/resource.h>
@@ -69,7 +71,8 @@ void WriteTrackRows(CsvWriter& csv, const Track& track) {
 
 int RunReconstructCommand(int argc, char** argv) {
   ReconstructionOptions options;
-  std::string rig_path, left_path, right_path, out_path;
+  std::string rig_path, left_path, right_path, out_path, left_video, right_video;
+  DetectionArgs detection;
   std::string kinetic = KineticModelName(options.kinetic_model);
   std::string sharing = BlobSharingName(options.blob_sharing);
   std::string method = "joint";
@@ -78,8 +81,12 @@ int RunReconstructCommand(int argc, char** argv) {
                  "Reconstruct trajectories from two cameras' detections by joint stereo "
                  "matching and tracking (Zou & Chen). Tracks are written as they finish.");
   args.Required("--rig", &rig_path, "FILE", "calibration (rig.yml, OpenCV stereo, P1/P2 or F)");
-  args.Required("--left", &left_path, "CSV", "left camera detections");
-  args.Required("--right", &right_path, "CSV", "right camera detections");
+  args.Add("--left", &left_path, "CSV", "left camera detections");
+  args.Add("--right", &right_path, "CSV", "right camera detections");
+  args.Add("--left-video", &left_video, "PATH",
+           "instead of --left/--right: detect first, in this left video or image folder "
+           "(with the detection options of `swarmtrack detect`)");
+  args.Add("--right-video", &right_video, "PATH", "the right video or image folder");
   args.Required("--out", &out_path, "CSV", "output tracks");
   args.AddChoice("--method", &method, {"joint", "rt", "tr", "trs"},
                  "joint (the paper's method) or a baseline of core/evaluation with its "
@@ -123,10 +130,43 @@ int RunReconstructCommand(int argc, char** argv) {
   args.Add("--sharing-price", &options.sharing_price, "X",
            "blob price of the proposals, relative to gamma eta; 0 = plain assignment");
   args.Add("--pricing-rounds", &options.pricing_rounds, "N", "re-solves raising blob prices");
+  args.Add("--refine-depth", &options.refine_depth, "N",
+           "frames revisited by the cost-lowering local moves per new frame; 0 = off");
+  args.Add("--refine-hold", &options.refine_hold, "N",
+           "frames held after refinement so short ghost tracks can be removed whole");
   args.Add("--threads", &options.num_threads, "N", "worker threads, 0 = all cores");
   args.AddFlag("--progress", &progress, "show progress on the terminal (stderr)");
   args.AddFlag("--stats", &stats, "print time per frame and peak memory");
+  detection.Bind(&args);
+  args.SetEpilog(
+      "Input: --left and --right detection CSVs, or --left-video and --right-video to\n"
+      "detect first (--first ... --cache-frames are the options of `swarmtrack detect`\n"
+      "and apply only then).");
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
+
+  const bool csv_input = args.Given("--left") || args.Given("--right");
+  const bool video_input = args.Given("--left-video") || args.Given("--right-video");
+  std::vector<std::string> input_problems;
+  if (csv_input == video_input) {
+    input_problems.push_back("give either --left and --right, or --left-video and --right-video");
+  } else if (csv_input && (left_path.empty() || right_path.empty())) {
+    input_problems.push_back("--left and --right go together");
+  } else if (video_input && (left_video.empty() || right_video.empty())) {
+    input_problems.push_back("--left-video and --right-video go together");
+  }
+  if (video_input) {
+    for (const std::string& problem : detection.Resolve()) input_problems.push_back(problem);
+  } else {
+    for (const std::string& name : detection.GivenFlags(args)) {
+      input_problems.push_back(name + " needs --left-video and --right-video");
+    }
+  }
+  if (!input_problems.empty()) {
+    for (const std::string& problem : input_problems) {
+      std::cerr << "swarmtrack reconstruct: " << problem << "\n";
+    }
+    return kExitUsage;
+  }
 
   options.kinetic_model = *ParseKineticModel(kinetic);
   options.blob_sharing = *ParseBlobSharing(sharing);
@@ -144,9 +184,24 @@ int RunReconstructCommand(int argc, char** argv) {
               << " needs 3D: use --kinetic imnn or imsm\n";
     return kExitUsage;
   }
+  // Detections from the videos, detected here; empty with CSV input.
+  std::vector<DetectionSequence> detected;
+  if (video_input) {
+    StereoSource stereo = OpenStereo(detection, left_video, right_video, "reconstruct");
+    stereo.CheckImageSizes({rig.left.width, rig.left.height}, {rig.right.width, rig.right.height},
+                           rig_path);
+    DetectionController detector(detection.options);
+    if (RunDetection(&stereo, &detector) == RunStatus::kCancelled) {
+      std::cerr << "swarmtrack reconstruct: cancelled while detecting; nothing written\n";
+      return kExitFailure;
+    }
+    detected = detector.detections();
+    std::cout << "detected " << detected[0].TotalCount() << " left and " << detected[1].TotalCount()
+              << " right blobs in " << detector.frames_done() << " frames\n";
+  }
   if (method != "joint") {
-    const DetectionSequence left = ReadDetectionsCsv(left_path);
-    const DetectionSequence right = ReadDetectionsCsv(right_path);
+    const DetectionSequence left = video_input ? detected[0] : ReadDetectionsCsv(left_path);
+    const DetectionSequence right = video_input ? detected[1] : ReadDetectionsCsv(right_path);
     const TrackSet tracks = method == "rt"   ? ReconstructRt(left, right, rig, RtOptions())
                             : method == "tr" ? ReconstructTr(left, right, rig, TrOptions())
                                              : ReconstructTrs(left, right, rig, TrsOptions());
@@ -155,8 +210,13 @@ int RunReconstructCommand(int argc, char** argv) {
               << "\n";
     return kExitSuccess;
   }
-  DetectionCsvSource source(left_path, right_path);
-  ReconstructionController controller(rig, options, &source);
+  std::unique_ptr<StereoDetectionSource> source;
+  if (video_input) {
+    source = std::make_unique<DetectionSequenceSource>(detected[0], detected[1]);
+  } else {
+    source = std::make_unique<DetectionCsvSource>(left_path, right_path);
+  }
+  ReconstructionController controller(rig, options, source.get());
   const bool terminal = isatty(STDERR_FILENO);
   if (progress) {
     controller.SetProgressCallback([terminal](const ReconstructionProgress& report) {
@@ -199,6 +259,7 @@ int RunReconstructCommand(int argc, char** argv) {
               << "kinetic_threshold " << figures.kinetic_threshold << "\n"
               << "peak_live_nodes " << figures.peak_live_nodes << "\n"
               << "forced_commits " << figures.forced_commits << "\n"
+              << "refine_moves " << figures.refine_moves << "\n"
               << "peak_memory_mib " << PeakMemoryMiB() << "\n";
   }
   return kExitSuccess;

@@ -116,5 +116,57 @@ TEST_F(ReconstructCommandTest, WeakCalibrationNeedsAnImageModel) {
   EXPECT_FALSE(tracks.tracks().front().points.front().HasPosition());
 }
 
+// Rendered frames of a small swarm, detected by the command itself: the
+// tracks must be those of `detect` followed by `reconstruct` on its CSVs.
+TEST(ReconstructVideoTest, DetectsFirstLikeTheDetectCommand) {
+  const fs::path dir = ::swarmtrack::cli_test::ScratchDir("reconstruct", "video");
+  const auto run = [&dir](const std::string& arguments) {
+    return ::swarmtrack::cli_test::RunSwarmtrack(arguments, dir);
+  };
+  const auto quoted = [&dir](const std::string& name) {
+    return "\"" + (dir / name).string() + "\"";
+  };
+  const Output simulated =
+      run("simulate --objects 8 --frames 10 --seed 3 --render --out " + quoted("sim"));
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  const std::string rig = " --rig " + quoted("sim/rig.yml");
+  const std::string videos =
+      " --left-video " + quoted("sim/left") + " --right-video " + quoted("sim/right");
+
+  const Output video =
+      run("reconstruct" + rig + videos + " --min-area 2 --out " + quoted("video_tracks.csv"));
+  ASSERT_EQ(video.exit_code, 0) << video.err;
+  EXPECT_NE(video.out.find("detected "), std::string::npos) << video.out;
+  const Output detected = run("detect --left " + quoted("sim/left") + " --right " +
+                              quoted("sim/right") + " --min-area 2 --out " + quoted("det"));
+  ASSERT_EQ(detected.exit_code, 0) << detected.err;
+  const Output csv = run("reconstruct" + rig + " --left " + quoted("det/left.csv") + " --right " +
+                         quoted("det/right.csv") + " --out " + quoted("csv_tracks.csv"));
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  const std::string tracks = ReadFile(dir / "video_tracks.csv");
+  EXPECT_EQ(tracks, ReadFile(dir / "csv_tracks.csv"));
+  // And they follow the swarm: most truth points are reconstructed.
+  const TrackSet truth = ReadTracksCsv((dir / "sim/truth.csv").string());
+  EXPECT_GE(ReadTracksCsv((dir / "video_tracks.csv").string()).PointCount(),
+            truth.PointCount() * 8 / 10);
+
+  // Usage errors: exit code 2 and nothing written.
+  const std::string out = " --out " + quoted("bad.csv");
+  const std::string csvs =
+      " --left " + quoted("det/left.csv") + " --right " + quoted("det/right.csv");
+  EXPECT_EQ(run("reconstruct" + rig + videos + csvs + out).exit_code, 2);  // both inputs
+  EXPECT_EQ(run("reconstruct" + rig + " --left-video " + quoted("sim/left") + out).exit_code, 2);
+  EXPECT_EQ(run("reconstruct" + rig + out).exit_code, 2);  // no input
+  const Output flag = run("reconstruct" + rig + csvs + " --min-area 2" + out);
+  EXPECT_EQ(flag.exit_code, 2);
+  EXPECT_NE(flag.err.find("--min-area needs --left-video"), std::string::npos) << flag.err;
+  EXPECT_EQ(run("reconstruct" + rig + videos + " --min-area -1" + out).exit_code, 2);
+  const Output missing = run("reconstruct" + rig + " --left-video " + quoted("nowhere") +
+                             " --right-video " + quoted("sim/right") + out);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.csv"));
+}
+
 }  // namespace
 }  // namespace swarmtrack

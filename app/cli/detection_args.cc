@@ -1,0 +1,134 @@
+#include "app/cli/detection_args.h"
+
+#include "core/io/error.h"
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <unistd.h>
+
+namespace swarmtrack::cli {
+namespace {
+
+// Ctrl-C asks the controller to stop after the frames in flight.
+std::atomic<StopToken*> interrupt_token{nullptr};
+void RequestStopOnSignal(int) {
+  if (StopToken* token = interrupt_token.load()) token->RequestStop();
+}
+
+// "\r" progress on a terminal; nothing when stderr is a file or a pipe.
+class TerminalProgress {
+ public:
+  TerminalProgress() : enabled_(isatty(STDERR_FILENO) == 1) {}
+  ~TerminalProgress() { Finish(); }
+
+  void Report(const Progress& progress) {
+    if (!enabled_) return;
+    const int percent =
+        progress.total > 0 ? static_cast<int>(100 * progress.done / progress.total) : 0;
+    if (progress.stage == stage_ && percent == percent_ && progress.done != progress.total) return;
+    stage_ = progress.stage;
+    percent_ = percent;
+    // "\033[K" clears what a longer previous line left behind.
+    std::cerr << "\r" << progress.stage << ": " << progress.done << "/" << progress.total << " ("
+              << percent << "%)\033[K" << std::flush;
+    shown_ = true;
+  }
+
+  void Finish() {
+    if (shown_) std::cerr << "\n";
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::string stage_;
+  int percent_ = -1;
+};
+
+}  // namespace
+
+void DetectionArgs::Bind(ArgParser* args) {
+  flag_names.clear();
+  const auto named = [this](const char* name) {
+    flag_names.push_back(name);
+    return name;
+  };
+  polarity = PolarityName(options.polarity);
+  args->Add(named("--first"), &options.first_frame, "N", "first frame to process");
+  args->Add(named("--last"), &options.last_frame, "N",
+            "last frame to process, inclusive (-1 = the end)");
+  args->AddChoice(named("--polarity"), &polarity, {"dark", "bright"},
+                  "objects darker (dark) or brighter (bright) than the background");
+  args->Add(named("--threshold"), &threshold, "LEVELS",
+            "absolute threshold in grey levels; 0 = automatic from the noise");
+  args->Add(named("--noise-factor"), &options.noise_factor, "K",
+            "automatic threshold = K x robust noise sigma");
+  args->Add(named("--background-frames"), &options.background_frames, "N",
+            "frames sampled over the sequence for the median background");
+  args->Add(named("--opening"), &options.opening_radius, "R",
+            "morphological opening radius in pixels (0 = none)");
+  args->Add(named("--min-area"), &options.min_area, "PX", "smallest blob kept, pixels");
+  args->Add(named("--max-area"), &options.max_area, "PX", "largest blob kept, pixels");
+  args->Add(named("--merged-factor"), &options.merged_area_factor, "F",
+            "blobs with area >= F x the typical area are marked merged");
+  args->Add(named("--typical-area"), &options.typical_area, "PX",
+            "typical blob area for the merged test (0 = median of all blobs)");
+  args->AddFlag(named("--no-merged"), &no_merged, "do not mark merged blobs");
+  args->Add(named("--left-offset"), &left_source.frame_offset, "N",
+            "leading left frames to skip, for synchronization");
+  args->Add(named("--right-offset"), &right_source.frame_offset, "N",
+            "leading right frames to skip, for synchronization");
+  args->Add(named("--cache-frames"), &left_source.cache_frames, "N",
+            "decoded frames cached per camera");
+}
+
+std::vector<std::string> DetectionArgs::GivenFlags(const ArgParser& args) const {
+  std::vector<std::string> given;
+  for (const std::string& name : flag_names) {
+    if (args.Given(name)) given.push_back(name);
+  }
+  return given;
+}
+
+std::vector<std::string> DetectionArgs::Resolve() {
+  options.polarity = polarity == "bright" ? Polarity::kBrightOnDark : Polarity::kDarkOnBright;
+  if (threshold != 0) {
+    options.threshold_mode = ThresholdMode::kAbsolute;
+    options.threshold = threshold;
+  }
+  options.mark_merged = !no_merged;
+  right_source.cache_frames = left_source.cache_frames;
+  std::vector<std::string> problems = options.Validate();
+  for (const auto& problem : left_source.Validate()) problems.push_back("left: " + problem);
+  for (const auto& problem : right_source.Validate()) problems.push_back("right: " + problem);
+  return problems;
+}
+
+StereoSource OpenStereo(const DetectionArgs& args, const std::string& left_path,
+                        const std::string& right_path, const std::string& command) {
+  StereoSource stereo(OpenFrameSource(left_path, args.left_source),
+                      OpenFrameSource(right_path, args.right_source));
+  for (const std::string& warning : stereo.warnings()) {
+    std::cerr << "swarmtrack " << command << ": warning: " << warning << "\n";
+  }
+  return stereo;
+}
+
+RunStatus RunDetection(StereoSource* stereo, DetectionController* controller) {
+  TerminalProgress progress;
+  StopToken stop;
+  interrupt_token = &stop;
+  const auto previous_handler = std::signal(SIGINT, RequestStopOnSignal);
+  controller->SetStopToken(stop);
+  controller->SetProgressCallback([&](const Progress& report) { progress.Report(report); });
+  const RunStatus status = controller->Run(*stereo);
+  std::signal(SIGINT, previous_handler);
+  interrupt_token = nullptr;
+  progress.Finish();
+  if (status == RunStatus::kFailed) throw *controller->error();
+  return status;
+}
+
+}  // namespace swarmtrack::cli
