@@ -1,0 +1,78 @@
+#pragma once
+
+#include "core/detection/blob_detector.h"
+#include "core/evaluation/reconstruction_method.h"
+#include "core/geometry/stereo_rig.h"
+#include "core/io/detections.h"
+#include "core/io/video_source.h"
+#include "core/tracks/track_set.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swarmtrack {
+
+// One camera's frames.
+struct ProjectSource {
+  std::string path;      // video file or image folder, absolute; empty = none
+  int frame_offset = 0;  // leading frames of the file skipped for stereo sync (>= 0)
+};
+
+// A `.swarmproj` project (formats.md; the schema is in docs/project-format.md).
+// In memory every path is absolute; the file stores them relative to itself.
+struct Project {
+  // The format this version reads and writes.
+  static constexpr int kFormatVersion = 1;
+
+  ProjectSource left;            // left camera's video or image folder
+  ProjectSource right;           // right camera's video or image folder
+  std::string rig;               // calibration file (any format of formats.md); empty = none
+  std::string left_detections;   // detections CSV of the left camera; empty = none
+  std::string right_detections;  // detections CSV of the right camera; empty = none
+  std::string tracks;            // tracks CSV; empty = none
+  std::string ground_truth;      // ground-truth tracks CSV; empty = none
+  DetectionOptions detection;    // parameters of Tools > Detect / `swarmtrack detect`
+  ReconstructionRunOptions reconstruction;  // method and parameters of Tools > Reconstruct
+  FrameIndex current_frame = 0;             // frame shown when the project was saved (>= 0)
+  std::vector<TrackId> selection;           // selected tracks when the project was saved
+  std::string software_version;  // version of SwarmTrack that wrote the file (information)
+  // Recovery files only: the project file this autosave stands for (empty
+  // for an untitled project). Stored absolute.
+  std::string recovery_of;
+};
+
+// The project as JSON text, paths relative to the folder of `project_path`
+// (absolute when no relative path exists). Throws Error(kInvalidArgument)
+// for options that fail Validate() or a negative frame or offset.
+std::string ProjectToJsonText(const Project& project, const std::string& project_path);
+
+// Parses a project file's text; `project_path` names the file in errors and
+// anchors the relative paths. Throws Error naming the file and the key (the
+// line for JSON syntax errors): kParse for syntax, wrong types, missing or
+// unknown keys and unknown names; kValidation for parameters that fail
+// Validate(); kUnsupportedVersion for a newer format. Never returns a
+// half-filled project.
+Project ParseProject(const std::string& text, const std::string& project_path);
+
+// ReadProject = read the file (Error(kFileNotFound) if it cannot be opened) + ParseProject.
+Project ReadProject(const std::string& path);
+// Writes ProjectToJsonText atomically (temporary file, then rename).
+void WriteProject(const std::string& path, const Project& project);
+
+// The files a project refers to, read and checked.
+struct ProjectData {
+  std::optional<StereoRig> rig;
+  std::shared_ptr<FrameSource> left, right;  // null where the project has no source
+  std::optional<DetectionSequence> left_detections, right_detections;
+  std::optional<TrackSet> tracks;
+  std::optional<TrackSet> ground_truth;
+};
+
+// Reads everything the project names, all or nothing: throws the readers'
+// located errors, and Error(kValidation) naming the source and the rig file
+// when a source's image size differs from the rig's camera.
+ProjectData LoadProjectData(const Project& project);
+
+}  // namespace swarmtrack
