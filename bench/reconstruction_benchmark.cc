@@ -3,7 +3,7 @@
 // it once per iteration and reports CT, CP, PR, frames/s and peak nodes.
 //
 // Options can be overridden for tuning without rebuilding:
-//   SWARMTRACK_RECON_OPTIONS="eps_e=5,K=6,Kp=2,Kt=40,L=10,rk=2,eta=1.2" bench_reconstruction
+//   SWARMTRACK_RECON_OPTIONS="Kt=20,L=10,rk=1.2,eta=1.5,depth=3,hold=8" bench_reconstruction
 #include "core/evaluation/evaluation.h"
 #include "core/reconstruction/reconstruction_controller.h"
 #include "core/simulation/simulator.h"
@@ -32,7 +32,8 @@ ReconstructionOptions BenchmarkOptions() {
       {"K", &options.num_assignments},     {"Kp", &options.num_recompositions},
       {"Kt", &options.num_configurations}, {"K0", &options.num_initial_assignments},
       {"L", &options.commit_delay},        {"threads", &options.num_threads},
-      {"N", &options.num_slots},           {"rounds", &options.pricing_rounds}};
+      {"N", &options.num_slots},           {"rounds", &options.pricing_rounds},
+      {"depth", &options.refine_depth},    {"hold", &options.refine_hold}};
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
@@ -74,7 +75,10 @@ void BM_ReconstructProtocol(benchmark::State& state) {
   state.counters["CT"] = evaluation.ct;
   state.counters["CP"] = evaluation.cp;
   state.counters["PR"] = evaluation.pr;
+  state.counters["MOTA"] = evaluation.mota;
+  state.counters["IDF1"] = evaluation.idf1;
   state.counters["IDSW"] = static_cast<double>(evaluation.id_switches);
+  state.counters["refine_moves"] = static_cast<double>(stats.refine_moves);
   state.counters["fps_wall"] = stats.frames / stats.seconds;
   // The machine is shared: CPU time is the fair single-core figure.
   state.counters["fps_cpu"] = stats.frames / stats.cpu_seconds;

@@ -259,6 +259,7 @@ int RunReconstructCommand(int argc, char** argv) {
               << "kinetic_threshold " << figures.kinetic_threshold << "\n"
               << "peak_live_nodes " << figures.peak_live_nodes << "\n"
               << "forced_commits " << figures.forced_commits << "\n"
+              << "peak_open_track_points " << figures.peak_open_points << "\n"
               << "refine_moves " << figures.refine_moves << "\n"
               << "peak_memory_mib " << PeakMemoryMiB() << "\n";
   }

@@ -100,6 +100,7 @@ RunStatus ReconstructionController::Run() {
   tracks_ = TrackSet();
   stats_ = ReconstructionStats();
   open_tracks_.clear();
+  open_points_ = 0;
   next_track_id_ = 0;
   error_message_.clear();
   try {
@@ -234,12 +235,15 @@ void ReconstructionController::EmitFrame(const FramePairings& frame, const SlotP
       point.position = triangulation.ok ? triangulation.point : pairing.point;
     }
     open_tracks_[s].push_back(point);
+    ++open_points_;
   }
+  stats_.peak_open_points = std::max(stats_.peak_open_points, open_points_);
 }
 
 void ReconstructionController::CloseTrack(size_t slot) {
   Track track;
   track.id = next_track_id_++;
+  open_points_ -= static_cast<int64_t>(open_tracks_[slot].size());
   track.points = std::move(open_tracks_[slot]);
   open_tracks_[slot].clear();
   ++stats_.tracks;

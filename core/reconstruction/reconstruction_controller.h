@@ -37,6 +37,7 @@ struct ReconstructionStats {
   int64_t tracks = 0;                // trajectories emitted
   int64_t peak_live_nodes = 0;       // most configuration nodes alive at once
   int64_t forced_commits = 0;        // frames committed by the delay L, not by agreement
+  int64_t peak_open_points = 0;      // most points held at once in unfinished tracks
   int64_t refine_moves = 0;          // moves the local refinement accepted
   double refine_cost_reduction = 0;  // total cost E those moves removed
   double seconds = 0;                // wall time of Run()
@@ -91,6 +92,7 @@ class ReconstructionController {
   TrackSet tracks_;
   ReconstructionStats stats_;
   std::vector<std::vector<TrackPoint>> open_tracks_;  // per slot, the trajectory in progress
+  int64_t open_points_ = 0;                           // points in open_tracks_
   TrackId next_track_id_ = 0;
 };
 

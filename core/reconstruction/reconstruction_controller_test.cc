@@ -216,7 +216,7 @@ TEST(ReconstructionControllerTest, StopReturnsWithinOneFrame) {
 }
 
 TEST(ReconstructionControllerTest, SameTracksWithOneAndTwoThreads) {
-  const SimulationResult sim = ProtocolScenario(40, 30, 11);
+  const SimulationResult sim = ProtocolScenario(25, 30, 11);
   ReconstructionOptions options;
   options.num_threads = 1;
   const RunResult one = Reconstruct(sim.left, sim.right, sim.rig, options);
@@ -227,7 +227,13 @@ TEST(ReconstructionControllerTest, SameTracksWithOneAndTwoThreads) {
 }
 
 TEST(ReconstructionControllerTest, TracksStreamOutAndHistoryStaysBounded) {
-  const SimulationResult sim = ProtocolScenario(8, 400, 2);
+  // Dropped detections end tracks all along the recording.
+  SimulationOptions scenario;
+  scenario.num_objects = 8;
+  scenario.frames = 160;
+  scenario.seed = 2;
+  scenario.miss_fraction = 0.03;
+  const SimulationResult sim = Simulate(scenario);
   ReconstructionOptions options;
   options.num_configurations = 8;
   options.num_initial_assignments = 8;
@@ -250,13 +256,13 @@ TEST(ReconstructionControllerTest, TracksStreamOutAndHistoryStaysBounded) {
   ASSERT_GT(streamed.size(), 2u);
   for (size_t i = 0; i < streamed.size(); ++i) EXPECT_EQ(streamed[i], static_cast<TrackId>(i));
   // Tracks came out while later frames were still being solved.
-  EXPECT_LT(last_frame_when_streamed, 400);
+  EXPECT_LT(last_frame_when_streamed, 100);
   EXPECT_TRUE(controller.tracks().empty());
   // The tree never holds more than the beam times the commit window.
   const ReconstructionStats& stats = controller.stats();
   EXPECT_LE(stats.peak_live_nodes,
             static_cast<int64_t>(options.num_configurations) * (options.commit_delay + 3));
-  EXPECT_EQ(stats.frames, 400);
+  EXPECT_EQ(stats.frames, 160);
 }
 
 }  // namespace

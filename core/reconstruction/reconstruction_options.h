@@ -51,7 +51,7 @@ struct ReconstructionOptions {
   double switch_penalty_ratio = 1.5;
 
   // Relative weights alpha~, beta1~, beta2~, gamma~ of f_E, f_C1, f_C2, f_K.
-  double epipolar_weight = 0.25;
+  double epipolar_weight = 0.4;
   double missing_match_weight = 1.7;
   double duplicate_match_weight = 1.0;
   double kinetic_weight = 1.0;
