@@ -12,6 +12,7 @@ if(SWARMTRACK_BUILD_GUI)
   set(CMAKE_AUTORCC ON)
   add_library(swarmtrack_app STATIC main_window.cc gui_main.cc resources_init.cc bench_plots.cc
     language.cc preferences_dialog.cc main_toolbar.cc
+    project_actions.cc export_dialog.cc project_options.cc
     ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   swarmtrack_set_compile_options(swarmtrack_app)
   target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli Qt6::Svg Qt6::Charts)

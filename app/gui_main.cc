@@ -2,6 +2,7 @@
 
 #include "app/language.h"
 #include "app/main_window.h"
+#include "app/project_options.h"
 #include "app/version.h"
 #include "widgets/document.h"
 #include "widgets/vtk_view_widget.h"
@@ -66,6 +67,7 @@ int RunGui(int argc, char** argv) {
   QCommandLineOption language_option(
       "lang", "Use the interface language <name> for this run: en, de or zh_CN.", "name");
   parser.addOption(language_option);
+  AddProjectOptions(&parser);
   parser.process(app);
 
   // Before any widget exists: widgets translate their texts as they are built.
@@ -84,6 +86,7 @@ int RunGui(int argc, char** argv) {
   MainWindow window;
   if (parser.isSet(screenshot)) window.resize(1600, 1000);
   window.show();
+  if (!ApplyProjectOptions(parser, &window)) return 2;
 
   if (parser.isSet(speed_colors)) {
     if (QAction* action = window.findChild<QAction*>("ColorBySpeedAction"))

@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include "app/main_toolbar.h"
+#include "app/project_actions.h"
 #include "app/preferences_dialog.h"
 #include "app/resources_init.h"
 #include "app/version.h"
@@ -87,6 +88,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() {
+  // It watches the undo stack, which emits cleanChanged() when it is destroyed
+  // with edits on it; and it removes the recovery files (a clean exit).
+  delete project_actions_;
+  project_actions_ = nullptr;
   // The adapters hold VTK actors of the scene view: remove them first.
   delete track_display_;
   delete rig_display_;
@@ -140,18 +145,18 @@ void MainWindow::createMenus() {
   QAction* new_project =
       file_menu->addAction(tr("&New Project..."), this, &MainWindow::newProjectDialog);
   new_project->setShortcut(QKeySequence::New);
+  new_project->setObjectName("NewProjectAction");
   file_menu->addSeparator();
-  file_menu->addAction(tr("Open &Calibration..."), this, [this] {
+  QAction* open_calibration = file_menu->addAction(tr("Open &Calibration..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open Calibration"), {}, tr("Calibration (*.yml *.yaml *.xml *.json);;All (*)"));
     if (!path.isEmpty()) openCalibration(path);
   });
-  QAction* open_tracks = file_menu->addAction(tr("Open &Tracks..."), this, [this] {
+  file_menu->addAction(tr("Open &Tracks..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Tracks"), {},
                                                       tr("Tracks CSV (*.csv);;All (*)"));
     if (!path.isEmpty()) openTracks(path);
   });
-  open_tracks->setShortcut(QKeySequence::Open);
   file_menu->addAction(tr("Open &Ground Truth..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Ground Truth"), {},
                                                       tr("Tracks CSV (*.csv);;All (*)"));
@@ -173,6 +178,7 @@ void MainWindow::createMenus() {
       tr("A simulated swarm of 150 objects over 200 frames, with its calibration "
          "and ground truth; generated on first use"));
   file_menu->addAction(tr("Open &Simulation Folder..."), this, [this] {
+    if (!project_actions_->maybeSaveChanges()) return;
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Simulation Folder"));
     if (!dir.isEmpty()) openSimulationFolder(dir);
   });
@@ -180,7 +186,7 @@ void MainWindow::createMenus() {
   recent_menu_->setObjectName("RecentMenu");
   rebuildRecentMenu();
   file_menu->addSeparator();
-  QAction* save_tracks = file_menu->addAction(tr("&Save Tracks As..."), this, [this] {
+  file_menu->addAction(tr("&Save Tracks As..."), this, [this] {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save Tracks"), {}, tr("Tracks CSV (*.csv)"));
     if (path.isEmpty()) return;
@@ -189,11 +195,12 @@ void MainWindow::createMenus() {
       document_->undoStack()->setClean();
     });
   });
-  save_tracks->setShortcut(QKeySequence::SaveAs);
   file_menu->addSeparator();
   QAction* quit = file_menu->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
   quit->setMenuRole(QAction::QuitRole);
+  quit->setObjectName("QuitAction");
+  project_actions_ = new ProjectActions(this, file_menu, open_calibration, quit);
 
   QMenu* edit_menu = menuBar()->addMenu(tr("&Edit"));
   edit_menu->setObjectName("EditMenu");
@@ -350,7 +357,13 @@ void MainWindow::updateStatus() {
 void MainWindow::updateWindowTitle() {
   const QString name = project_name_.isEmpty() ? tr("Untitled") : project_name_;
   setWindowTitle(tr("%1[*] - SwarmTrack").arg(name));
-  setWindowModified(!document_->undoStack()->isClean());
+  setWindowModified(project_actions_ ? project_actions_->isModified()
+                                    : !document_->undoStack()->isClean());
+}
+
+void MainWindow::setProjectName(const QString& name) {
+  project_name_ = name;
+  updateWindowTitle();
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {
@@ -402,14 +415,14 @@ bool MainWindow::openTracks(const QString& path) {
 
 bool MainWindow::openGroundTruth(const QString& path) {
   const bool ok = tryLoad(tr("open the ground truth"), path,
-                          [&] { document_->loadGroundTruth(ReadTracksCsv(ToPath(path))); });
+                          [&] { document_->loadGroundTruth(ReadTracksCsv(ToPath(path)), path); });
   if (ok) addRecentFile("truth", path);
   return ok;
 }
 
 bool MainWindow::openDetections(View view, const QString& path) {
   const bool ok = tryLoad(tr("open the detections"), path, [&] {
-    document_->loadDetections(view, ReadDetectionsCsv(ToPath(path)));
+    document_->loadDetections(view, ReadDetectionsCsv(ToPath(path)), path);
   });
   if (ok) addRecentFile(view == View::kLeft ? "left-detections" : "right-detections", path);
   return ok;
@@ -454,7 +467,7 @@ bool MainWindow::openProject(const QString& left_source, const QString& right_so
   scene_view_->setUnits(ToQString(document_->rig()->units));
   document_->setFrameSources(std::move(left), std::move(right));
   project_name_ = QFileInfo(left_source).fileName();
-  updateWindowTitle();
+  project_actions_->detachFromProjectFile();
   return true;
 }
 
@@ -479,12 +492,13 @@ bool MainWindow::openSimulationFolder(const QString& dir) {
   document_->setRig(std::move(rig), folder.filePath("rig.yml"));
   scene_view_->setUnits(ToQString(document_->rig()->units));
   document_->setFrameSources(std::move(left), std::move(right));
-  document_->loadDetections(View::kLeft, std::move(left_detections));
-  document_->loadDetections(View::kRight, std::move(right_detections));
-  document_->loadGroundTruth(truth);
+  document_->loadDetections(View::kLeft, std::move(left_detections), folder.filePath("left.csv"));
+  document_->loadDetections(View::kRight, std::move(right_detections),
+                            folder.filePath("right.csv"));
+  document_->loadGroundTruth(truth, folder.filePath("truth.csv"));
   document_->loadTracks(std::move(truth));
   project_name_ = tr("%1 (ground truth shown as tracks)").arg(folder.dirName());
-  updateWindowTitle();
+  project_actions_->detachFromProjectFile();
   addRecentFile("simulation", dir);
   return true;
 }
@@ -495,6 +509,7 @@ QString MainWindow::demoDirectory() {
 
 void MainWindow::openDemo() {
   if (demo_task_ && demo_task_->isRunning()) return;
+  if (!project_actions_->maybeSaveChanges()) return;
   if (!demo_task_) {
     demo_task_ = new BackgroundTask(this);
     connect(demo_task_, &BackgroundTask::finished, this, &MainWindow::demoFinished);
@@ -539,6 +554,7 @@ void MainWindow::demoFinished(RunStatus status, const QString& error) {
 }
 
 void MainWindow::newProjectDialog() {
+  if (!project_actions_->maybeSaveChanges()) return;
   QDialog dialog(this);
   dialog.setWindowTitle(tr("New Project"));
   auto* form = new QFormLayout(&dialog);
@@ -594,7 +610,7 @@ void MainWindow::rebuildRecentMenu() {
   recent_menu_->clear();
   const QStringList entries = QSettings().value(kRecentKey).toStringList();
   const QMap<QString, QString> kind_names = {
-      {"calibration", tr("calibration")},         {"simulation", tr("simulation")},
+      {"project", tr("project")},                 {"calibration", tr("calibration")},         {"simulation", tr("simulation")},
       {"tracks", tr("tracks")},                   {"truth", tr("ground truth")},
       {"left-detections", tr("left detections")}, {"right-detections", tr("right detections")}};
   for (const QString& entry : entries) {
@@ -604,7 +620,9 @@ void MainWindow::rebuildRecentMenu() {
         tr("%1 (%2)").arg(QFileInfo(path).fileName(), kind_names.value(kind, kind)));
     action->setToolTip(path);
     connect(action, &QAction::triggered, this, [this, kind, path] {
-      if (kind == "calibration") {
+      if (kind == "project") {
+        if (project_actions_->maybeSaveChanges()) project_actions_->openProjectFile(path);
+      } else if (kind == "calibration") {
         openCalibration(path);
       } else if (kind == "simulation") {
         openSimulationFolder(path);
@@ -642,6 +660,10 @@ void MainWindow::showAbout() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (project_actions_ && !project_actions_->maybeSaveChanges()) {
+    event->ignore();
+    return;
+  }
   saveSettings();
   event->accept();
 }

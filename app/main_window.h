@@ -19,6 +19,7 @@ namespace swarmtrack {
 
 class BackgroundTask;
 class Document;
+class ProjectActions;
 class RigDisplay;
 class SceneView;
 class StatisticsPanel;
@@ -46,6 +47,8 @@ class MainWindow : public QMainWindow {
   TrackTablePanel* trackTable() const { return track_table_; }
   StatisticsPanel* statistics() const { return statistics_; }
   QDockWidget* statisticsDock() const { return statistics_dock_; }
+  // File > Open/Save Project, Export, Import Tracks, autosave and recovery.
+  ProjectActions* projectActions() const { return project_actions_; }
   QUndoStack* undoStack() const;
 
   // "SwarmTrack 0.1.0" plus the Qt, VTK and OpenCV versions in use.
@@ -69,6 +72,13 @@ class MainWindow : public QMainWindow {
   void openDemo();
   static QString demoDirectory();
 
+  // The name in the title ("Untitled" when empty); the [*] mark follows
+  // ProjectActions::isModified().
+  void setProjectName(const QString& name);
+  void updateWindowTitle();
+  // kind: "project", "calibration", "tracks", ... (the Open Recent menu).
+  void addRecentFile(const QString& kind, const QString& path);
+
  signals:
   void demoOpened(bool ok);
 
@@ -87,11 +97,9 @@ class MainWindow : public QMainWindow {
   void saveSettings() const;
   void updateVolume();
   void updateStatus();
-  void updateWindowTitle();
   // Runs a loader; on an exception shows the error and returns false.
   bool tryLoad(const QString& what, const QString& path, const std::function<void()>& load);
   void showError(const QString& title, const QString& message);
-  void addRecentFile(const QString& kind, const QString& path);
   void rebuildRecentMenu();
   void newProjectDialog();
   void demoFinished(RunStatus status, const QString& error);
@@ -109,6 +117,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* statistics_dock_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QString project_name_;
+  ProjectActions* project_actions_ = nullptr;
   BackgroundTask* demo_task_ = nullptr;
   QPointer<QProgressDialog> demo_dialog_;
 };

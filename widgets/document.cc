@@ -76,14 +76,16 @@ void Document::loadTracks(TrackSet tracks) {
   emit tracksChanged();
 }
 
-void Document::loadGroundTruth(TrackSet truth) {
+void Document::loadGroundTruth(TrackSet truth, const QString& path) {
   ground_truth_ = std::move(truth);
+  ground_truth_path_ = path;
   updateFrameCount();
   emit groundTruthChanged();
 }
 
-void Document::loadDetections(View view, DetectionSequence detections) {
+void Document::loadDetections(View view, DetectionSequence detections, const QString& path) {
   detections_[ViewIndex(view)] = std::move(detections);
+  detections_paths_[ViewIndex(view)] = path;
   setHover({});
   updateFrameCount();
   emit detectionsChanged();
@@ -163,6 +165,16 @@ void Document::setEpipolarTolerance(double pixels) {
   if (pixels == epipolar_tolerance_ || !(pixels >= 0)) return;
   epipolar_tolerance_ = pixels;
   emit epipolarToleranceChanged(pixels);
+}
+
+void Document::setDetectionOptions(const DetectionOptions& options) {
+  detection_options_ = options;
+  emit parametersChanged();
+}
+
+void Document::setReconstructionOptions(const ReconstructionRunOptions& options) {
+  reconstruction_options_ = options;
+  emit parametersChanged();
 }
 
 }  // namespace swarmtrack

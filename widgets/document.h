@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/detection/blob_detector.h"
+#include "core/evaluation/reconstruction_method.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
 #include "core/io/video_source.h"
@@ -77,8 +79,12 @@ class Document : public QObject {
   // Loading replaces data outright and clears the undo history, since the
   // old commands refer to tracks that no longer exist.
   void loadTracks(TrackSet tracks);
-  void loadGroundTruth(TrackSet truth);
-  void loadDetections(View view, DetectionSequence detections);
+  // `path` is the file the data came from (saved in project files); empty
+  // when the data exists only in memory (a run's result).
+  void loadGroundTruth(TrackSet truth, const QString& path = {});
+  void loadDetections(View view, DetectionSequence detections, const QString& path = {});
+  const QString& groundTruthPath() const { return ground_truth_path_; }
+  const QString& detectionsPath(View view) const { return detections_paths_[ViewIndex(view)]; }
 
   // Replaces the tracks as one undoable step (the result of a run).
   void replaceTracks(TrackSet tracks, const QString& command_text);
@@ -110,6 +116,12 @@ class Document : public QObject {
 
   // The epipolar band half-width eps_e in pixels, drawn around curves.
   double epipolarTolerance() const { return epipolar_tolerance_; }
+
+  // --- run parameters (saved in the project file) ------------------------------
+  const DetectionOptions& detectionOptions() const { return detection_options_; }
+  void setDetectionOptions(const DetectionOptions& options);
+  const ReconstructionRunOptions& reconstructionOptions() const { return reconstruction_options_; }
+  void setReconstructionOptions(const ReconstructionRunOptions& options);
   void setEpipolarTolerance(double pixels);
 
  signals:
@@ -124,6 +136,7 @@ class Document : public QObject {
   void hoverChanged();
   void focusRequested(const QSet<TrackId>& ids);
   void epipolarToleranceChanged(double pixels);
+  void parametersChanged();
 
  private:
   void updateFrameCount();
@@ -142,6 +155,10 @@ class Document : public QObject {
   QSet<TrackId> selection_;
   HoverTarget hover_;
   double epipolar_tolerance_ = 2.0;
+  QString ground_truth_path_;
+  std::array<QString, 2> detections_paths_;
+  DetectionOptions detection_options_;
+  ReconstructionRunOptions reconstruction_options_;
   bool changing_selection_ = false;
   bool changing_frame_ = false;
 };

@@ -22,3 +22,10 @@ swarmtrack_add_test(document_test.cc QT LIBS swarmtrack_gui_fixture)
 
 swarmtrack_add_test(workspace_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_workspace_test MODULES ${VTK_LIBRARIES})
+
+swarmtrack_add_test(project_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_project_test MODULES ${VTK_LIBRARIES})
+# The recovery test starts the real program.
+target_compile_definitions(gui_project_test PRIVATE
+  SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
+add_dependencies(gui_project_test swarmtrack)

@@ -1,0 +1,565 @@
+#include "app/project_actions.h"
+
+#include "app/export_dialog.h"
+#include "app/main_window.h"
+#include "app/version.h"
+#include "core/calibration/rig_io.h"
+#include "core/io/detections.h"
+#include "core/io/error.h"
+#include "core/project/options_json.h"
+#include "core/tracks/tracks_csv.h"
+#include "widgets/document.h"
+#include "widgets/scene_view.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QIcon>
+#include <QLockFile>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QScopedValueRollback>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoStack>
+
+#include <algorithm>
+#include <fstream>
+
+namespace swarmtrack {
+namespace {
+
+constexpr int kDefaultAutosaveMs = 60 * 1000;
+constexpr const char* kRecoveryProject = "recovery.swarmproj";
+constexpr const char* kLockName = "session.lock";
+
+std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
+QString FromPath(const std::string& path) { return QFile::decodeName(path.c_str()); }
+
+QString ErrorMessage(const std::exception& error) { return QString::fromStdString(error.what()); }
+
+}  // namespace
+
+ProjectActions::ProjectActions(MainWindow* window, QMenu* file_menu, QAction* insert_before,
+                               QAction* export_before)
+    : QObject(window), window_(window), document_(window->document()) {
+  setObjectName("ProjectActions");
+  createActions(file_menu, insert_before, export_before);
+
+  QUndoStack* undo = document_->undoStack();
+  connect(undo, &QUndoStack::indexChanged, this, &ProjectActions::markChanged);
+  connect(undo, &QUndoStack::cleanChanged, this, &ProjectActions::markChanged);
+  connect(document_, &Document::parametersChanged, this, [this] {
+    if (loading_) return;
+    changed_outside_undo_ = true;
+    markChanged();
+  });
+
+  autosave_timer_ = new QTimer(this);
+  autosave_timer_->setObjectName("AutosaveTimer");
+  autosave_timer_->setInterval(kDefaultAutosaveMs);
+  connect(autosave_timer_, &QTimer::timeout, this, &ProjectActions::autosave);
+  autosave_timer_->start();
+}
+
+// A clean exit: the recovery files are not needed any more.
+ProjectActions::~ProjectActions() { removeRecoveryFiles(); }
+
+void ProjectActions::createActions(QMenu* file_menu, QAction* insert_before,
+                                   QAction* export_before) {
+  open_action_ = new QAction(QIcon(":/icons/open.svg"), tr("&Open Project..."), this);
+  open_action_->setObjectName("OpenProjectAction");
+  open_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_O));
+  open_action_->setToolTip(tr("Open a SwarmTrack project (.swarmproj)"));
+  connect(open_action_, &QAction::triggered, this, &ProjectActions::openDialog);
+
+  save_action_ = new QAction(QIcon(":/icons/save.svg"), tr("&Save Project"), this);
+  save_action_->setObjectName("SaveProjectAction");
+  save_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_S));
+  save_action_->setToolTip(tr("Save the project and its tracks"));
+  connect(save_action_, &QAction::triggered, this, [this] { save(); });
+
+  save_as_action_ = new QAction(tr("Save Project &As..."), this);
+  save_as_action_->setObjectName("SaveProjectAsAction");
+  save_as_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  connect(save_as_action_, &QAction::triggered, this, [this] {
+    QString path = QFileDialog::getSaveFileName(window_, tr("Save Project As"), project_path_,
+                                                tr("SwarmTrack projects (*.swarmproj)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".swarmproj";
+    saveAs(path);
+  });
+
+  export_action_ = new QAction(QIcon(":/icons/export.svg"), tr("&Export..."), this);
+  export_action_->setObjectName("ExportAction");
+  export_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  export_action_->setToolTip(
+      tr("Export tracks as tracks CSV, DLTdv8 xypts/xyzpts CSV or JSON with metadata"));
+  connect(export_action_, &QAction::triggered, this, &ProjectActions::exportDialog);
+
+  import_action_ = new QAction(tr("&Import Tracks..."), this);
+  import_action_->setObjectName("ImportTracksAction");
+  import_action_->setToolTip(
+      tr("Replace the tracks with a tracks CSV or DLTdv8 xyzpts/xypts file (undoable)"));
+  connect(import_action_, &QAction::triggered, this, &ProjectActions::importDialog);
+
+  file_menu->insertAction(insert_before, open_action_);
+  file_menu->insertAction(insert_before, save_action_);
+  file_menu->insertAction(insert_before, save_as_action_);
+  file_menu->insertSeparator(insert_before);
+  file_menu->insertAction(export_before, export_action_);
+  file_menu->insertAction(export_before, import_action_);
+  file_menu->insertSeparator(export_before);
+}
+
+bool ProjectActions::isModified() const {
+  return changed_outside_undo_ || !document_->undoStack()->isClean();
+}
+
+void ProjectActions::markChanged() {
+  if (loading_) return;
+  ++change_count_;
+  // Back at the saved state (undo): an older autosave must not be offered.
+  if (!isModified()) removeRecoveryFiles();
+  window_->updateWindowTitle();
+}
+
+void ProjectActions::showError(const QString& title, const QString& message) {
+  // Window-modal and non-blocking, like MainWindow's, so tests can read it.
+  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, window_);
+  box->setObjectName("ErrorDialog");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setWindowModality(Qt::WindowModal);
+  box->open();
+  window_->statusBar()->showMessage(title, 5000);
+}
+
+// --- open -------------------------------------------------------------------
+
+void ProjectActions::openDialog() {
+  if (!maybeSaveChanges()) return;
+  const QString path =
+      QFileDialog::getOpenFileName(window_, tr("Open Project"), QFileInfo(project_path_).path(),
+                                   tr("SwarmTrack projects (*.swarmproj);;All files (*)"));
+  if (!path.isEmpty()) openProjectFile(path);
+}
+
+bool ProjectActions::openProjectFile(const QString& path) {
+  Project project;
+  try {
+    project = ReadProject(ToPath(path));
+  } catch (const std::exception& error) {
+    showError(tr("Could not open the project"),
+              tr("Could not open the project %1:\n\n%2\n\nNothing was changed.")
+                  .arg(QFileInfo(path).fileName(), ErrorMessage(error)));
+    return false;
+  }
+  if (!applyProject(project, path)) return false;
+  project_path_ = QFileInfo(path).absoluteFilePath();
+  window_->addRecentFile("project", project_path_);
+  window_->setProjectName(QFileInfo(path).fileName());
+  window_->statusBar()->showMessage(tr("Opened %1.").arg(project_path_), 5000);
+  emit projectFileChanged(project_path_);
+  return true;
+}
+
+bool ProjectActions::applyProject(const Project& project, const QString& file) {
+  // Everything is read before anything is replaced.
+  ProjectData data;
+  try {
+    data = LoadProjectData(project);
+  } catch (const std::exception& error) {
+    showError(tr("Could not open the project"),
+              tr("Could not open the project %1: a file it refers to is not usable.\n\n%2\n\n"
+                 "Nothing was changed.")
+                  .arg(QFileInfo(file).fileName(), ErrorMessage(error)));
+    return false;
+  }
+  {
+    QScopedValueRollback<bool> guard(loading_, true);
+    if (data.rig) {
+      document_->setRig(std::move(*data.rig), FromPath(project.rig));
+      window_->sceneView()->setUnits(QString::fromStdString(document_->rig()->units));
+    }
+    document_->setFrameSources(std::move(data.left), std::move(data.right));
+    document_->loadDetections(View::kLeft, data.left_detections.value_or(DetectionSequence()),
+                              FromPath(project.left_detections));
+    document_->loadDetections(View::kRight, data.right_detections.value_or(DetectionSequence()),
+                              FromPath(project.right_detections));
+    document_->loadGroundTruth(data.ground_truth.value_or(TrackSet()),
+                               FromPath(project.ground_truth));
+    document_->loadTracks(data.tracks.value_or(TrackSet()));
+    document_->setDetectionOptions(project.detection);
+    document_->setReconstructionOptions(project.reconstruction);
+    document_->setCurrentFrame(project.current_frame);
+    document_->setSelection(QSet<TrackId>(project.selection.begin(), project.selection.end()));
+    document_->undoStack()->setClean();
+  }
+  opened_ = project;
+  changed_outside_undo_ = false;
+  removeRecoveryFiles();
+  ++change_count_;
+  window_->updateWindowTitle();
+  return true;
+}
+
+void ProjectActions::detachFromProjectFile() {
+  project_path_.clear();
+  opened_ = Project();
+  changed_outside_undo_ = false;
+  window_->updateWindowTitle();
+  emit projectFileChanged({});
+}
+
+// --- save -------------------------------------------------------------------
+
+bool ProjectActions::save() {
+  if (project_path_.isEmpty()) {
+    QString path = QFileDialog::getSaveFileName(window_, tr("Save Project"), {},
+                                                tr("SwarmTrack projects (*.swarmproj)"));
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".swarmproj";
+    return saveAs(path);
+  }
+  return saveAs(project_path_);
+}
+
+bool ProjectActions::saveAs(const QString& path) {
+  QString error;
+  if (!writeProject(path, false, &error)) {
+    showError(tr("Could not save the project"),
+              tr("Could not save the project %1:\n\n%2\n\nThe files on disk were not replaced.")
+                  .arg(path, error));
+    return false;
+  }
+  project_path_ = QFileInfo(path).absoluteFilePath();
+  changed_outside_undo_ = false;
+  document_->undoStack()->setClean();
+  removeRecoveryFiles();
+  window_->addRecentFile("project", project_path_);
+  window_->setProjectName(QFileInfo(path).fileName());
+  window_->statusBar()->showMessage(tr("Saved %1.").arg(project_path_), 5000);
+  emit projectFileChanged(project_path_);
+  return true;
+}
+
+Project ProjectActions::currentProject(const QString& path, bool recovery, QString* error) {
+  const QFileInfo info(path);
+  const QDir folder = info.absoluteDir();
+  const QString stem = info.completeBaseName();
+  auto beside = [&](const QString& suffix) { return ToPath(folder.filePath(stem + suffix)); };
+
+  Project project;
+  project.software_version = kSwarmTrackVersion;
+  try {
+    for (View view : {View::kLeft, View::kRight}) {
+      FrameSource* source = document_->frameSource(view);
+      // In-memory frames (tests, generated data) have no file to refer to.
+      if (!source || dynamic_cast<MemoryFrameSource*>(source)) continue;
+      ProjectSource& saved = view == View::kLeft ? project.left : project.right;
+      const ProjectSource& opened = view == View::kLeft ? opened_.left : opened_.right;
+      saved.path = source->path();
+      saved.frame_offset = opened.path == saved.path ? opened.frame_offset : 0;
+    }
+    if (const StereoRig* rig = document_->rig()) {
+      const QString rig_path = document_->rigPath();
+      if (!rig_path.isEmpty() && QFileInfo::exists(rig_path)) {
+        project.rig = ToPath(QFileInfo(rig_path).absoluteFilePath());
+      } else {
+        project.rig = beside(".rig.yml");
+        WriteRig(project.rig, *rig);
+      }
+    }
+    for (View view : {View::kLeft, View::kRight}) {
+      const DetectionSequence& detections = document_->detections(view);
+      if (detections.frames.empty()) continue;
+      std::string& saved = view == View::kLeft ? project.left_detections : project.right_detections;
+      const QString known = document_->detectionsPath(view);
+      if (!known.isEmpty() && QFileInfo::exists(known)) {
+        saved = ToPath(QFileInfo(known).absoluteFilePath());
+      } else {
+        saved = beside(view == View::kLeft ? ".left-detections.csv" : ".right-detections.csv");
+        WriteDetectionsCsv(saved, detections);
+      }
+    }
+    if (!document_->groundTruth().empty()) {
+      const QString known = document_->groundTruthPath();
+      if (!known.isEmpty() && QFileInfo::exists(known)) {
+        project.ground_truth = ToPath(QFileInfo(known).absoluteFilePath());
+      } else {
+        project.ground_truth = beside(".truth.csv");
+        WriteTracksCsv(project.ground_truth, document_->groundTruth());
+      }
+    }
+    // The tracks are the document's own: always written beside the project.
+    project.tracks = beside(".tracks.csv");
+    WriteTracksCsv(project.tracks, document_->tracks());
+  } catch (const std::exception& e) {
+    *error = ErrorMessage(e);
+    return {};
+  }
+  project.detection = document_->detectionOptions();
+  project.reconstruction = document_->reconstructionOptions();
+  project.current_frame = document_->currentFrame();
+  project.selection.assign(document_->selection().begin(), document_->selection().end());
+  std::sort(project.selection.begin(), project.selection.end());
+  if (recovery) project.recovery_of = ToPath(project_path_);
+  return project;
+}
+
+bool ProjectActions::writeProject(const QString& path, bool recovery, QString* error) {
+  const Project project = currentProject(path, recovery, error);
+  if (!error->isEmpty()) return false;
+  std::string text;
+  try {
+    text = ProjectToJsonText(project, ToPath(path));
+  } catch (const std::exception& e) {
+    *error = ErrorMessage(e);
+    return false;
+  }
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) {
+    *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+    return false;
+  }
+  file.write(text.data(), static_cast<qint64>(text.size()));
+  if (!file.commit()) {
+    *error = tr("%1: writing failed: %2").arg(path, file.errorString());
+    return false;
+  }
+  return true;
+}
+
+bool ProjectActions::maybeSaveChanges() {
+  if (!isModified() || !prompt_on_close_) return true;
+  const QString name =
+      project_path_.isEmpty() ? tr("The untitled project") : QFileInfo(project_path_).fileName();
+  QMessageBox box(QMessageBox::Warning, tr("Unsaved Changes"),
+                  tr("%1 has unsaved changes.").arg(name),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, window_);
+  box.setObjectName("UnsavedChangesDialog");
+  box.setInformativeText(tr("Save them before going on?"));
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return save();
+    case QMessageBox::Discard:
+      removeRecoveryFiles();
+      return true;
+    default:
+      return false;
+  }
+}
+
+// --- export and import ------------------------------------------------------
+
+void ProjectActions::exportDialog() {
+  ExportDialog dialog(document_->rig() != nullptr, !document_->selection().isEmpty(), window_);
+  if (dialog.exec() != QDialog::Accepted) return;
+  TrackSelection selection;
+  selection.kind = dialog.selectionKind();
+  if (selection.kind == TrackSelection::Kind::kIds) {
+    selection.ids.assign(document_->selection().begin(), document_->selection().end());
+    std::sort(selection.ids.begin(), selection.ids.end());
+  }
+  exportTracks(dialog.path(), dialog.format(), selection);
+}
+
+bool ProjectActions::exportTracks(const QString& path, TracksFormat format,
+                                  const TrackSelection& selection) {
+  TracksMetadata metadata;
+  metadata.software_version = kSwarmTrackVersion;
+  if (const StereoRig* rig = document_->rig()) {
+    metadata.rig = *rig;
+    metadata.units = rig->units;
+  }
+  metadata.parameters = {
+      {"detection",
+       nlohmann::json::parse(DetectionOptionsTable().ToJson(document_->detectionOptions()).dump())},
+      {"reconstruction",
+       nlohmann::json::parse(
+           ReconstructionRunOptionsTable().ToJson(document_->reconstructionOptions()).dump())}};
+  try {
+    ExportTracks(ToPath(path), format, document_->tracks(), selection, metadata);
+  } catch (const std::exception& error) {
+    showError(tr("Could not export the tracks"),
+              tr("Could not export the tracks to %1:\n\n%2").arg(path, ErrorMessage(error)));
+    return false;
+  }
+  window_->statusBar()->showMessage(
+      tr("Exported to %1 (%2).").arg(path, QString::fromLatin1(TracksFormatName(format))), 5000);
+  return true;
+}
+
+std::optional<TracksFormat> ProjectActions::DetectTracksFormat(const QString& path) {
+  std::ifstream in(ToPath(path), std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line)) return std::nullopt;
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte order mark
+  auto starts = [&line](const char* prefix) { return line.rfind(prefix, 0) == 0; };
+  if (starts("track_id")) return TracksFormat::kCsv;
+  if (starts("pt1_cam1_")) return TracksFormat::kXypts;
+  if (starts("pt1_")) return TracksFormat::kXyzpts;
+  if (starts("{")) return TracksFormat::kJson;
+  return std::nullopt;
+}
+
+void ProjectActions::importDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      window_, tr("Import Tracks"), {},
+      tr("Tracks CSV or DLTdv8 xyzpts/xypts (*.csv);;JSON tracks (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  const auto format = DetectTracksFormat(path);
+  if (!format) {
+    showError(tr("Could not import the tracks"),
+              tr("%1 is neither a tracks CSV (header track_id,frame,...) nor a DLTdv8 file "
+                 "(pt1_X,... or pt1_cam1_X,...).\n\nNothing was changed.")
+                  .arg(path));
+    return;
+  }
+  importTracks(path, *format);
+}
+
+bool ProjectActions::importTracks(const QString& path, TracksFormat format) {
+  TrackSet tracks;
+  try {
+    tracks = ImportTracks(ToPath(path), format, document_->rig());
+  } catch (const std::exception& error) {
+    showError(tr("Could not import the tracks"),
+              tr("Could not import the tracks from %1:\n\n%2\n\nNothing was changed.")
+                  .arg(QFileInfo(path).fileName(), ErrorMessage(error)));
+    return false;
+  }
+  const int count = static_cast<int>(tracks.size());
+  document_->replaceTracks(std::move(tracks), tr("Import Tracks"));
+  window_->statusBar()->showMessage(
+      tr("Imported %n track(s) from %1.", nullptr, count).arg(QFileInfo(path).fileName()), 5000);
+  return true;
+}
+
+// --- autosave and recovery --------------------------------------------------
+
+void ProjectActions::setAutosaveInterval(int milliseconds) {
+  autosave_timer_->setInterval(std::max(milliseconds, 10));
+}
+
+int ProjectActions::autosaveInterval() const { return autosave_timer_->interval(); }
+
+QString ProjectActions::recoveryRoot() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+      .filePath("recovery");
+}
+
+void ProjectActions::autosave() {
+  if (!isModified() || change_count_ == autosaved_change_count_) return;
+  if (recovery_folder_.isEmpty()) {
+    const QString folder = QDir(recoveryRoot())
+                               .filePath(QStringLiteral("session-%1-%2")
+                                             .arg(QApplication::applicationPid())
+                                             .arg(QDateTime::currentMSecsSinceEpoch()));
+    if (!QDir().mkpath(folder)) {
+      window_->statusBar()->showMessage(tr("Autosave failed: cannot create %1").arg(folder), 5000);
+      return;
+    }
+    // The lock tells other windows this folder is alive; a crash leaves it stale.
+    recovery_lock_ = std::make_unique<QLockFile>(QDir(folder).filePath(kLockName));
+    recovery_lock_->setStaleLockTime(0);
+    recovery_lock_->tryLock(0);
+    recovery_folder_ = folder;
+  }
+  QString error;
+  if (!writeProject(QDir(recovery_folder_).filePath(kRecoveryProject), true, &error)) {
+    window_->statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 5000);
+    return;
+  }
+  autosaved_change_count_ = change_count_;
+  emit autosaved(recovery_folder_);
+}
+
+void ProjectActions::removeRecoveryFiles() {
+  if (recovery_folder_.isEmpty()) return;
+  recovery_lock_.reset();  // unlocks and removes the lock file
+  QDir(recovery_folder_).removeRecursively();
+  recovery_folder_.clear();
+  autosaved_change_count_ = -1;
+}
+
+bool ProjectActions::offerRecovery(RecoveryChoice choice) {
+  struct Orphan {
+    QString folder;
+    QDateTime time;
+    std::unique_ptr<QLockFile> lock;
+  };
+  std::vector<Orphan> orphans;
+  const QFileInfoList folders =
+      QDir(recoveryRoot()).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Time);
+  for (const QFileInfo& folder : folders) {
+    if (folder.absoluteFilePath() == QFileInfo(recovery_folder_).absoluteFilePath()) continue;
+    auto lock = std::make_unique<QLockFile>(QDir(folder.absoluteFilePath()).filePath(kLockName));
+    lock->setStaleLockTime(0);
+    // Locked = a running SwarmTrack's; a dead process's lock is taken over.
+    if (!lock->tryLock(0)) continue;
+    const QFileInfo project(QDir(folder.absoluteFilePath()).filePath(kRecoveryProject));
+    orphans.push_back({folder.absoluteFilePath(),
+                       project.exists() ? project.lastModified() : QDateTime(), std::move(lock)});
+  }
+  std::sort(orphans.begin(), orphans.end(),
+            [](const Orphan& a, const Orphan& b) { return a.time > b.time; });
+  auto remove_all = [&orphans] {
+    for (Orphan& orphan : orphans) {
+      orphan.lock.reset();
+      QDir(orphan.folder).removeRecursively();
+    }
+  };
+  if (orphans.empty() || !orphans.front().time.isValid()) {
+    remove_all();
+    return false;
+  }
+  const QString file = QDir(orphans.front().folder).filePath(kRecoveryProject);
+  Project project;
+  try {
+    project = ReadProject(ToPath(file));
+  } catch (const std::exception& error) {
+    showError(tr("Could not restore the unsaved work"),
+              tr("The recovery file %1 cannot be read:\n\n%2").arg(file, ErrorMessage(error)));
+    return false;
+  }
+  const QString original = FromPath(project.recovery_of);
+  if (choice == RecoveryChoice::kAsk) {
+    QMessageBox box(
+        QMessageBox::Question, tr("Restore Unsaved Work"),
+        tr("SwarmTrack did not close properly. Restore the unsaved changes of %1 "
+           "from %2?")
+            .arg(original.isEmpty() ? tr("an untitled project") : QFileInfo(original).fileName(),
+                 QLocale().toString(orphans.front().time, QLocale::ShortFormat)),
+        QMessageBox::NoButton, window_);
+    box.setObjectName("RecoveryDialog");
+    QPushButton* restore = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
+    box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+    box.setDefaultButton(restore);
+    box.exec();
+    choice = box.clickedButton() == restore ? RecoveryChoice::kRestore : RecoveryChoice::kDiscard;
+  }
+  if (choice == RecoveryChoice::kDiscard) {
+    remove_all();
+    return false;
+  }
+  if (!applyProject(project, file)) return false;
+  remove_all();
+  // The restored state differs from the project file until it is saved.
+  project_path_ = original;
+  changed_outside_undo_ = true;
+  window_->setProjectName(original.isEmpty() ? QString() : QFileInfo(original).fileName());
+  window_->statusBar()->showMessage(tr("Restored the unsaved work from %1.").arg(file), 5000);
+  emit projectFileChanged(project_path_);
+  autosave();  // keep a recovery copy of what is now only in memory
+  return true;
+}
+
+}  // namespace swarmtrack
