@@ -103,6 +103,20 @@ void Document::swapTracks(TrackSet& other) {
   emit tracksChanged();
 }
 
+void Document::applyTrackEdit(const TrackEdit& edit, bool revert) {
+  if (revert) {
+    RevertEdit(&tracks_, edit);
+  } else {
+    ApplyEdit(&tracks_, edit);
+  }
+  QSet<TrackId> ids;
+  for (TrackId id : edit.AffectedIds()) ids.insert(id);
+  if (hover_.kind == HoverTarget::Kind::kTrack && !tracks_.Find(hover_.track)) setHover({});
+  pruneSelection();
+  updateFrameCount();
+  emit tracksEdited(ids);
+}
+
 int Document::frameCount() const { return frame_count_; }
 
 void Document::updateFrameCount() {

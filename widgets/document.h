@@ -5,6 +5,7 @@
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
 #include "core/io/video_source.h"
+#include "core/tracks/track_edits.h"
 #include "core/tracks/track_set.h"
 
 #include <QImage>
@@ -61,6 +62,10 @@ class Document : public QObject {
 
   // The image sources; nullptr when a camera has none.
   FrameSource* frameSource(View view) const { return sources_[ViewIndex(view)].get(); }
+  // Shared, for a worker thread that must keep the source alive while it reads.
+  std::shared_ptr<FrameSource> sharedFrameSource(View view) const {
+    return sources_[ViewIndex(view)];
+  }
   // Both sources at once (they must be replaced together to stay in sync).
   void setFrameSources(std::shared_ptr<FrameSource> left, std::shared_ptr<FrameSource> right);
   // A frame as an 8-bit gray image; null when there is no source or the
@@ -91,6 +96,10 @@ class Document : public QObject {
 
   // For QUndoCommands only: applies an edit and announces it.
   void swapTracks(TrackSet& other);
+  // For QUndoCommands only: applies (or reverts) a TrackEdit and announces it
+  // with tracksEdited(), so views update only the tracks it touches. Throws
+  // Error(kInvalidArgument), changing nothing, if the edit does not fit.
+  void applyTrackEdit(const TrackEdit& edit, bool revert);
 
   // Number of frames: the longest of inputs, detections and tracks; >= 1.
   int frameCount() const;
@@ -127,7 +136,12 @@ class Document : public QObject {
  signals:
   void rigChanged();
   void frameSourcesChanged();
+  // The whole track set was replaced (load, run result): rebuild everything.
   void tracksChanged();
+  // Only these tracks were changed, created or removed (one edit or undo);
+  // an id that is no longer in tracks() was removed. Views that cache
+  // per-track data must listen to both signals.
+  void tracksEdited(const QSet<TrackId>& ids);
   void groundTruthChanged();
   void detectionsChanged();
   void frameCountChanged(int count);

@@ -1,8 +1,12 @@
 #pragma once
 
+#include "core/tracks/track_edits.h"
 #include "core/tracks/track_set.h"
 
+#include <QSet>
 #include <QUndoCommand>
+
+#include <optional>
 
 namespace swarmtrack {
 
@@ -11,7 +15,7 @@ class Document;
 // Merge ids of every command that merges (QUndoCommand::id); one enum so
 // they never collide. Commands that never merge return -1.
 enum class CommandId : int {
-  kMovePoint = 1,  // consecutive drags of one point (proofreading issue)
+  kMovePoint = 1,  // the steps of one drag of a point marker
 };
 
 // Replaces the whole track set, e.g. with the result of a run. Redo and undo
@@ -27,6 +31,35 @@ class ReplaceTracksCommand : public QUndoCommand {
  private:
   Document* document_;
   TrackSet other_;
+};
+
+// One user edit of the tracks (split, merge, swap, move a point, ...): the
+// TrackEdit is computed once by the caller; redo applies it and undo reverts
+// it, touching only the tracks it names. The selection before the edit comes
+// back on undo; `selection_after` (if given) is set on redo.
+class TrackEditCommand : public QUndoCommand {
+ public:
+  TrackEditCommand(Document* document, TrackEdit edit, const QString& text,
+                   std::optional<QSet<TrackId>> selection_after = std::nullopt,
+                   QUndoCommand* parent = nullptr);
+
+  void redo() override;
+  void undo() override;
+  // kMovePoint for the steps of a drag (merge_key >= 0), else -1.
+  int id() const override;
+  // Steps of the same drag (same merge key) become one undo step.
+  bool mergeWith(const QUndoCommand* other) override;
+
+  // Commands with the same key >= 0 merge; a drag takes a fresh key.
+  void setMergeKey(qint64 key) { merge_key_ = key; }
+  const TrackEdit& edit() const { return edit_; }
+
+ private:
+  Document* document_;
+  TrackEdit edit_;
+  QSet<TrackId> selection_before_;
+  std::optional<QSet<TrackId>> selection_after_;
+  qint64 merge_key_ = -1;
 };
 
 }  // namespace swarmtrack

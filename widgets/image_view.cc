@@ -81,6 +81,11 @@ ImageView::ImageView(Document* document, View view, QWidget* parent)
     trails_->rebuild();
     markers_->rebuild();
   });
+  // The current frame's marks are cheap to redo whole, even for one edited track.
+  connect(document_, &Document::tracksEdited, this, [this] {
+    trails_->rebuild();
+    markers_->rebuild();
+  });
   connect(document_, &Document::detectionsChanged, this, [this] { detections_->rebuild(); });
   connect(document_, &Document::selectionChanged, this, [this] {
     trails_->update();

@@ -10,6 +10,7 @@
 #include <QChartView>
 #include <QLineSeries>
 #include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QValueAxis>
 
@@ -70,12 +71,32 @@ StatisticsPanel::StatisticsPanel(Document* document, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(tabs_);
-  connect(document_, &Document::tracksChanged, this, [this] {
-    rebuildLengths();
-    rebuildSpeeds();
-    rebuildCounts();
+  connect(document_, &Document::tracksChanged, this, &StatisticsPanel::rebuildTrackCharts);
+  edit_timer_ = new QTimer(this);
+  edit_timer_->setSingleShot(true);
+  edit_timer_->setInterval(500);
+  connect(edit_timer_, &QTimer::timeout, this, [this] {
+    if (isVisible()) {
+      rebuildTrackCharts();
+    } else {
+      stale_ = true;
+    }
   });
+  connect(document_, &Document::tracksEdited, edit_timer_, qOverload<>(&QTimer::start));
   connect(document_, &Document::detectionsChanged, this, &StatisticsPanel::rebuildCounts);
+  rebuildLengths();
+  rebuildSpeeds();
+  rebuildCounts();
+}
+
+void StatisticsPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (stale_) rebuildTrackCharts();
+}
+
+void StatisticsPanel::rebuildTrackCharts() {
+  stale_ = false;
+  edit_timer_->stop();
   rebuildLengths();
   rebuildSpeeds();
   rebuildCounts();

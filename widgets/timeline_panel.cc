@@ -37,6 +37,7 @@ TrackLanesWidget::TrackLanesWidget(Document* document, QWidget* parent)
     update();
   });
   connect(document_, &Document::tracksChanged, this, qOverload<>(&QWidget::update));
+  connect(document_, &Document::tracksEdited, this, qOverload<>(&QWidget::update));
   connect(document_, &Document::currentFrameChanged, this, qOverload<>(&QWidget::update));
   connect(document_, &Document::frameCountChanged, this, qOverload<>(&QWidget::update));
 }

@@ -8,18 +8,16 @@
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkFloatArray.h>
-#include <vtkGlyph3D.h>
-#include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
-#include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -31,6 +29,15 @@ namespace {
 
 constexpr const char* kColorArray = "color";
 constexpr const char* kSpeedArray = "speed";
+
+// Each sphere is one splat shaded as a sphere lit by the headlight (ambient
+// plus Lambert diffuse with the normal's view-z), the picture the triangle
+// mesh of a sphere glyph gave at a fraction of the triangles.
+constexpr const char* kSphereSplatShader =
+    "//VTK::Color::Impl\n"
+    "float r2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+    "if (r2 > 1.0) discard;\n"
+    "diffuseColor *= sqrt(1.0 - r2);\n";
 
 // Speed at point i in world units per frame: from the previous point, or to
 // the next one for the first point; 0 when neither has a position.
@@ -88,6 +95,11 @@ void ExtendBounds(const Eigen::Vector3d& position, std::array<double, 6>* bounds
   }
 }
 
+int ChunkOf(TrackId id) {
+  return static_cast<int>(((id % TrackDisplay::kLineChunks) + TrackDisplay::kLineChunks) %
+                          TrackDisplay::kLineChunks);
+}
+
 void ResetPolyData(vtkPolyData* data) {
   data->Initialize();
   vtkNew<vtkPoints> points;
@@ -117,11 +129,13 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
     return actor;
   };
 
-  lines_ = vtkSmartPointer<vtkPolyData>::New();
-  ResetPolyData(lines_);
-  lines_actor_ = make_actor(lines_, speed_lut_);
-  lines_actor_->GetProperty()->SetLineWidth(1.0);
-  lines_actor_->GetProperty()->LightingOff();
+  for (LineChunk& chunk : chunks_) {
+    chunk.lines = vtkSmartPointer<vtkPolyData>::New();
+    ResetPolyData(chunk.lines);
+    chunk.actor = make_actor(chunk.lines, speed_lut_);
+    chunk.actor->GetProperty()->SetLineWidth(1.0);
+    chunk.actor->GetProperty()->LightingOff();
+  }
 
   selected_lines_ = vtkSmartPointer<vtkPolyData>::New();
   ResetPolyData(selected_lines_);
@@ -134,25 +148,17 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
 
   sphere_centers_ = vtkSmartPointer<vtkPolyData>::New();
   ResetPolyData(sphere_centers_);
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(12);
-  sphere->SetPhiResolution(8);
-  glyphs_ = vtkSmartPointer<vtkGlyph3D>::New();
-  glyphs_->SetSourceConnection(sphere->GetOutputPort());
-  glyphs_->SetInputData(sphere_centers_);
-  glyphs_->ScalingOff();
-  glyphs_->OrientOff();
-  glyphs_->GeneratePointIdsOn();
-  {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(glyphs_->GetOutputPort());
-    mapper->SetLookupTable(speed_lut_);
-    mapper->SetScalarModeToUsePointFieldData();
-    spheres_actor_ = vtkSmartPointer<vtkActor>::New();
-    spheres_actor_->SetMapper(mapper);
-    spheres_actor_->GetProperty()->SetAmbient(0.3);
-    spheres_actor_->GetProperty()->SetDiffuse(0.8);
-  }
+  sphere_mapper_ = vtkSmartPointer<vtkPointGaussianMapper>::New();
+  sphere_mapper_->SetInputData(sphere_centers_);
+  sphere_mapper_->SetLookupTable(speed_lut_);
+  sphere_mapper_->SetScalarModeToUsePointFieldData();
+  sphere_mapper_->EmissiveOff();
+  sphere_mapper_->SetSplatShaderCode(kSphereSplatShader);
+  sphere_mapper_->SetTriangleScale(1.0f);  // the splat is the unit disc
+  spheres_actor_ = vtkSmartPointer<vtkActor>::New();
+  spheres_actor_->SetMapper(sphere_mapper_);
+  spheres_actor_->GetProperty()->SetAmbient(0.3);
+  spheres_actor_->GetProperty()->SetDiffuse(0.8);
 
   scalar_bar_ = vtkSmartPointer<vtkScalarBarActor>::New();
   scalar_bar_->SetLookupTable(speed_lut_);
@@ -174,12 +180,13 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
   scalar_bar_->VisibilityOff();
 
   vtkRenderer* renderer = view_->renderer();
-  renderer->AddActor(lines_actor_);
+  for (LineChunk& chunk : chunks_) renderer->AddActor(chunk.actor);
   renderer->AddActor(selected_actor_);
   renderer->AddActor(spheres_actor_);
   renderer->AddActor2D(scalar_bar_);
 
   connect(document_, &Document::tracksChanged, this, &TrackDisplay::onTracksChanged);
+  connect(document_, &Document::tracksEdited, this, &TrackDisplay::onTracksEdited);
   connect(document_, &Document::selectionChanged, this, [this] {
     rebuildSelection();
     rebuildSpheres();
@@ -194,7 +201,7 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
 
 TrackDisplay::~TrackDisplay() {
   vtkRenderer* renderer = view_->renderer();
-  renderer->RemoveActor(lines_actor_);
+  for (LineChunk& chunk : chunks_) renderer->RemoveActor(chunk.actor);
   renderer->RemoveActor(selected_actor_);
   renderer->RemoveActor(spheres_actor_);
   renderer->RemoveActor2D(scalar_bar_);
@@ -209,7 +216,9 @@ void TrackDisplay::setColorMode(ColorMode mode) {
 
 void TrackDisplay::applyColorMode() {
   const bool by_speed = color_mode_ == ColorMode::kBySpeed;
-  for (vtkActor* actor : {lines_actor_.Get(), spheres_actor_.Get()}) {
+  std::vector<vtkActor*> actors{spheres_actor_.Get()};
+  for (LineChunk& chunk : chunks_) actors.push_back(chunk.actor);
+  for (vtkActor* actor : actors) {
     vtkMapper* mapper = actor->GetMapper();
     mapper->SelectColorArray(by_speed ? kSpeedArray : kColorArray);
     if (by_speed) {
@@ -273,10 +282,21 @@ void TrackDisplay::buildLines(const std::vector<const Track*>& tracks, vtkPolyDa
 }
 
 void TrackDisplay::rebuildLines() {
+  std::array<std::vector<const Track*>, kLineChunks> tracks;
+  for (const Track& track : document_->tracks().tracks()) {
+    tracks[ChunkOf(track.id)].push_back(&track);
+  }
+  for (int c = 0; c < kLineChunks; ++c) {
+    buildLines(tracks[c], chunks_[c].lines, &chunks_[c].cell_tracks);
+  }
+}
+
+void TrackDisplay::rebuildChunk(int chunk) {
   std::vector<const Track*> tracks;
-  tracks.reserve(document_->tracks().size());
-  for (const Track& track : document_->tracks().tracks()) tracks.push_back(&track);
-  buildLines(tracks, lines_, &line_tracks_);
+  for (const Track& track : document_->tracks().tracks()) {
+    if (ChunkOf(track.id) == chunk) tracks.push_back(&track);
+  }
+  buildLines(tracks, chunks_[chunk].lines, &chunks_[chunk].cell_tracks);
 }
 
 void TrackDisplay::rebuildSelection() {
@@ -335,9 +355,29 @@ void TrackDisplay::onTracksChanged() {
       std::sqrt(std::pow(volume[1] - volume[0], 2) + std::pow(volume[3] - volume[2], 2) +
                 std::pow(volume[5] - volume[4], 2));
   sphere_radius_ = std::max(1e-9, 0.004 * diagonal);
-  vtkSphereSource::SafeDownCast(glyphs_->GetInputAlgorithm(1, 0))->SetRadius(sphere_radius_);
+  sphere_mapper_->SetScaleFactor(sphere_radius_);
   applyColorMode();
   rebuildLines();
+  rebuildSelection();
+  rebuildSpheres();
+  view_->requestRender();
+}
+
+void TrackDisplay::onTracksEdited(const QSet<TrackId>& ids) {
+  // Bounds only grow here, and the speed colour range stays: both are
+  // whole-set figures that a single edit hardly moves.
+  std::array<bool, kLineChunks> dirty{};
+  for (TrackId id : ids) {
+    dirty[ChunkOf(id)] = true;
+    const Track* track = document_->tracks().Find(id);
+    if (!track) continue;
+    for (const TrackPoint& point : track->points) {
+      if (point.HasPosition()) ExtendBounds(point.position, &track_bounds_);
+    }
+  }
+  for (int c = 0; c < kLineChunks; ++c) {
+    if (dirty[c]) rebuildChunk(c);
+  }
   rebuildSelection();
   rebuildSpheres();
   view_->requestRender();
@@ -358,27 +398,22 @@ TrackId TrackDisplay::pick(int display_x, int display_y) const {
   picker->PickFromListOn();
   picker->AddPickList(spheres_actor_);
   picker->AddPickList(selected_actor_);
-  picker->AddPickList(lines_actor_);
+  for (const LineChunk& chunk : chunks_) picker->AddPickList(chunk.actor);
   if (!picker->Pick(display_x, display_y, 0, view_->renderer())) return -1;
   const vtkIdType cell = picker->GetCellId();
   if (cell < 0) return -1;
   vtkActor* actor = picker->GetActor();
-  if (actor == lines_actor_ && cell < static_cast<vtkIdType>(line_tracks_.size())) {
-    return line_tracks_[cell];
+  for (const LineChunk& chunk : chunks_) {
+    if (actor == chunk.actor && cell < static_cast<vtkIdType>(chunk.cell_tracks.size())) {
+      return chunk.cell_tracks[cell];
+    }
   }
   if (actor == selected_actor_ && cell < static_cast<vtkIdType>(selected_line_tracks_.size())) {
     return selected_line_tracks_[cell];
   }
-  if (actor == spheres_actor_) {
-    vtkPolyData* output = glyphs_->GetOutput();
-    auto* input_ids =
-        vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray("InputPointIds"));
-    if (!input_ids || cell >= output->GetNumberOfCells()) return -1;
-    const vtkIdType point = output->GetCell(cell)->GetPointId(0);
-    const vtkIdType center = input_ids->GetValue(point);
-    if (center >= 0 && center < static_cast<vtkIdType>(sphere_tracks_.size())) {
-      return sphere_tracks_[center];
-    }
+  // A splat's cell is the vertex of its centre.
+  if (actor == spheres_actor_ && cell < static_cast<vtkIdType>(sphere_tracks_.size())) {
+    return sphere_tracks_[cell];
   }
   return -1;
 }
@@ -408,7 +443,11 @@ void TrackDisplay::focusOn(const QSet<TrackId>& ids) {
   view_->frameBounds(bounds);
 }
 
-int TrackDisplay::lineCount() const { return static_cast<int>(line_tracks_.size()); }
+int TrackDisplay::lineCount() const {
+  size_t count = 0;
+  for (const LineChunk& chunk : chunks_) count += chunk.cell_tracks.size();
+  return static_cast<int>(count);
+}
 int TrackDisplay::sphereCount() const { return static_cast<int>(sphere_tracks_.size()); }
 int TrackDisplay::selectedLineCount() const {
   return static_cast<int>(selected_line_tracks_.size());

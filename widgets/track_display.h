@@ -10,8 +10,8 @@
 #include <vector>
 
 class vtkActor;
-class vtkGlyph3D;
 class vtkLookupTable;
+class vtkPointGaussianMapper;
 class vtkPolyData;
 class vtkScalarBarActor;
 
@@ -24,12 +24,15 @@ class SceneView;
 // adapter): every track as a polyline in one vtkPolyData, the current
 // frame's positions as spheres, the selection highlighted, and cell picking
 // that selects a track. Rebuilds only what a change touches and asks for one
-// render per change.
+// render per change: the lines live in kLineChunks polydata (track id modulo
+// kLineChunks), so an edit of one track rebuilds one chunk, not a million
+// points.
 class TrackDisplay : public QObject {
   Q_OBJECT
 
  public:
   enum class ColorMode { kById, kBySpeed };
+  static constexpr int kLineChunks = 32;
 
   TrackDisplay(Document* document, SceneView* view, QObject* parent = nullptr);
   ~TrackDisplay() override;
@@ -56,6 +59,8 @@ class TrackDisplay : public QObject {
   void rebuildSpheres();
   void onFrameChanged();
   void onTracksChanged();
+  void onTracksEdited(const QSet<TrackId>& ids);
+  void rebuildChunk(int chunk);
   void onClicked(int display_x, int display_y);
   void focusOn(const QSet<TrackId>& ids);
   void applyColorMode();
@@ -72,14 +77,17 @@ class TrackDisplay : public QObject {
   double max_speed_ = 1;
   std::array<double, 6> track_bounds_{1, -1, 1, -1, 1, -1};
 
-  vtkSmartPointer<vtkPolyData> lines_;
-  vtkSmartPointer<vtkActor> lines_actor_;
-  std::vector<TrackId> line_tracks_;  // track id per polyline cell
+  struct LineChunk {
+    vtkSmartPointer<vtkPolyData> lines;
+    vtkSmartPointer<vtkActor> actor;
+    std::vector<TrackId> cell_tracks;  // track id per polyline cell
+  };
+  std::array<LineChunk, kLineChunks> chunks_;
   vtkSmartPointer<vtkPolyData> selected_lines_;
   vtkSmartPointer<vtkActor> selected_actor_;
   std::vector<TrackId> selected_line_tracks_;
   vtkSmartPointer<vtkPolyData> sphere_centers_;
-  vtkSmartPointer<vtkGlyph3D> glyphs_;
+  vtkSmartPointer<vtkPointGaussianMapper> sphere_mapper_;
   vtkSmartPointer<vtkActor> spheres_actor_;
   std::vector<TrackId> sphere_tracks_;  // track id per sphere centre
   vtkSmartPointer<vtkLookupTable> speed_lut_;

@@ -48,6 +48,7 @@ TrackSummary SummarizeTrack(const Track& track) {
 TrackTableModel::TrackTableModel(Document* document, QObject* parent)
     : QAbstractTableModel(parent), document_(document) {
   connect(document_, &Document::tracksChanged, this, &TrackTableModel::rebuild);
+  connect(document_, &Document::tracksEdited, this, &TrackTableModel::applyEdit);
   rebuild();
 }
 
@@ -59,6 +60,30 @@ void TrackTableModel::rebuild() {
     summaries_.push_back(SummarizeTrack(track));
   }
   endResetModel();
+}
+
+void TrackTableModel::applyEdit(const QSet<TrackId>& ids) {
+  std::vector<TrackId> sorted(ids.begin(), ids.end());
+  std::sort(sorted.begin(), sorted.end());
+  for (TrackId id : sorted) {
+    const Track* track = document_->tracks().Find(id);
+    const auto it = std::lower_bound(summaries_.begin(), summaries_.end(), id,
+                                     [](const TrackSummary& s, TrackId v) { return s.id < v; });
+    const int row = static_cast<int>(it - summaries_.begin());
+    const bool present = it != summaries_.end() && it->id == id;
+    if (present && track) {
+      *it = SummarizeTrack(*track);
+      emit dataChanged(index(row, 0), index(row, kColumnCount - 1));
+    } else if (present) {
+      beginRemoveRows({}, row, row);
+      summaries_.erase(it);
+      endRemoveRows();
+    } else if (track) {
+      beginInsertRows({}, row, row);
+      summaries_.insert(it, SummarizeTrack(*track));
+      endInsertRows();
+    }
+  }
 }
 
 int TrackTableModel::rowCount(const QModelIndex& parent) const {

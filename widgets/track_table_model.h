@@ -3,6 +3,7 @@
 #include "core/tracks/track_set.h"
 
 #include <QAbstractTableModel>
+#include <QSet>
 
 #include <vector>
 
@@ -60,6 +61,8 @@ class TrackTableModel : public QAbstractTableModel {
 
  private:
   void rebuild();
+  // Updates, inserts or removes only the rows of these tracks (one edit).
+  void applyEdit(const QSet<TrackId>& ids);
 
   Document* document_;
   std::vector<TrackSummary> summaries_;
