@@ -2,6 +2,7 @@
 
 #include "app/language.h"
 #include "app/main_window.h"
+#include "app/proofreading_stage.h"
 #include "app/project_options.h"
 #include "app/version.h"
 #include "widgets/document.h"
@@ -64,6 +65,7 @@ int RunGui(int argc, char** argv) {
   parser.addOption(hover_track);
   QCommandLineOption statistics("statistics", "Raise the statistics dock.");
   parser.addOption(statistics);
+  AddProofreadingOptions(&parser);
   QCommandLineOption language_option(
       "lang", "Use the interface language <name> for this run: en, de or zh_CN.", "name");
   parser.addOption(language_option);
@@ -86,6 +88,7 @@ int RunGui(int argc, char** argv) {
   MainWindow window;
   if (parser.isSet(screenshot)) window.resize(1600, 1000);
   window.show();
+  if (!ApplyProofreadingOptions(parser, &window)) return 2;
   if (!ApplyProjectOptions(parser, &window)) return 2;
 
   if (parser.isSet(speed_colors)) {

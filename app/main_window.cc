@@ -4,6 +4,7 @@
 #include "app/project_actions.h"
 #include "app/preferences_dialog.h"
 #include "app/resources_init.h"
+#include "app/edit_actions.h"
 #include "app/version.h"
 #include "core/calibration/rig_io.h"
 #include "core/io/detections.h"
@@ -70,12 +71,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createCentralWidgets();
   createDocks();
   createMenus();
+  // Undo/Redo, the Tracks menu, point editing (issue 8).
+  edit_actions_ = new EditActions(this, document_, stereo_views_);
   connect(document_, &Document::currentFrameChanged, this, &MainWindow::updateStatus);
   connect(document_, &Document::selectionChanged, this, &MainWindow::updateStatus);
   connect(document_, &Document::tracksChanged, this, [this] {
     updateVolume();
     updateStatus();
   });
+  connect(document_, &Document::tracksEdited, this, &MainWindow::updateStatus);
   connect(document_, &Document::groundTruthChanged, this, &MainWindow::updateVolume);
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateWindowTitle);
   updateWindowTitle();
@@ -204,13 +208,6 @@ void MainWindow::createMenus() {
 
   QMenu* edit_menu = menuBar()->addMenu(tr("&Edit"));
   edit_menu->setObjectName("EditMenu");
-  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
-  edit_menu->addAction(undo);
-  edit_menu->addAction(redo);
-  edit_menu->addSeparator();
   QAction* select_none =
       edit_menu->addAction(tr("Select &None"), document_, &Document::clearSelection);
   select_none->setShortcut(QKeySequence(Qt::Key_Escape));

@@ -19,6 +19,7 @@ namespace swarmtrack {
 
 class BackgroundTask;
 class Document;
+class EditActions;
 class ProjectActions;
 class RigDisplay;
 class SceneView;
@@ -47,6 +48,7 @@ class MainWindow : public QMainWindow {
   TrackTablePanel* trackTable() const { return track_table_; }
   StatisticsPanel* statistics() const { return statistics_; }
   QDockWidget* statisticsDock() const { return statistics_dock_; }
+  EditActions* editActions() const { return edit_actions_; }
   // File > Open/Save Project, Export, Import Tracks, autosave and recovery.
   ProjectActions* projectActions() const { return project_actions_; }
   QUndoStack* undoStack() const;
@@ -115,6 +117,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* table_dock_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
   QDockWidget* statistics_dock_ = nullptr;
+  EditActions* edit_actions_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QString project_name_;
   ProjectActions* project_actions_ = nullptr;

@@ -18,6 +18,7 @@ add_library(swarmtrack_widgets STATIC
   rig_display.cc
   background_task.cc
   statistics_panel.cc
+  point_edit_tool.cc
   error_text.cc)
 add_library(SwarmTrack::widgets ALIAS swarmtrack_widgets)
 swarmtrack_set_compile_options(swarmtrack_widgets)

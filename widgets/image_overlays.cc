@@ -235,9 +235,11 @@ void EpipolarLayer::rebuild() {
   band_.clear();
   const HoverTarget& hover = document_->hover();
   const StereoRig* rig = document_->rig();
-  if (hover.kind != HoverTarget::Kind::kNone && hover.view != view_ && rig) {
-    const std::vector<Eigen::Vector2d> samples =
-        EpipolarCurve(*rig, hover.view, Eigen::Vector2d(hover.pixel.x(), hover.pixel.y()), 2.0);
+  std::optional<std::pair<View, QPointF>> source = pinned_;
+  if (!source && hover.kind != HoverTarget::Kind::kNone) source = {hover.view, hover.pixel};
+  if (source && source->first != view_ && rig) {
+    const std::vector<Eigen::Vector2d> samples = EpipolarCurve(
+        *rig, source->first, Eigen::Vector2d(source->second.x(), source->second.y()), 2.0);
     for (const Eigen::Vector2d& sample : samples) curve_ << QPointF(sample.x(), sample.y());
     // The band: the curve offset by +-eps_e along its local normal.
     const double eps = document_->epipolarTolerance();
@@ -255,6 +257,17 @@ void EpipolarLayer::rebuild() {
     band_ = upper + lower;
   }
   update();
+}
+
+void EpipolarLayer::pin(View source, const QPointF& pixel) {
+  pinned_ = std::make_pair(source, pixel);
+  rebuild();
+}
+
+void EpipolarLayer::unpin() {
+  if (!pinned_) return;
+  pinned_.reset();
+  rebuild();
 }
 
 void EpipolarLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {

@@ -11,6 +11,7 @@
 #include <QStaticText>
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace swarmtrack {
@@ -104,12 +105,17 @@ class TrailLayer : public OverlayLayer {
 };
 
 // The epipolar curve (lens distortion applied) of the item hovered in the
-// OTHER view, with the band of half-width eps_e around it.
+// OTHER view, with the band of half-width eps_e around it. A pinned point
+// (the first click of adding a point by hand) takes the hover's place.
 class EpipolarLayer : public OverlayLayer {
  public:
   using OverlayLayer::OverlayLayer;
 
   void rebuild() override;
+  // Draws the curve of `pixel` in the other view `source` until unpinned.
+  void pin(View source, const QPointF& pixel);
+  void unpin();
+  bool isPinned() const { return pinned_.has_value(); }
   void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
   // In distorted pixels of this view; empty when nothing is hovered there.
   const QPolygonF& curve() const { return curve_; }
@@ -117,6 +123,7 @@ class EpipolarLayer : public OverlayLayer {
  private:
   QPolygonF curve_;
   QPolygonF band_;  // closed outline: one side forward, the other back
+  std::optional<std::pair<View, QPointF>> pinned_;
 };
 
 }  // namespace swarmtrack

@@ -29,3 +29,6 @@ vtk_module_autoinit(TARGETS gui_project_test MODULES ${VTK_LIBRARIES})
 target_compile_definitions(gui_project_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(gui_project_test swarmtrack)
+
+swarmtrack_add_test(proofreading_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_proofreading_test MODULES ${VTK_LIBRARIES})
