@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QPointer>
@@ -48,6 +49,14 @@ QStringList AvailableLanguages() {
   return languages;
 }
 
+QString SystemLanguage() {
+  const QLocale system = QLocale::system();
+  if (system.language() == QLocale::English) return "en";
+  QTranslator probe;
+  if (!probe.load(system, "swarmtrack", "_", kCatalogueDir)) return "en";
+  return QFileInfo(probe.filePath()).completeBaseName().mid(QStringLiteral("swarmtrack_").size());
+}
+
 QString StoredLanguage() { return QSettings().value(kLanguageKey).toString(); }
 
 void StoreLanguage(const QString& language) {
@@ -62,12 +71,14 @@ void StoreLanguage(const QString& language) {
 QString LanguageDisplayName(const QString& language) {
   const QLocale locale(language);
   QString name = locale.nativeLanguageName();
-  if (locale.language() == QLocale::Chinese) {
+  if (locale.language() == QLocale::English) {
+    name = QStringLiteral("English");  // not "American English"
+  } else if (locale.language() == QLocale::Chinese) {
     // Tell the script, not the country: "简体中文".
     name = locale.script() == QLocale::TraditionalChineseScript ? QStringLiteral("繁體中文")
                                                                 : QStringLiteral("简体中文");
   } else if (!name.isEmpty()) {
-    name[0] = name[0].toUpper();  // "English", "Deutsch"
+    name[0] = name[0].toUpper();  // "Deutsch"
   }
   return name.isEmpty() ? language : name;
 }

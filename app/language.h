@@ -12,6 +12,9 @@ namespace swarmtrack {
 // "en" plus every language with a catalogue built into the binary.
 QStringList AvailableLanguages();
 
+// The language the system locale gets: the catalogue that fits it, else "en".
+QString SystemLanguage();
+
 // The language stored in the preferences; empty means "follow the system".
 QString StoredLanguage();
 void StoreLanguage(const QString& language);

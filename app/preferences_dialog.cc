@@ -8,7 +8,6 @@
 #include <QFormLayout>
 #include <QKeySequence>
 #include <QLabel>
-#include <QLocale>
 #include <QMainWindow>
 #include <QMenu>
 #include <QVBoxLayout>
@@ -20,7 +19,7 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Preferences"));
   language_ = new QComboBox(this);
   language_->setObjectName("LanguageCombo");
-  language_->addItem(tr("System Default (%1)").arg(LanguageDisplayName(QLocale::system().name())),
+  language_->addItem(tr("System Default (%1)").arg(LanguageDisplayName(SystemLanguage())),
                      QString());
   for (const QString& language : AvailableLanguages()) {
     language_->addItem(LanguageDisplayName(language), language);

@@ -52,6 +52,7 @@ TEST_F(LanguageTest, CataloguesAreBuiltIn) {
   EXPECT_EQ(LanguageDisplayName("de"), "Deutsch");
   EXPECT_EQ(LanguageDisplayName("zh_CN"), QString::fromUtf8("简体中文"));
   EXPECT_EQ(LanguageDisplayName("en"), "English");
+  EXPECT_TRUE(languages.contains(SystemLanguage())) << SystemLanguage().toStdString();
 }
 
 // English needs a catalogue for its plurals only.
