@@ -2,6 +2,19 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/proofreading_stage.cc" line="+91"/>
+        <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
+        <translation>Identitätswechsel der Spuren %1 und %2 an Frame %3 (vorgemerkt)</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Delete frame %1 of track %2 (staged)</source>
+        <translation>Frame %1 von Spur %2 löschen (vorgemerkt)</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::DetectionOptionsPanel</name>
     <message>
         <location filename="../widgets/detection_options_panel.cc" line="+10"/>
@@ -244,25 +257,25 @@
     <message>
         <location line="+1"/>
         <source>Give the selected track a new id or a label</source>
-        <translation>Der ausgewählten Spur eine neue ID oder Bezeichnung geben</translation>
+        <translation>Der ausgewählten Spur eine neue ID oder einen Namen geben</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Mark &amp;Verified</source>
         <translation>Als &amp;geprüft markieren</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Mark the selected tracks as checked by a person (again: unverified); re-runs keep verified tracks</source>
         <translation>Die ausgewählten Spuren als von einem Menschen geprüft markieren (erneut: ungeprüft); neue Läufe behalten geprüfte Spuren</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Interpolate Gap</source>
         <translation>Lücke &amp;interpolieren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Fill the selected track&apos;s gap around the current frame with the chosen method</source>
         <translation>Die Lücke der ausgewählten Spur um den aktuellen Frame mit der gewählten Methode füllen</translation>
     </message>
@@ -288,12 +301,12 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+99"/>
+        <location line="+97"/>
         <source>&amp;Delete Track</source>
         <translation>Spur &amp;löschen</translation>
     </message>
     <message>
-        <location line="-96"/>
+        <location line="-95"/>
         <source>Delete &amp;Points in Range...</source>
         <translation>&amp;Punkte im Bereich löschen...</translation>
     </message>
@@ -308,12 +321,12 @@
         <translation>Das Objekt in der linken Ansicht anklicken, dann auf seiner Epipolarkurve in der rechten Ansicht</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Ground-Truth Mode</source>
         <translation>&amp;Ground-Truth-Modus</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Click left, then right: the point is added and the frame advances</source>
         <translation>Links, dann rechts klicken: Der Punkt wird hinzugefügt und der Frame rückt vor</translation>
     </message>
@@ -323,7 +336,7 @@
         <translation>&amp;Neue Spur</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>The next point you add starts a new track</source>
         <translation>Der nächste hinzugefügte Punkt beginnt eine neue Spur</translation>
     </message>
@@ -376,12 +389,12 @@
         </translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+46"/>
         <source>Edit refused</source>
         <translation>Bearbeitung abgelehnt</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>Split track %1 at frame %2</source>
         <translation>Spur %1 an Frame %2 teilen</translation>
     </message>
@@ -411,7 +424,7 @@
         <translation> „%1“</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Delete track %1</source>
         <translation>Spur %1 löschen</translation>
     </message>
@@ -429,7 +442,7 @@
         <translation>Frames %1–%2 von Spur %3 löschen</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>track %1</source>
         <translation>Spur %1</translation>
     </message>
@@ -472,7 +485,7 @@
         <translation>Spuren zusammenführen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Merge track %1 into track %2 (the result keeps id %2).
 Where both have a point:</source>
         <translation>Spur %1 in Spur %2 zusammenführen (das Ergebnis behält die ID %2).
@@ -527,7 +540,7 @@ Wo beide einen Punkt haben:</translation>
     <message>
         <location line="+1"/>
         <source>&amp;Label:</source>
-        <translation>&amp;Bezeichnung:</translation>
+        <translation>&amp;Name:</translation>
     </message>
     <message>
         <location line="+12"/>
@@ -550,12 +563,12 @@ Wo beide einen Punkt haben:</translation>
         <translation>&amp;Bis Frame:</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
         <source>Track %1 (frames %2-%3)</source>
         <translation>Spur %1 (Frames %2–%3)</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source> or </source>
         <translation> oder </translation>
     </message>
@@ -1096,7 +1109,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+134"/>
+        <location filename="../app/main_window.cc" line="+140"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -1132,12 +1145,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+434"/>
+        <location line="+435"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-431"/>
+        <location line="-432"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -1530,7 +1543,7 @@ Es wurde nichts geändert.</translation>
         <translation>Demo öffnen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Generating the demo: %1 %2 of %3</source>
         <translation>Demo wird erzeugt: %1 %2 von %3</translation>
     </message>
@@ -1616,22 +1629,22 @@ Es wurde nichts geändert.</translation>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>tracks</source>
         <translation>Spuren</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>ground truth</source>
         <translation>Ground Truth</translation>
     </message>
@@ -1641,7 +1654,7 @@ Es wurde nichts geändert.</translation>
         <translation>linke Detektionen</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>right detections</source>
         <translation>rechte Detektionen</translation>
     </message>
@@ -1688,7 +1701,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+153"/>
+        <location line="+174"/>
         <source>&amp;Defaults</source>
         <translation>&amp;Standardwerte</translation>
     </message>
@@ -1728,7 +1741,7 @@ OpenCV %5</translation>
         <translation>%1 / %2 px</translation>
     </message>
     <message>
-        <location line="+162"/>
+        <location line="+161"/>
         <source>Open a calibration first: points are moved in both views.</source>
         <translation>Öffnen Sie zuerst eine Kalibrierung: Punkte werden in beiden Ansichten verschoben.</translation>
     </message>
@@ -1773,17 +1786,17 @@ OpenCV %5</translation>
         <translation>Spur %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Add to %1: click the object in the left view (Shift: no snapping)</source>
         <translation>Punkt für %1: Objekt in der linken Ansicht anklicken (Umschalt: ohne Einrasten)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Add to %1: click it in the right view, on the epipolar curve (right click: redo the left click)</source>
         <translation>Punkt für %1: in der rechten Ansicht auf der Epipolarkurve anklicken (Rechtsklick: linken Klick wiederholen)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Adding points needs a metric calibration.</source>
         <translation>Zum Hinzufügen von Punkten ist eine metrische Kalibrierung nötig.</translation>
     </message>
@@ -1811,7 +1824,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PreferencesDialog</name>
     <message>
-        <location filename="../app/preferences_dialog.cc" line="+20"/>
+        <location filename="../app/preferences_dialog.cc" line="+19"/>
         <source>Preferences</source>
         <translation>Einstellungen</translation>
     </message>
@@ -1980,17 +1993,17 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
         <translation>%1: Schreiben fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>The untitled project</source>
         <translation>Das unbenannte Projekt</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>%1 has unsaved changes.</source>
         <translation>%1 hat ungespeicherte Änderungen.</translation>
     </message>
@@ -2066,7 +2079,7 @@ Es wurde nichts geändert.</translation>
         </translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+25"/>
         <source>Autosave failed: cannot create %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1 kann nicht angelegt werden</translation>
     </message>
@@ -2090,7 +2103,7 @@ Es wurde nichts geändert.</translation>
 %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Restore Unsaved Work</source>
         <translation>Ungespeicherte Arbeit wiederherstellen</translation>
     </message>
@@ -2105,7 +2118,7 @@ Es wurde nichts geändert.</translation>
         <translation>ein unbenanntes Projekt</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>&amp;Restore</source>
         <translation>&amp;Wiederherstellen</translation>
     </message>
@@ -2502,7 +2515,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReviewActions</name>
     <message>
-        <location filename="../widgets/review_actions.cc" line="+43"/>
+        <location filename="../widgets/review_actions.cc" line="+45"/>
         <source>Review</source>
         <translation>Prüfung</translation>
     </message>
@@ -2680,7 +2693,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Liste konnte nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+32"/>
         <source>Smooth motion</source>
         <translation>Glatte Bewegung</translation>
     </message>
@@ -2814,7 +2827,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+68"/>
+        <location filename="../app/run_actions.cc" line="+77"/>
         <source>&amp;Detect...</source>
         <translation>&amp;Detektieren...</translation>
     </message>
@@ -2851,13 +2864,13 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="-109"/>
-        <location line="+149"/>
+        <location line="+150"/>
         <location line="+49"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-155"/>
+        <location line="-156"/>
         <source>Stopping the run...</source>
         <translation>Lauf wird angehalten...</translation>
     </message>
@@ -2887,7 +2900,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Die Detektion braucht die linken und rechten Bilder: Öffnen Sie zuerst ein Projekt mit Bildern.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>Die Rekonstruktion braucht eine Kalibrierung: Öffnen Sie zuerst ein Projekt oder eine Kalibrierung.</translation>
     </message>
@@ -2954,7 +2967,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::RunProgressWidget</name>
     <message>
-        <location filename="../widgets/run_progress_widget.cc" line="+16"/>
+        <location filename="../widgets/run_progress_widget.cc" line="+19"/>
         <source>%1 s left</source>
         <translation>noch %1 s</translation>
     </message>
@@ -2964,7 +2977,12 @@ Es wurde nichts geändert.</translation>
         <translation>noch %1 min %2 s</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+18"/>
+        <source>Reconstructing: frame 0000 of 0000, 00.0 frames/s, 00 min 00 s left</source>
+        <translation>Rekonstruktion läuft: Frame 0000 von 0000, 00,0 Frames/s, noch 00 min 00 s</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Estimating the background</source>
         <translation>Hintergrund wird geschätzt</translation>
     </message>
@@ -2994,12 +3012,12 @@ Es wurde nichts geändert.</translation>
         <translation>%1: wird gestartet...</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+24"/>
         <source>: frame %1 of %2</source>
         <translation>: Frame %1 von %2</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>, %1 frames/s</source>
         <translation>, %1 Frames/s</translation>
     </message>
@@ -3291,7 +3309,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackDisplay</name>
     <message>
-        <location filename="../widgets/track_display.cc" line="+234"/>
+        <location filename="../widgets/track_display.cc" line="+233"/>
         <source>units</source>
         <translation>Einheiten</translation>
     </message>
@@ -3326,7 +3344,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location line="+2"/>
         <source>Label</source>
-        <translation>Bezeichnung</translation>
+        <translation>Name</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3356,7 +3374,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location line="+2"/>
         <source>Flags</source>
-        <translation>Markierungen</translation>
+        <translation>Flags</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -3391,7 +3409,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location line="+4"/>
         <source>Flags of any point: manual, interpolated, verified</source>
-        <translation>Markierungen der Punkte: manuell, interpoliert, geprüft</translation>
+        <translation>Flags der Punkte: manuell, interpoliert, geprüft</translation>
     </message>
 </context>
 <context>
@@ -3399,7 +3417,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location filename="../widgets/track_table_panel.cc" line="+27"/>
         <source>Filter by id, label or flags</source>
-        <translation>Nach ID, Bezeichnung oder Markierungen filtern</translation>
+        <translation>Nach ID, Name oder Flags filtern</translation>
     </message>
 </context>
 </TS>

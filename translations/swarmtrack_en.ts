@@ -1,142 +1,142 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
-    <context>
-        <name>swarmtrack::EditActions</name>
-        <message numerus="yes">
-            <location filename="../../work/main/app/edit_actions.cc" line="+301" />
-            <source>&amp;Delete %n Tracks</source>
-            <translation>
-                <numerusform>&amp;Delete %n Track</numerusform>
-                <numerusform>&amp;Delete %n Tracks</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+95" />
-            <source>Delete %n tracks</source>
-            <translation>
-                <numerusform>Delete %n track</numerusform>
-                <numerusform>Delete %n tracks</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+23" />
-            <source>%n tracks</source>
-            <translation>
-                <numerusform>%n track</numerusform>
-                <numerusform>%n tracks</numerusform>
-            </translation>
-        </message>
-    </context>
-    <context>
-        <name>swarmtrack::EvaluationPanel</name>
-        <message numerus="yes">
-            <location filename="../../work/main/widgets/evaluation_panel.cc" line="+496" />
-            <source>Ground truth: %n track(s)</source>
-            <translation>
-                <numerusform>Ground truth: %n track</numerusform>
-                <numerusform>Ground truth: %n tracks</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+3" />
-            <source>Ground truth: %n track(s) from %1</source>
-            <translation>
-                <numerusform>Ground truth: %n track from %1</numerusform>
-                <numerusform>Ground truth: %n tracks from %1</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+34" />
-            <source>%n track(s): %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</source>
-            <translation>
-                <numerusform>%n track: %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</numerusform>
-                <numerusform>%n tracks: %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</numerusform>
-            </translation>
-        </message>
-    </context>
-    <context>
-        <name>swarmtrack::MainWindow</name>
-        <message numerus="yes">
-            <location filename="../../work/main/app/main_window.cc" line="+276" />
-            <source>%n frame(s)</source>
-            <translation>
-                <numerusform>%n frame</numerusform>
-                <numerusform>%n frames</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+37" />
-            <source>±%n Frames</source>
-            <translation>
-                <numerusform>±%n Frame</numerusform>
-                <numerusform>±%n Frames</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+45" />
-            <source>Frame %1 of %2  |  %n track(s)</source>
-            <translation>
-                <numerusform>Frame %1 of %2  |  %n track</numerusform>
-                <numerusform>Frame %1 of %2  |  %n tracks</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+3" />
-            <source>  |  %n selected</source>
-            <translation>
-                <numerusform>  |  %n selected</numerusform>
-                <numerusform>  |  %n selected</numerusform>
-            </translation>
-        </message>
-    </context>
-    <context>
-        <name>swarmtrack::ProjectActions</name>
-        <message numerus="yes">
-            <location filename="../../work/main/app/project_actions.cc" line="+441" />
-            <source>Imported %n track(s) from %1.</source>
-            <translation>
-                <numerusform>Imported %n track from %1.</numerusform>
-                <numerusform>Imported %n tracks from %1.</numerusform>
-            </translation>
-        </message>
-    </context>
-    <context>
-        <name>swarmtrack::ReviewQueuePanel</name>
-        <message numerus="yes">
-            <location filename="../../work/main/widgets/review_queue_panel.cc" line="+303" />
-            <source>Verified %1 of %n track(s)  ·  %2 of %3 place(s) left</source>
-            <translation>
-                <numerusform>Verified %1 of %n track  ·  %2 of %3 place(s) left</numerusform>
-                <numerusform>Verified %1 of %n tracks  ·  %2 of %3 place(s) left</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+31" />
-            <source>%n suspicious place(s), found in %1 s</source>
-            <translation>
-                <numerusform>%n suspicious place, found in %1 s</numerusform>
-                <numerusform>%n suspicious places, found in %1 s</numerusform>
-            </translation>
-        </message>
-    </context>
-    <context>
-        <name>swarmtrack::RunActions</name>
-        <message numerus="yes">
-            <location filename="../../work/main/app/run_actions.cc" line="+286" />
-            <source>Reconstructed: %n track(s).</source>
-            <translation>
-                <numerusform>Reconstructed: %n track.</numerusform>
-                <numerusform>Reconstructed: %n tracks.</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
-            <location line="+2" />
-            <source>%n detection(s) of verified tracks were left out.</source>
-            <translation>
-                <numerusform>%n detection of verified tracks was left out.</numerusform>
-                <numerusform>%n detections of verified tracks were left out.</numerusform>
-            </translation>
-        </message>
-    </context>
+<context>
+    <name>swarmtrack::EditActions</name>
+    <message numerus="yes">
+        <location filename="../app/edit_actions.cc" line="+299"/>
+        <source>&amp;Delete %n Tracks</source>
+        <translation>
+            <numerusform>&amp;Delete %n Track</numerusform>
+            <numerusform>&amp;Delete %n Tracks</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+94"/>
+        <source>Delete %n tracks</source>
+        <translation>
+            <numerusform>Delete %n track</numerusform>
+            <numerusform>Delete %n tracks</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+22"/>
+        <source>%n tracks</source>
+        <translation>
+            <numerusform>%n track</numerusform>
+            <numerusform>%n tracks</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::EvaluationPanel</name>
+    <message numerus="yes">
+        <location filename="../widgets/evaluation_panel.cc" line="+496"/>
+        <source>Ground truth: %n track(s)</source>
+        <translation>
+            <numerusform>Ground truth: %n track</numerusform>
+            <numerusform>Ground truth: %n tracks</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Ground truth: %n track(s) from %1</source>
+        <translation>
+            <numerusform>Ground truth: %n track from %1</numerusform>
+            <numerusform>Ground truth: %n tracks from %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+34"/>
+        <source>%n track(s): %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</source>
+        <translation>
+            <numerusform>%n track: %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</numerusform>
+            <numerusform>%n tracks: %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::MainWindow</name>
+    <message numerus="yes">
+        <location filename="../app/main_window.cc" line="+279"/>
+        <source>%n frame(s)</source>
+        <translation>
+            <numerusform>%n frame</numerusform>
+            <numerusform>%n frames</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+37"/>
+        <source>±%n Frames</source>
+        <translation>
+            <numerusform>±%n Frame</numerusform>
+            <numerusform>±%n Frames</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+45"/>
+        <source>Frame %1 of %2  |  %n track(s)</source>
+        <translation>
+            <numerusform>Frame %1 of %2  |  %n track</numerusform>
+            <numerusform>Frame %1 of %2  |  %n tracks</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>  |  %n selected</source>
+        <translation>
+            <numerusform>  |  %n selected</numerusform>
+            <numerusform>  |  %n selected</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ProjectActions</name>
+    <message numerus="yes">
+        <location filename="../app/project_actions.cc" line="+442"/>
+        <source>Imported %n track(s) from %1.</source>
+        <translation>
+            <numerusform>Imported %n track from %1.</numerusform>
+            <numerusform>Imported %n tracks from %1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ReviewQueuePanel</name>
+    <message numerus="yes">
+        <location filename="../widgets/review_queue_panel.cc" line="+306"/>
+        <source>Verified %1 of %n track(s)  ·  %2 of %3 place(s) left</source>
+        <translation>
+            <numerusform>Verified %1 of %n track  ·  %2 of %3 place(s) left</numerusform>
+            <numerusform>Verified %1 of %n tracks  ·  %2 of %3 place(s) left</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+31"/>
+        <source>%n suspicious place(s), found in %1 s</source>
+        <translation>
+            <numerusform>%n suspicious place, found in %1 s</numerusform>
+            <numerusform>%n suspicious places, found in %1 s</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::RunActions</name>
+    <message numerus="yes">
+        <location filename="../app/run_actions.cc" line="+296"/>
+        <source>Reconstructed: %n track(s).</source>
+        <translation>
+            <numerusform>Reconstructed: %n track.</numerusform>
+            <numerusform>Reconstructed: %n tracks.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n detection(s) of verified tracks were left out.</source>
+        <translation>
+            <numerusform>%n detection of verified tracks was left out.</numerusform>
+            <numerusform>%n detections of verified tracks were left out.</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

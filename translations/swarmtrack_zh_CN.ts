@@ -2,6 +2,19 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/proofreading_stage.cc" line="+91"/>
+        <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
+        <translation>轨迹 %1 与 %2 在第 %3 帧的身份互换（暂存）</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Delete frame %1 of track %2 (staged)</source>
+        <translation>删除轨迹 %2 的第 %1 帧（暂存）</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::DetectionOptionsPanel</name>
     <message>
         <location filename="../widgets/detection_options_panel.cc" line="+10"/>
@@ -247,22 +260,22 @@
         <translation>为所选轨迹指定新编号或标签</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Mark &amp;Verified</source>
         <translation>标记为已核验(&amp;V)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Mark the selected tracks as checked by a person (again: unverified); re-runs keep verified tracks</source>
         <translation>将所选轨迹标记为已人工核验（再次执行则取消）；重新运行时保留已核验的轨迹</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Interpolate Gap</source>
         <translation>插值填补间隙(&amp;I)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Fill the selected track&apos;s gap around the current frame with the chosen method</source>
         <translation>用所选方法填补所选轨迹在当前帧附近的间隙</translation>
     </message>
@@ -288,12 +301,12 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+99"/>
+        <location line="+97"/>
         <source>&amp;Delete Track</source>
         <translation>删除轨迹(&amp;D)</translation>
     </message>
     <message>
-        <location line="-96"/>
+        <location line="-95"/>
         <source>Delete &amp;Points in Range...</source>
         <translation>删除范围内的点(&amp;P)...</translation>
     </message>
@@ -308,12 +321,12 @@
         <translation>先在左视图中点击目标，再在右视图中点击其极线上的位置</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Ground-Truth Mode</source>
         <translation>真值模式(&amp;G)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Click left, then right: the point is added and the frame advances</source>
         <translation>先点左、再点右：添加该点并前进到下一帧</translation>
     </message>
@@ -323,7 +336,7 @@
         <translation>新建轨迹(&amp;N)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>The next point you add starts a new track</source>
         <translation>下一个添加的点将开始一条新轨迹</translation>
     </message>
@@ -375,12 +388,12 @@
         </translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+46"/>
         <source>Edit refused</source>
         <translation>编辑被拒绝</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>Split track %1 at frame %2</source>
         <translation>在第 %2 帧拆分轨迹 %1</translation>
     </message>
@@ -410,7 +423,7 @@
         <translation> “%1”</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Delete track %1</source>
         <translation>删除轨迹 %1</translation>
     </message>
@@ -427,7 +440,7 @@
         <translation>删除轨迹 %3 的第 %1–%2 帧</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>track %1</source>
         <translation>轨迹 %1</translation>
     </message>
@@ -469,7 +482,7 @@
         <translation>合并轨迹</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Merge track %1 into track %2 (the result keeps id %2).
 Where both have a point:</source>
         <translation>将轨迹 %1 合并到轨迹 %2（结果保留编号 %2）。
@@ -547,12 +560,12 @@ Where both have a point:</source>
         <translation>结束帧(&amp;T)：</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
         <source>Track %1 (frames %2-%3)</source>
         <translation>轨迹 %1（第 %2–%3 帧）</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source> or </source>
         <translation> 或 </translation>
     </message>
@@ -1090,7 +1103,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+134"/>
+        <location filename="../app/main_window.cc" line="+140"/>
         <source>Timeline</source>
         <translation>时间轴</translation>
     </message>
@@ -1126,12 +1139,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+434"/>
+        <location line="+435"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-431"/>
+        <location line="-432"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -1520,7 +1533,7 @@ Nothing was changed.</source>
         <translation>打开演示</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Generating the demo: %1 %2 of %3</source>
         <translation>正在生成演示：%1 %2/%3</translation>
     </message>
@@ -1606,22 +1619,22 @@ Nothing was changed.</source>
         <translation>标定</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>simulation</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>project</source>
         <translation>项目</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>tracks</source>
         <translation>轨迹</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>ground truth</source>
         <translation>真值</translation>
     </message>
@@ -1631,7 +1644,7 @@ Nothing was changed.</source>
         <translation>左视图检测结果</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>right detections</source>
         <translation>右视图检测结果</translation>
     </message>
@@ -1678,7 +1691,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+153"/>
+        <location line="+174"/>
         <source>&amp;Defaults</source>
         <translation>默认值(&amp;D)</translation>
     </message>
@@ -1718,7 +1731,7 @@ OpenCV %5</translation>
         <translation>%1 / %2 像素</translation>
     </message>
     <message>
-        <location line="+162"/>
+        <location line="+161"/>
         <source>Open a calibration first: points are moved in both views.</source>
         <translation>请先打开标定：点会在两个视图中同时移动。</translation>
     </message>
@@ -1763,17 +1776,17 @@ OpenCV %5</translation>
         <translation>轨迹 %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Add to %1: click the object in the left view (Shift: no snapping)</source>
         <translation>添加到%1：在左视图中点击目标（Shift：不吸附）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Add to %1: click it in the right view, on the epipolar curve (right click: redo the left click)</source>
         <translation>添加到%1：在右视图的极线上点击该目标（右键：重新在左视图点击）</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Adding points needs a metric calibration.</source>
         <translation>添加点需要度量标定。</translation>
     </message>
@@ -1801,7 +1814,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PreferencesDialog</name>
     <message>
-        <location filename="../app/preferences_dialog.cc" line="+20"/>
+        <location filename="../app/preferences_dialog.cc" line="+19"/>
         <source>Preferences</source>
         <translation>首选项</translation>
     </message>
@@ -1970,17 +1983,17 @@ The files on disk were not replaced.</source>
         <translation>%1：写入失败：%2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>The untitled project</source>
         <translation>未命名项目</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Unsaved Changes</source>
         <translation>未保存的更改</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>%1 has unsaved changes.</source>
         <translation>%1 有未保存的更改。</translation>
     </message>
@@ -2055,7 +2068,7 @@ Nothing was changed.</source>
         </translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+25"/>
         <source>Autosave failed: cannot create %1</source>
         <translation>自动保存失败：无法创建 %1</translation>
     </message>
@@ -2079,7 +2092,7 @@ Nothing was changed.</source>
 %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Restore Unsaved Work</source>
         <translation>恢复未保存的工作</translation>
     </message>
@@ -2094,7 +2107,7 @@ Nothing was changed.</source>
         <translation>未命名项目</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>&amp;Restore</source>
         <translation>恢复(&amp;R)</translation>
     </message>
@@ -2491,7 +2504,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReviewActions</name>
     <message>
-        <location filename="../widgets/review_actions.cc" line="+43"/>
+        <location filename="../widgets/review_actions.cc" line="+45"/>
         <source>Review</source>
         <translation>审查</translation>
     </message>
@@ -2669,7 +2682,7 @@ Reviewed: every track involved is verified.</source>
         <translation>无法构建队列：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+32"/>
         <source>Smooth motion</source>
         <translation>平滑运动</translation>
     </message>
@@ -2801,7 +2814,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+68"/>
+        <location filename="../app/run_actions.cc" line="+77"/>
         <source>&amp;Detect...</source>
         <translation>检测(&amp;D)...</translation>
     </message>
@@ -2838,13 +2851,13 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="-109"/>
-        <location line="+149"/>
+        <location line="+150"/>
         <location line="+49"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-155"/>
+        <location line="-156"/>
         <source>Stopping the run...</source>
         <translation>正在停止运行...</translation>
     </message>
@@ -2874,7 +2887,7 @@ Reviewed: every track involved is verified.</source>
         <translation>检测需要左右图像：请先打开包含图像的项目。</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>重建需要标定：请先打开项目或标定文件。</translation>
     </message>
@@ -2939,7 +2952,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::RunProgressWidget</name>
     <message>
-        <location filename="../widgets/run_progress_widget.cc" line="+16"/>
+        <location filename="../widgets/run_progress_widget.cc" line="+19"/>
         <source>%1 s left</source>
         <translation>剩余 %1 秒</translation>
     </message>
@@ -2949,7 +2962,12 @@ Nothing was changed.</source>
         <translation>剩余 %1 分 %2 秒</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+18"/>
+        <source>Reconstructing: frame 0000 of 0000, 00.0 frames/s, 00 min 00 s left</source>
+        <translation>正在重建：第 0000/0000 帧，00.0 帧/秒，剩余 00 分 00 秒</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Estimating the background</source>
         <translation>正在估计背景</translation>
     </message>
@@ -2979,12 +2997,12 @@ Nothing was changed.</source>
         <translation>%1：正在启动...</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+24"/>
         <source>: frame %1 of %2</source>
         <translation>：第 %1/%2 帧</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>, %1 frames/s</source>
         <translation>，%1 帧/秒</translation>
     </message>
@@ -3276,7 +3294,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackDisplay</name>
     <message>
-        <location filename="../widgets/track_display.cc" line="+234"/>
+        <location filename="../widgets/track_display.cc" line="+233"/>
         <source>units</source>
         <translation>单位</translation>
     </message>
