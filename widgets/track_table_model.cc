@@ -1,5 +1,6 @@
 #include "widgets/track_table_model.h"
 
+#include "core/tracks/reprojection_error.h"
 #include "widgets/document.h"
 #include "widgets/track_style.h"
 
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace swarmtrack {
@@ -14,13 +16,36 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// FNV-1a over what the reprojection error depends on: frames and positions.
+uint64_t Fingerprint(const Track& track) {
+  uint64_t hash = 1469598103934665603ull;
+  auto mix = [&hash](uint64_t word) {
+    hash ^= word;
+    hash *= 1099511628211ull;
+  };
+  auto mix_double = [&mix](double value) {
+    uint64_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    mix(bits);
+  };
+  for (const TrackPoint& point : track.points) {
+    mix(static_cast<uint64_t>(point.frame));
+    for (int i = 0; i < 3; ++i) mix_double(point.position[i]);
+    for (int i = 0; i < 2; ++i) {
+      mix_double(point.left[i]);
+      mix_double(point.right[i]);
+    }
+  }
+  return hash;
+}
+
 QString FormatNumber(double value, int decimals) {
   return std::isnan(value) ? QString() : QString::number(value, 'f', decimals);
 }
 
 }  // namespace
 
-TrackSummary SummarizeTrack(const Track& track) {
+TrackSummary SummarizeTrack(const Track& track, const StereoRig* rig) {
   TrackSummary summary;
   summary.id = track.id;
   summary.label = QString::fromStdString(track.label);
@@ -42,6 +67,7 @@ TrackSummary SummarizeTrack(const Track& track) {
     frames += b.frame - a.frame;
   }
   if (frames > 0) summary.mean_speed = distance / frames;
+  if (rig) summary.mean_reprojection_error = MeanReprojectionError(track, *rig);
   return summary;
 }
 
@@ -49,6 +75,10 @@ TrackTableModel::TrackTableModel(Document* document, QObject* parent)
     : QAbstractTableModel(parent), document_(document) {
   connect(document_, &Document::tracksChanged, this, &TrackTableModel::rebuild);
   connect(document_, &Document::tracksEdited, this, &TrackTableModel::applyEdit);
+  connect(document_, &Document::rigChanged, this, [this] {
+    error_cache_.clear();
+    rebuild();
+  });
   rebuild();
 }
 
@@ -56,9 +86,22 @@ void TrackTableModel::rebuild() {
   beginResetModel();
   summaries_.clear();
   summaries_.reserve(document_->tracks().size());
+  const StereoRig* rig = document_->rig();
+  std::unordered_map<TrackId, CachedError> errors;
   for (const Track& track : document_->tracks().tracks()) {
-    summaries_.push_back(SummarizeTrack(track));
+    TrackSummary summary = SummarizeTrack(track);
+    if (rig) {
+      CachedError entry{Fingerprint(track), 0};
+      const auto cached = error_cache_.find(track.id);
+      entry.error = cached != error_cache_.end() && cached->second.fingerprint == entry.fingerprint
+                        ? cached->second.error
+                        : MeanReprojectionError(track, *rig);
+      summary.mean_reprojection_error = entry.error;
+      errors.emplace(track.id, entry);
+    }
+    summaries_.push_back(summary);
   }
+  error_cache_ = std::move(errors);
   endResetModel();
 }
 
@@ -72,7 +115,7 @@ void TrackTableModel::applyEdit(const QSet<TrackId>& ids) {
     const int row = static_cast<int>(it - summaries_.begin());
     const bool present = it != summaries_.end() && it->id == id;
     if (present && track) {
-      *it = SummarizeTrack(*track);
+      *it = SummarizeTrack(*track, document_->rig());
       emit dataChanged(index(row, 0), index(row, kColumnCount - 1));
     } else if (present) {
       beginRemoveRows({}, row, row);
@@ -80,7 +123,7 @@ void TrackTableModel::applyEdit(const QSet<TrackId>& ids) {
       endRemoveRows();
     } else if (track) {
       beginInsertRows({}, row, row);
-      summaries_.insert(it, SummarizeTrack(*track));
+      summaries_.insert(it, SummarizeTrack(*track, document_->rig()));
       endInsertRows();
     }
   }

@@ -1,10 +1,13 @@
 #pragma once
 
+#include "core/geometry/stereo_rig.h"
 #include "core/tracks/track_set.h"
 
 #include <QAbstractTableModel>
 #include <QSet>
 
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace swarmtrack {
@@ -23,10 +26,12 @@ struct TrackSummary {
   uint8_t flags = 0;                   // union of the points' flags
 };
 
-TrackSummary SummarizeTrack(const Track& track);
+// The reprojection error needs a metric rig; it stays NaN without one.
+TrackSummary SummarizeTrack(const Track& track, const StereoRig* rig = nullptr);
 
 // The tracks of a Document as a table. Rows follow the track set's id order;
-// sorting and filtering happen in a QSortFilterProxyModel on top.
+// sorting and filtering happen in a QSortFilterProxyModel on top, over the
+// figures cached per track (recomputed when the tracks or the rig change).
 class TrackTableModel : public QAbstractTableModel {
   Q_OBJECT
 
@@ -64,8 +69,17 @@ class TrackTableModel : public QAbstractTableModel {
   // Updates, inserts or removes only the rows of these tracks (one edit).
   void applyEdit(const QSet<TrackId>& ids);
 
+  // A reprojection error costs two projections per point, so it is kept per
+  // track and recomputed only when the track's points change (fingerprint)
+  // or the rig does.
+  struct CachedError {
+    uint64_t fingerprint = 0;
+    double error = 0;
+  };
+
   Document* document_;
   std::vector<TrackSummary> summaries_;
+  std::unordered_map<TrackId, CachedError> error_cache_;
 };
 
 }  // namespace swarmtrack
