@@ -11,6 +11,7 @@ if(SWARMTRACK_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTORCC ON)
   add_library(swarmtrack_app STATIC main_window.cc gui_main.cc resources_init.cc bench_plots.cc
+    run_actions.cc
     edit_actions.cc proofreading_stage.cc
     language.cc preferences_dialog.cc main_toolbar.cc
     project_actions.cc export_dialog.cc project_options.cc

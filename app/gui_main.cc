@@ -2,6 +2,7 @@
 
 #include "app/language.h"
 #include "app/main_window.h"
+#include "app/run_actions.h"
 #include "app/proofreading_stage.h"
 #include "app/project_options.h"
 #include "app/version.h"
@@ -16,6 +17,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 
 namespace swarmtrack {
 namespace {
@@ -65,6 +67,16 @@ int RunGui(int argc, char** argv) {
   parser.addOption(hover_track);
   QCommandLineOption statistics("statistics", "Raise the statistics dock.");
   parser.addOption(statistics);
+  QCommandLineOption reconstruct_demo(
+      "reconstruct-demo",
+      "Open the built-in demo and reconstruct it in the background (detection, then the joint "
+      "method, default options), as ./run does; the window then shows the result.");
+  parser.addOption(reconstruct_demo);
+  QCommandLineOption mid_run("screenshot-mid-run",
+                             "With --reconstruct-demo and --screenshot: take the screenshot once "
+                             "<percent> % of the frames are reconstructed, then cancel and quit.",
+                             "percent");
+  parser.addOption(mid_run);
   AddProofreadingOptions(&parser);
   QCommandLineOption language_option(
       "lang", "Use the interface language <name> for this run: en, de or zh_CN.", "name");
@@ -116,9 +128,37 @@ int RunGui(int argc, char** argv) {
       window.close();
     });
   };
-  if (parser.isSet(open_demo)) {
+  // The demo's reconstruction; the screenshot waits for its end, or is taken mid-run.
+  auto reconstruct = [&window, &parser, &screenshot, &mid_run, take_screenshot] {
+    RunActions* runs = window.runActions();
+    if (parser.isSet(screenshot) && parser.isSet(mid_run)) {
+      const qint64 percent = parser.value(mid_run).toLongLong();
+      const QString path = parser.value(screenshot);
+      auto taken = std::make_shared<bool>(false);
+      QObject::connect(runs, &RunActions::progress, &window,
+                       [&window, runs, percent, path, taken](const QString& stage, qint64 done,
+                                                             qint64 total) {
+                         if (*taken || stage != "reconstruct" || total <= 0 ||
+                             100 * done < percent * total)
+                           return;
+                         *taken = true;
+                         if (!window.grab().save(path)) {
+                           std::cerr << "swarmtrack: cannot write the screenshot "
+                                     << path.toStdString() << "\n";
+                         }
+                         runs->cancel();
+                         window.close();
+                       });
+    } else {
+      QObject::connect(runs, &RunActions::runFinished, &window,
+                       [take_screenshot] { take_screenshot(); });
+    }
+    if (!runs->reconstructWithDefaults()) take_screenshot();
+  };
+  if (parser.isSet(open_demo) || parser.isSet(reconstruct_demo)) {
     QObject::connect(&window, &MainWindow::demoOpened, &window,
-                     [&window, &parser, &hover_track, take_screenshot, start_frame](bool ok) {
+                     [&window, &parser, &hover_track, &reconstruct_demo, reconstruct,
+                      take_screenshot, start_frame](bool ok) {
                        if (ok) window.document()->setCurrentFrame(start_frame);
                        if (ok && parser.isSet(hover_track)) {
                          Document* document = window.document();
@@ -135,7 +175,11 @@ int RunGui(int argc, char** argv) {
                            document->setHover(hover);
                          }
                        }
-                       take_screenshot();
+                       if (ok && parser.isSet(reconstruct_demo)) {
+                         reconstruct();
+                       } else {
+                         take_screenshot();
+                       }
                      });
     QTimer::singleShot(0, &window, &MainWindow::openDemo);
   } else {

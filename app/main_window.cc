@@ -5,6 +5,7 @@
 #include "app/preferences_dialog.h"
 #include "app/resources_init.h"
 #include "app/edit_actions.h"
+#include "app/run_actions.h"
 #include "app/version.h"
 #include "core/calibration/rig_io.h"
 #include "core/io/detections.h"
@@ -71,6 +72,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createCentralWidgets();
   createDocks();
   createMenus();
+  // Tools > Detect and Reconstruct, run in the background (issue 7).
+  run_actions_ = new RunActions(this, document_);
+  connect(run_actions_, &RunActions::tracksReplaced, this, [this] {
+    if (truth_folder_.isEmpty()) return;  // the title said the tracks were the ground truth
+    project_name_ = truth_folder_;
+    truth_folder_.clear();
+    updateWindowTitle();
+  });
   // Undo/Redo, the Tracks menu, point editing (issue 8).
   edit_actions_ = new EditActions(this, document_, stereo_views_);
   connect(document_, &Document::currentFrameChanged, this, &MainWindow::updateStatus);
@@ -92,6 +101,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() {
+  // The undo stack emits cleanChanged() when it is destroyed with edits on it,
+  // after this part of the window is gone.
+  disconnect(document_->undoStack(), nullptr, this, nullptr);
   // It watches the undo stack, which emits cleanChanged() when it is destroyed
   // with edits on it; and it removes the recovery files (a clean exit).
   delete project_actions_;
@@ -274,7 +286,7 @@ void MainWindow::createViewMenu(QMenu* view_menu) {
   QMenu* scene = view_menu->addMenu(tr("&3D View"));
   scene->setObjectName("SceneMenu");
   QAction* reset = scene->addAction(tr("&Reset Camera"), scene_view_, &SceneView::resetCamera);
-  reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  reset->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));  // Ctrl+R: Reconstruct
   scene->addAction(tr("&Front"), scene_view_, &SceneView::viewFront);
   scene->addAction(tr("&Top"), scene_view_, &SceneView::viewTop);
   QAction* from_left = scene->addAction(tr("From &Left Camera"), this,
@@ -405,6 +417,7 @@ bool MainWindow::openTracks(const QString& path) {
   if (ok) {
     addRecentFile("tracks", path);
     project_name_ = QFileInfo(path).fileName();
+    truth_folder_.clear();
     updateWindowTitle();
   }
   return ok;
@@ -464,6 +477,7 @@ bool MainWindow::openProject(const QString& left_source, const QString& right_so
   scene_view_->setUnits(ToQString(document_->rig()->units));
   document_->setFrameSources(std::move(left), std::move(right));
   project_name_ = QFileInfo(left_source).fileName();
+  truth_folder_.clear();
   project_actions_->detachFromProjectFile();
   return true;
 }
@@ -495,6 +509,7 @@ bool MainWindow::openSimulationFolder(const QString& dir) {
   document_->loadGroundTruth(truth, folder.filePath("truth.csv"));
   document_->loadTracks(std::move(truth));
   project_name_ = tr("%1 (ground truth shown as tracks)").arg(folder.dirName());
+  truth_folder_ = folder.dirName();
   project_actions_->detachFromProjectFile();
   addRecentFile("simulation", dir);
   return true;

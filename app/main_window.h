@@ -22,6 +22,7 @@ class Document;
 class EditActions;
 class ProjectActions;
 class RigDisplay;
+class RunActions;
 class SceneView;
 class StatisticsPanel;
 class StereoViewPanel;
@@ -48,6 +49,7 @@ class MainWindow : public QMainWindow {
   TrackTablePanel* trackTable() const { return track_table_; }
   StatisticsPanel* statistics() const { return statistics_; }
   QDockWidget* statisticsDock() const { return statistics_dock_; }
+  RunActions* runActions() const { return run_actions_; }
   EditActions* editActions() const { return edit_actions_; }
   // File > Open/Save Project, Export, Import Tracks, autosave and recovery.
   ProjectActions* projectActions() const { return project_actions_; }
@@ -117,6 +119,10 @@ class MainWindow : public QMainWindow {
   QDockWidget* table_dock_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
   QDockWidget* statistics_dock_ = nullptr;
+  RunActions* run_actions_ = nullptr;
+  // The simulation folder whose ground truth is shown as the tracks, until
+  // a run's result replaces them.
+  QString truth_folder_;
   EditActions* edit_actions_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QString project_name_;

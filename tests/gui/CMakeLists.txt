@@ -32,3 +32,6 @@ add_dependencies(gui_project_test swarmtrack)
 
 swarmtrack_add_test(proofreading_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_proofreading_test MODULES ${VTK_LIBRARIES})
+
+swarmtrack_add_test(run_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_run_test MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,322 @@
+#include "app/run_actions.h"
+
+#include "app/resources_init.h"
+#include "core/detection/detection_controller.h"
+#include "core/io/error.h"
+#include "core/io/video_source.h"
+#include "widgets/background_task.h"
+#include "widgets/detection_options_panel.h"
+#include "widgets/document.h"
+#include "widgets/reconstruction_options_panel.h"
+#include "widgets/run_progress_widget.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QIcon>
+#include <QKeySequence>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
+
+#include <memory>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#include <utility>
+
+namespace swarmtrack {
+namespace {
+
+// The document's image source, read from the worker thread while the image
+// views keep reading it: forwarded when it allows concurrent reads (image
+// sequences, memory), else opened a second time (a video decoder has state).
+class SharedFrameSource : public FrameSource {
+ public:
+  explicit SharedFrameSource(std::shared_ptr<FrameSource> source)
+      : FrameSource(source->path()), source_(std::move(source)) {}
+  int FrameCount() const override { return source_->FrameCount(); }
+  cv::Size FrameSize() const override { return source_->FrameSize(); }
+  double Fps() const override { return source_->Fps(); }
+  int Depth() const override { return source_->Depth(); }
+  cv::Mat Frame(int index) override { return source_->Frame(index); }
+  bool SupportsConcurrentReads() const override { return true; }
+
+ private:
+  std::shared_ptr<FrameSource> source_;
+};
+
+// The worker gives way to the GUI thread when the machine is busy (on Linux
+// nice is per thread), so the window keeps answering within a frame.
+void LowerWorkerPriority() { setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 5); }
+
+std::unique_ptr<FrameSource> WorkerSource(const std::shared_ptr<FrameSource>& source) {
+  if (source->SupportsConcurrentReads()) return std::make_unique<SharedFrameSource>(source);
+  return OpenFrameSource(source->path());
+}
+
+}  // namespace
+
+// What the worker hands back; read in the GUI thread after it finished.
+struct RunActions::Result {
+  bool detected = false;
+  DetectionSequence left, right;
+  bool reconstructed = false;
+  TrackSet tracks;
+  int64_t excluded_detections = 0;  // left out because verified tracks use them
+};
+
+RunActions::RunActions(QMainWindow* window, Document* document)
+    : QObject(window), window_(window), document_(document) {
+  InitResources();  // the icons below
+  task_ = new BackgroundTask(this);
+  connect(task_, &BackgroundTask::finished, this, &RunActions::finished);
+
+  detect_action_ = new QAction(QIcon(":/icons/detect.svg"), tr("&Detect..."), this);
+  detect_action_->setObjectName("DetectAction");
+  detect_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+  detect_action_->setStatusTip(tr("Detect the blobs in both cameras' images"));
+  reconstruct_action_ = new QAction(QIcon(":/icons/reconstruct.svg"), tr("&Reconstruct..."), this);
+  reconstruct_action_->setObjectName("ReconstructAction");
+  reconstruct_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  reconstruct_action_->setStatusTip(tr("Reconstruct the 3D tracks from the detections"));
+  cancel_action_ = new QAction(QIcon(":/icons/stop.svg"), tr("Cancel"), this);
+  cancel_action_->setObjectName("CancelRunAction");
+  cancel_action_->setToolTip(tr("Stop the run; the tracks stay as they were"));
+  cancel_action_->setEnabled(false);
+  connect(cancel_action_, &QAction::triggered, this, &RunActions::cancel);
+
+  detection_panel_ = new DetectionOptionsPanel(window);
+  detection_dock_ = new QDockWidget(tr("Detect"), window);
+  detection_dock_->setObjectName("DetectDock");
+  detection_dock_->setWidget(detection_panel_);
+  reconstruction_panel_ = new ReconstructionOptionsPanel(document, window);
+  reconstruction_dock_ = new QDockWidget(tr("Reconstruct"), window);
+  reconstruction_dock_->setObjectName("ReconstructDock");
+  reconstruction_dock_->setWidget(reconstruction_panel_);
+  for (QDockWidget* dock : {detection_dock_, reconstruction_dock_}) {
+    window->addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->hide();
+  }
+  connect(detect_action_, &QAction::triggered, this, [this] { showPanel(detection_dock_); });
+  connect(reconstruct_action_, &QAction::triggered, this,
+          [this] { showPanel(reconstruction_dock_); });
+  connect(detection_panel_, &OptionsPanel::runRequested, this,
+          &RunActions::startDetectionFromPanel);
+  connect(reconstruction_panel_, &OptionsPanel::runRequested, this,
+          &RunActions::startReconstructionFromPanel);
+
+  if (QMenu* tools = window->menuBar()->findChild<QMenu*>("ToolsMenu")) {
+    tools->addAction(detect_action_);
+    tools->addAction(reconstruct_action_);
+    tools->addAction(cancel_action_);
+  }
+  progress_ = new RunProgressWidget(cancel_action_, window->statusBar());
+  window->statusBar()->addPermanentWidget(progress_);
+  connect(task_, &BackgroundTask::progress, progress_, &RunProgressWidget::report);
+  connect(task_, &BackgroundTask::progress, this,
+          [this](const QString& stage, qint64 done, qint64 total) {
+            emit progress(stage, done, total);
+          });
+  connect(document_, &Document::frameSourcesChanged, this, &RunActions::updateActions);
+  updateActions();
+}
+
+RunActions::~RunActions() {
+  // The worker may still read the document's sources: stop it first.
+  task_->cancel();
+  task_->wait();
+}
+
+bool RunActions::isRunning() const { return task_->isRunning(); }
+
+void RunActions::cancel() {
+  if (!task_->isRunning()) return;
+  task_->cancel();
+  cancel_action_->setEnabled(false);
+  window_->statusBar()->showMessage(tr("Stopping the run..."));
+}
+
+void RunActions::showPanel(QDockWidget* dock) {
+  if (dock->isFloating() || !dock->isVisible()) {
+    if (QDockWidget* table = window_->findChild<QDockWidget*>("TrackTableDock")) {
+      if (window_->dockWidgetArea(table) == Qt::RightDockWidgetArea && dock != table) {
+        window_->tabifyDockWidget(table, dock);
+      }
+    }
+  }
+  dock->show();
+  dock->raise();
+}
+
+void RunActions::updateActions() {
+  const bool running = task_->isRunning();
+  detection_panel_->setRunning(running);
+  reconstruction_panel_->setRunning(running);
+  cancel_action_->setEnabled(running);
+}
+
+bool RunActions::startTask(
+    const QString& title, std::shared_ptr<Result> result,
+    std::function<RunStatus(const ProgressCallback&, const StopToken&)> work) {
+  if (task_->isRunning()) {
+    showError(tr("A run is going"),
+              tr("%1 cannot start while another run goes. Cancel it first.").arg(title));
+    return false;
+  }
+  result_ = std::move(result);
+  title_ = title;
+  task_->start(std::move(work));
+  progress_->begin(title);
+  updateActions();
+  window_->statusBar()->showMessage(tr("%1 runs in the background...").arg(title));
+  emit runStarted();
+  return true;
+}
+
+bool RunActions::startDetectionFromPanel() { return startDetection(detection_panel_->options()); }
+
+bool RunActions::startReconstructionFromPanel() {
+  return startReconstruction(reconstruction_panel_->runOptions(), reconstruction_panel_->range(),
+                             reconstruction_panel_->detectFirst(), detection_panel_->options());
+}
+
+bool RunActions::reconstructWithDefaults() {
+  const bool images = document_->frameSource(View::kLeft) && document_->frameSource(View::kRight);
+  return startReconstruction(ReconstructionRunOptions(), RangeRerunOptions(), images,
+                             DetectionOptions());
+}
+
+bool RunActions::startDetection(const DetectionOptions& options) {
+  const std::vector<std::string> problems = options.Validate();
+  std::shared_ptr<FrameSource> left = document_->sharedFrameSource(View::kLeft);
+  std::shared_ptr<FrameSource> right = document_->sharedFrameSource(View::kRight);
+  if (!problems.empty() || !left || !right) {
+    showError(tr("Cannot detect"), !problems.empty()
+                                       ? QString::fromStdString(problems.front())
+                                       : tr("Detection needs the left and right images: open a "
+                                            "project with images first."));
+    return false;
+  }
+  auto result = std::make_shared<Result>();
+  return startTask(
+      tr("Detect"), result,
+      [options, left, right, result](const ProgressCallback& progress, const StopToken& stop) {
+        LowerWorkerPriority();
+        StereoSource stereo(WorkerSource(left), WorkerSource(right));
+        DetectionController controller(options);
+        controller.SetProgressCallback(progress);
+        controller.SetStopToken(stop);
+        const RunStatus status = controller.Run(stereo);
+        if (status == RunStatus::kFailed) throw *controller.error();
+        if (status != RunStatus::kSuccess) return status;
+        result->left = controller.detections()[0];
+        result->right = controller.detections()[1];
+        result->detected = true;
+        return status;
+      });
+}
+
+bool RunActions::startReconstruction(const ReconstructionRunOptions& options,
+                                     const RangeRerunOptions& range, bool detect_first,
+                                     const DetectionOptions& detection) {
+  QString problem;
+  std::shared_ptr<FrameSource> left_source = document_->sharedFrameSource(View::kLeft);
+  std::shared_ptr<FrameSource> right_source = document_->sharedFrameSource(View::kRight);
+  if (!document_->rig()) {
+    problem = tr("Reconstruction needs a calibration: open a project or a calibration first.");
+  } else if (detect_first && (!left_source || !right_source)) {
+    problem = tr("Blobs can be detected only in images: open a project with images first.");
+  } else {
+    std::vector<std::string> problems = ValidateReconstructionRun(options, *document_->rig());
+    for (const std::string& p : range.Validate()) problems.push_back(p);
+    if (detect_first) {
+      for (const std::string& p : detection.Validate()) problems.push_back(p);
+    }
+    if (!problems.empty()) problem = QString::fromStdString(problems.front());
+  }
+  if (!problem.isEmpty()) {
+    showError(tr("Cannot reconstruct"), problem);
+    return false;
+  }
+  auto result = std::make_shared<Result>();
+  // Copies: the document may change while the worker runs.
+  return startTask(tr("Reconstruct"), result,
+                   [rig = *document_->rig(), left = document_->detections(View::kLeft),
+                    right = document_->detections(View::kRight), tracks = document_->tracks(),
+                    options, range, detect_first, detection, left_source, right_source,
+                    result](const ProgressCallback& progress, const StopToken& stop) {
+                     if (detect_first) {
+                       StereoSource stereo(WorkerSource(left_source), WorkerSource(right_source));
+                       DetectionController controller(detection);
+                       controller.SetProgressCallback(progress);
+                       controller.SetStopToken(stop);
+                       const RunStatus status = controller.Run(stereo);
+                       if (status == RunStatus::kFailed) throw *controller.error();
+                       if (status != RunStatus::kSuccess) return status;
+                       result->left = controller.detections()[0];
+                       result->right = controller.detections()[1];
+                       result->detected = true;
+                     }
+                     const RangeRerunInput input =
+                         PrepareRangeRerun(tracks, detect_first ? result->left : left,
+                                           detect_first ? result->right : right, range);
+                     TrackSet reconstructed;
+                     const RunStatus status = ReconstructDetections(
+                         rig, input.left, input.right, options, &reconstructed, progress, stop);
+                     if (status != RunStatus::kSuccess) return status;
+                     result->tracks = MergeRangeRerun(tracks, input, reconstructed);
+                     result->excluded_detections = input.excluded_left + input.excluded_right;
+                     result->reconstructed = true;
+                     return status;
+                   });
+}
+
+void RunActions::finished(RunStatus status, const QString& error) {
+  progress_->end();
+  const std::shared_ptr<Result> result = std::move(result_);
+  updateActions();
+  if (status == RunStatus::kFailed) {
+    window_->statusBar()->showMessage(tr("%1 failed; nothing was changed.").arg(title_), 8000);
+    showError(tr("%1 failed").arg(title_),
+              tr("%1 failed:\n\n%2\n\nNothing was changed.").arg(title_, error));
+  } else if (status == RunStatus::kCancelled) {
+    window_->statusBar()->showMessage(tr("%1 cancelled; the tracks stay as they were.").arg(title_),
+                                      8000);
+  } else {
+    if (result->detected) {
+      document_->loadDetections(View::kLeft, std::move(result->left));
+      document_->loadDetections(View::kRight, std::move(result->right));
+    }
+    if (result->reconstructed) {
+      const int count = static_cast<int>(result->tracks.size());
+      document_->replaceTracks(std::move(result->tracks), tr("Reconstruct"));
+      QString message = tr("Reconstructed: %n track(s).", nullptr, count);
+      if (result->excluded_detections > 0) {
+        message += ' ' + tr("%n detection(s) of verified tracks were left out.", nullptr,
+                            static_cast<int>(result->excluded_detections));
+      }
+      window_->statusBar()->showMessage(message, 8000);
+      emit tracksReplaced();
+    } else if (result->detected) {
+      window_->statusBar()->showMessage(tr("Detected %1 blobs on the left, %2 on the right.")
+                                            .arg(document_->detections(View::kLeft).TotalCount())
+                                            .arg(document_->detections(View::kRight).TotalCount()),
+                                        8000);
+    }
+  }
+  emit runFinished(status);
+}
+
+void RunActions::showError(const QString& title, const QString& message) {
+  // Window-modal and non-blocking, like the loaders' errors.
+  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, window_);
+  box->setObjectName("ErrorDialog");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setWindowModality(Qt::WindowModal);
+  box->open();
+}
+
+}  // namespace swarmtrack

@@ -1,0 +1,100 @@
+#pragma once
+
+#include "core/detection/blob_detector.h"
+#include "core/evaluation/reconstruction_method.h"
+#include "core/io/progress.h"
+#include "core/tracks/range_rerun.h"
+
+#include <QObject>
+#include <QString>
+
+#include <functional>
+#include <memory>
+
+class QAction;
+class QDockWidget;
+class QMainWindow;
+
+namespace swarmtrack {
+
+class BackgroundTask;
+class DetectionOptionsPanel;
+class Document;
+class ReconstructionOptionsPanel;
+class RunProgressWidget;
+
+// Tools > Detect... and Tools > Reconstruct...: the parameters panels (docks),
+// the runs in a worker thread with the status bar's progress widget and
+// Cancel, and the results put into the Document: detections replace the
+// loaded ones, tracks are replaced as one undoable step. A cancelled or
+// failed run changes nothing; failures show a dialog naming the problem.
+class RunActions : public QObject {
+  Q_OBJECT
+
+ public:
+  // Adds the actions to the window's "ToolsMenu" and the progress widget to
+  // its status bar.
+  RunActions(QMainWindow* window, Document* document);
+  ~RunActions() override;
+
+  QAction* detectAction() const { return detect_action_; }
+  QAction* reconstructAction() const { return reconstruct_action_; }
+  QAction* cancelAction() const { return cancel_action_; }
+  DetectionOptionsPanel* detectionPanel() const { return detection_panel_; }
+  ReconstructionOptionsPanel* reconstructionPanel() const { return reconstruction_panel_; }
+  QDockWidget* detectionDock() const { return detection_dock_; }
+  QDockWidget* reconstructionDock() const { return reconstruction_dock_; }
+  RunProgressWidget* progressWidget() const { return progress_; }
+  bool isRunning() const;
+
+  // Start a run in the background; false (and an error dialog) when a run
+  // goes already or the document lacks its input. Detection needs both
+  // image sources; reconstruction needs a rig and detections, or images and
+  // detect_first.
+  bool startDetection(const DetectionOptions& options);
+  bool startReconstruction(const ReconstructionRunOptions& options, const RangeRerunOptions& range,
+                           bool detect_first, const DetectionOptions& detection);
+  // The panels' current choices.
+  bool startDetectionFromPanel();
+  bool startReconstructionFromPanel();
+  // The main job of `swarmtrack demo` on what is open: detection (when the
+  // images are open) and the joint reconstruction, all with default options.
+  bool reconstructWithDefaults();
+
+ public slots:
+  void cancel();
+
+ signals:
+  void runStarted();
+  // Every progress report of the run (stage as the controllers name it).
+  void progress(const QString& stage, qint64 done, qint64 total);
+  // After the result is in the document (or not, when cancelled or failed).
+  void runFinished(swarmtrack::RunStatus status);
+  // A reconstruction's tracks replaced the document's.
+  void tracksReplaced();
+
+ private:
+  struct Result;
+  bool startTask(const QString& title, std::shared_ptr<Result> result,
+                 std::function<RunStatus(const ProgressCallback&, const StopToken&)> work);
+  void finished(RunStatus status, const QString& error);
+  void showError(const QString& title, const QString& message);
+  void showPanel(QDockWidget* dock);
+  void updateActions();
+
+  QMainWindow* window_;
+  Document* document_;
+  BackgroundTask* task_ = nullptr;
+  QAction* detect_action_ = nullptr;
+  QAction* reconstruct_action_ = nullptr;
+  QAction* cancel_action_ = nullptr;
+  DetectionOptionsPanel* detection_panel_ = nullptr;
+  ReconstructionOptionsPanel* reconstruction_panel_ = nullptr;
+  QDockWidget* detection_dock_ = nullptr;
+  QDockWidget* reconstruction_dock_ = nullptr;
+  RunProgressWidget* progress_ = nullptr;
+  std::shared_ptr<Result> result_;
+  QString title_;
+};
+
+}  // namespace swarmtrack

@@ -1,0 +1,309 @@
+// Background runs from the GUI (issue 7 item 6): a reconstruction from the
+// Reconstruct panel completes and its tracks replace the document's as one
+// undoable step; a cancelled run keeps the earlier tracks; the event loop
+// keeps answering while the worker runs; invalid options disable Run; a
+// frame-range re-run leaves verified tracks alone; Detect fills the
+// document's detections.
+#include "app/main_window.h"
+#include "app/run_actions.h"
+#include "core/simulation/simulation_folder.h"
+#include "core/simulation/simulator.h"
+#include "tests/gui/gui_fixture.h"
+#include "widgets/detection_options_panel.h"
+#include "widgets/document.h"
+#include "widgets/reconstruction_options_panel.h"
+#include "widgets/run_progress_widget.h"
+#include "widgets/track_table_model.h"
+#include "widgets/track_table_panel.h"
+#include "widgets/vtk_view_widget.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmtrack {
+namespace {
+
+constexpr int kTracks = 16;
+constexpr int kFrames = 40;
+
+class RunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<MainWindow>();
+    // Small: under Xvfb's software OpenGL every repaint composes the whole
+    // window, and on a busy machine a large one takes ~100 ms by itself.
+    window_->resize(900, 650);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    fixture_ = MakeHelixFixture(kTracks, kFrames, false);
+    LoadFixture(fixture_, document());
+  }
+
+  Document* document() const { return window_->document(); }
+  RunActions* runs() const { return window_->runActions(); }
+  ReconstructionOptionsPanel* panel() const { return runs()->reconstructionPanel(); }
+  QLineEdit* field(const char* key) const {
+    return qobject_cast<QLineEdit*>(panel()->form()->field(key));
+  }
+  static void Retype(QLineEdit* edit, const QString& text) {
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Delete);
+    QTest::keyClicks(edit, text);
+  }
+
+  // Clicks Run in the Reconstruct panel and waits for the end; returns the status.
+  RunStatus RunFromPanel() {
+    QSignalSpy finished(runs(), &RunActions::runFinished);
+    runs()->reconstructAction()->trigger();
+    EXPECT_TRUE(runs()->reconstructionDock()->isVisible());
+    EXPECT_TRUE(panel()->runButton()->isEnabled())
+        << panel()->form()->problems().join("; ").toStdString();
+    QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+    EXPECT_TRUE(runs()->isRunning());
+    EXPECT_TRUE(finished.wait(60000));
+    return finished.isEmpty() ? RunStatus::kFailed
+                              : finished.front().front().value<swarmtrack::RunStatus>();
+  }
+
+  std::unique_ptr<MainWindow> window_;
+  GuiFixture fixture_;
+};
+
+TEST_F(RunTest, ReconstructionCompletesAsOneUndoableStepWhileTheEventLoopAnswers) {
+  // A 20 ms timer while the worker runs: the GUI thread must never stall
+  // 100 ms. Ticks count from the start of the run to the worker's end
+  // (applying the result afterwards is one step, measured apart).
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = -1, worst_gap = 0;
+  int ticks = 0;
+  QTimer timer;
+  timer.setInterval(20);
+  QObject::connect(runs(), &RunActions::runStarted, [&] { last = clock.elapsed(); });
+  QObject::connect(&timer, &QTimer::timeout, [&] {
+    if (!runs()->isRunning()) return;
+    const qint64 now = clock.elapsed();
+    if (last >= 0) worst_gap = std::max(worst_gap, now - last);
+    last = now;
+    ++ticks;
+  });
+  bool saw_progress = false;
+  QObject::connect(runs(), &RunActions::progress, [&](const QString& stage, qint64, qint64 total) {
+    saw_progress = saw_progress || (stage == "reconstruct" && total == kFrames &&
+                                    runs()->progressWidget()->isVisible());
+  });
+  timer.start();
+  const RunStatus status = RunFromPanel();
+  timer.stop();
+  ASSERT_EQ(status, RunStatus::kSuccess);
+  EXPECT_TRUE(saw_progress) << "the status bar showed no frame progress";
+  EXPECT_FALSE(runs()->progressWidget()->isVisible());
+  EXPECT_GT(ticks, 3);
+  EXPECT_LT(worst_gap, 100) << "the event loop stalled during the run";
+
+  // The result: every helix found again, with sub-pixel reprojection errors.
+  const TrackSet result = document()->tracks();
+  EXPECT_NE(result, fixture_.tracks);
+  EXPECT_GE(result.size(), static_cast<size_t>(kTracks));
+  EXPECT_LE(result.size(), static_cast<size_t>(kTracks + 4));
+  EXPECT_GT(result.PointCount(), fixture_.tracks.PointCount() * 9 / 10);
+  TrackTableModel* model = window_->trackTable()->model();
+  ASSERT_EQ(model->rowCount(), static_cast<int>(result.size()));
+  for (int row = 0; row < model->rowCount(); ++row) {
+    const double error = model->summary(row).mean_reprojection_error;
+    EXPECT_LT(error, 0.5) << "row " << row;  // NaN fails too
+    EXPECT_FALSE(model->data(model->index(row, TrackTableModel::kMeanReprojectionError))
+                     .toString()
+                     .isEmpty());
+  }
+
+  // One undo step: undo gives the earlier tracks exactly, redo the result.
+  QUndoStack* undo = document()->undoStack();
+  ASSERT_EQ(undo->count(), 1);
+  undo->undo();
+  EXPECT_EQ(document()->tracks(), fixture_.tracks);
+  EXPECT_EQ(model->rowCount(), kTracks);
+  undo->redo();
+  EXPECT_EQ(document()->tracks(), result);
+}
+
+TEST_F(RunTest, CancelledRunKeepsTheEarlierTracksAndStopsWithinASecond) {
+  ASSERT_EQ(RunFromPanel(), RunStatus::kSuccess);
+  const TrackSet earlier = document()->tracks();
+  const int steps = document()->undoStack()->count();
+
+  QSignalSpy finished(runs(), &RunActions::runFinished);
+  QElapsedTimer since_cancel;
+  QObject::connect(runs(), &RunActions::progress, [&](const QString& stage, qint64 done, qint64) {
+    if (stage != "reconstruct" || done < 2 || since_cancel.isValid()) return;
+    since_cancel.start();
+    runs()->cancelAction()->trigger();  // the progress widget's Cancel button
+  });
+  EXPECT_TRUE(runs()->startReconstructionFromPanel());
+  EXPECT_TRUE(runs()->cancelAction()->isEnabled());
+  ASSERT_TRUE(finished.wait(60000));
+  ASSERT_TRUE(since_cancel.isValid()) << "the run ended before it could be cancelled";
+  EXPECT_LT(since_cancel.elapsed(), 1000);
+  EXPECT_EQ(finished.front().front().value<swarmtrack::RunStatus>(), RunStatus::kCancelled);
+  EXPECT_EQ(document()->tracks(), earlier);
+  EXPECT_EQ(document()->undoStack()->count(), steps);
+  EXPECT_FALSE(runs()->cancelAction()->isEnabled());
+  EXPECT_TRUE(panel()->runButton()->isEnabled());
+}
+
+TEST_F(RunTest, InvalidOptionsAreMarkedAndDisableRun) {
+  runs()->reconstructAction()->trigger();
+  QPushButton* run = panel()->runButton();
+  ASSERT_TRUE(run->isEnabled());
+  QLineEdit* gate = field("epipolar_threshold_px");
+  ASSERT_NE(gate, nullptr);
+
+  Retype(gate, "-2");
+  EXPECT_FALSE(run->isEnabled());
+  EXPECT_TRUE(gate->styleSheet().contains("#ffd0d0"));
+  EXPECT_TRUE(gate->toolTip().contains("epipolar_threshold_px")) << gate->toolTip().toStdString();
+  EXPECT_EQ(panel()->form()->fieldProblems("epipolar_threshold_px").size(), 1);
+  EXPECT_TRUE(panel()->form()->fieldProblems("num_configurations").isEmpty());
+
+  Retype(gate, "abc");
+  EXPECT_FALSE(run->isEnabled());
+  EXPECT_TRUE(gate->toolTip().contains("not a number"));
+
+  Retype(gate, "4.5");
+  EXPECT_TRUE(run->isEnabled());
+  EXPECT_TRUE(gate->styleSheet().isEmpty());
+  EXPECT_DOUBLE_EQ(panel()->runOptions().joint.epipolar_threshold_px, 4.5);
+
+  // A range that ends before it starts marks the field that was changed.
+  auto* frames = qobject_cast<QComboBox*>(panel()->form()->field("frames"));
+  frames->setCurrentIndex(1);
+  Retype(field("range_first"), "30");
+  Retype(field("range_last"), "10");
+  EXPECT_FALSE(run->isEnabled());
+  EXPECT_FALSE(panel()->form()->fieldProblems("range_last").isEmpty());
+  Retype(field("range_last"), "35");
+  EXPECT_TRUE(run->isEnabled());
+  EXPECT_EQ(panel()->range().first, 30);
+  EXPECT_EQ(panel()->range().last, 35);
+
+  // A 3D motion model needs a metric rig.
+  StereoRig weak = fixture_.rig;
+  weak.weak = true;
+  document()->setRig(weak, "weak.yml");
+  EXPECT_FALSE(run->isEnabled());
+  EXPECT_FALSE(panel()->form()->fieldProblems("kinetic_model").isEmpty());
+}
+
+TEST_F(RunTest, RangeRerunKeepsVerifiedTracksAndPointsOutsideTheRange) {
+  TrackSet tracks = fixture_.tracks;
+  for (TrackPoint& point : tracks.Find(4)->points) point.flags |= kFlagVerified;
+  document()->loadTracks(tracks);
+  RangeRerunOptions range;
+  range.first = 10;
+  range.last = 25;
+  QSignalSpy finished(runs(), &RunActions::runFinished);
+  ASSERT_TRUE(
+      runs()->startReconstruction(ReconstructionRunOptions(), range, false, DetectionOptions()));
+  ASSERT_TRUE(finished.wait(60000));
+  ASSERT_EQ(finished.front().front().value<swarmtrack::RunStatus>(), RunStatus::kSuccess);
+  const TrackSet& after = document()->tracks();
+  ASSERT_NE(after.Find(4), nullptr);
+  EXPECT_EQ(*after.Find(4), *tracks.Find(4));
+  for (const Track& track : tracks.tracks()) {
+    if (track.id == 4) continue;
+    const Track* kept = after.Find(track.id);
+    ASSERT_NE(kept, nullptr) << "track " << track.id;
+    for (const TrackPoint& point : kept->points) {
+      EXPECT_TRUE(point.frame < 10 || point.frame > 25);
+      EXPECT_EQ(point, *track.At(point.frame));
+    }
+  }
+  // The new tracks lie in the range and never use track 4's detections.
+  int new_tracks = 0;
+  for (const Track& track : after.tracks()) {
+    if (track.id < kTracks) continue;
+    ++new_tracks;
+    EXPECT_GE(track.FirstFrame(), 10);
+    EXPECT_LE(track.LastFrame(), 25);
+    for (const TrackPoint& point : track.points) {
+      const TrackPoint* verified = tracks.Find(4)->At(point.frame);
+      if (verified && point.left_index >= 0) {
+        EXPECT_NE(point.left_index, verified->left_index);
+      }
+    }
+  }
+  EXPECT_GE(new_tracks, kTracks - 1);
+}
+
+TEST(RunTitleTest, ASimulationFolderShowsTheResultAfterARunAndKeepsItsGroundTruth) {
+  SimulationOptions options;
+  options.num_objects = 8;
+  options.frames = 20;
+  options.seed = 2;
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  ASSERT_EQ(WriteSimulationFolder(dir.path().toStdString(), Simulate(options), options),
+            RunStatus::kSuccess);
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ASSERT_TRUE(window.openSimulationFolder(dir.path()));
+  EXPECT_TRUE(window.windowTitle().contains("ground truth"));
+  const TrackSet truth = window.document()->groundTruth();
+  ASSERT_FALSE(truth.empty());
+  QSignalSpy finished(window.runActions(), &RunActions::runFinished);
+  ASSERT_TRUE(window.runActions()->reconstructWithDefaults());
+  ASSERT_TRUE(finished.wait(60000));
+  EXPECT_FALSE(window.windowTitle().contains("ground truth")) << window.windowTitle().toStdString();
+  EXPECT_NE(window.document()->tracks(), truth);
+  EXPECT_EQ(window.document()->groundTruth(), truth);
+}
+
+TEST(RunDetectTest, DetectFillsTheDocumentsDetections) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  const GuiFixture fixture = MakeHelixFixture(6, 12, true);
+  LoadFixture(fixture, window.document());
+  window.document()->loadDetections(View::kLeft, {});
+  window.document()->loadDetections(View::kRight, {});
+  RunActions* runs = window.runActions();
+  QSignalSpy finished(runs, &RunActions::runFinished);
+  runs->detectAction()->trigger();
+  EXPECT_TRUE(runs->detectionDock()->isVisible());
+  QTest::mouseClick(runs->detectionPanel()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(finished.wait(60000));
+  ASSERT_EQ(finished.front().front().value<swarmtrack::RunStatus>(), RunStatus::kSuccess);
+  for (View view : {View::kLeft, View::kRight}) {
+    const DetectionSequence& found = window.document()->detections(view);
+    const DetectionSequence& truth = view == View::kLeft ? fixture.left : fixture.right;
+    ASSERT_EQ(found.frames.size(), truth.frames.size());
+    EXPECT_EQ(found.TotalCount(), truth.TotalCount());
+  }
+}
+
+}  // namespace
+}  // namespace swarmtrack
+
+int main(int argc, char** argv) {
+  swarmtrack::VtkViewWidget::SetUpDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("SwarmTrackTests");
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
