@@ -25,6 +25,7 @@
 #include <QElapsedTimer>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QMouseEvent>
 #include <QSplitter>
 #include <QTest>
 #include <benchmark/benchmark.h>
@@ -166,18 +167,41 @@ struct RotationScene {
     view.setUnits("m");
     view.resize(width, height);
     WaitUntilShown(&view);
+    drag_x_ = view.width() / 2;
   }
   ~RotationScene() {
     tracks.reset();
     rig.reset();
   }
 
-  // What the trackball style does on a drag step, then the widget's paint.
+  // Left-button drag events as Qt delivers them: the trackball style turns
+  // the camera (2 degrees per 8 px on an 800 px wide view) and asks for a
+  // render; the view draws its interactive level of detail meanwhile.
+  void Press() { SendMouse(QEvent::MouseButtonPress, Qt::LeftButton, Qt::LeftButton); }
+  void Drag() {
+    const int width = view.width();
+    step_ = drag_x_ + step_ > width * 3 / 4 || drag_x_ + step_ < width / 4 ? -step_ : step_;
+    drag_x_ += step_;
+    SendMouse(QEvent::MouseMove, Qt::NoButton, Qt::LeftButton);
+  }
+  void Release() { SendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, Qt::NoButton); }
+
+  // A camera change outside a drag: the still, full-detail picture.
   void Rotate() {
     view.renderer()->GetActiveCamera()->Azimuth(kAzimuthStepDegrees);
     view.renderer()->ResetCameraClippingRange();
     view.requestRender();
   }
+
+ private:
+  void SendMouse(QEvent::Type type, Qt::MouseButton button, Qt::MouseButtons buttons) {
+    const QPointF local(drag_x_, view.height() / 2.0);
+    QMouseEvent event(type, local, view.mapToGlobal(local), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(&view, &event);
+  }
+
+  int drag_x_ = 0;
+  int step_ = 8;
 };
 
 const SimulationResult& LargeSwarm() {
@@ -185,13 +209,37 @@ const SimulationResult& LargeSwarm() {
   return simulation;
 }
 
-// Full Qt frames through the event loop, as while dragging the mouse: VTK
-// render, blit into Qt's framebuffer, composition and swap.
+// Full Qt frames through the event loop while the user drags the camera:
+// VTK render, blit into Qt's framebuffer, composition and swap.
 void BM_Rotate3D(benchmark::State& state) {
   RotationScene scene(LargeSwarm(), static_cast<int>(state.range(0)),
                       static_cast<int>(state.range(1)));
   state.SetLabel(std::to_string(scene.tracks->lineCount()) + " polylines, " +
                  std::to_string(scene.tracks->sphereCount()) + " spheres");
+  PaintCounter paints;
+  paints.Watch(&scene.view);
+  scene.Press();
+  FrameClock clock;
+  for (auto _ : state) {
+    scene.Drag();
+    if (!paints.WaitForFrame()) state.SkipWithError("the 3D view was not repainted");
+  }
+  clock.Report(state);
+  scene.Release();
+  paints.WaitForFrame();
+}
+BENCHMARK(BM_Rotate3D)
+    ->Args({800, 600})
+    ->Args({1200, 900})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+// Full-detail frames after camera changes outside a drag (the picture the
+// view settles on when the mouse is released).
+void BM_Render3DStill(benchmark::State& state) {
+  RotationScene scene(LargeSwarm(), static_cast<int>(state.range(0)),
+                      static_cast<int>(state.range(1)));
   PaintCounter paints;
   paints.Watch(&scene.view);
   FrameClock clock;
@@ -201,15 +249,14 @@ void BM_Rotate3D(benchmark::State& state) {
   }
   clock.Report(state);
 }
-BENCHMARK(BM_Rotate3D)
+BENCHMARK(BM_Render3DStill)
     ->Args({800, 600})
-    ->Args({1200, 900})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
-// vtkRenderWindow::Render() alone, waited for with glFinish: the VTK part of
-// a frame.
+// vtkRenderWindow::Render() alone at full detail, waited for with glFinish:
+// the VTK part of a still frame.
 void BM_Rotate3DRenderOnly(benchmark::State& state) {
   RotationScene scene(LargeSwarm(), static_cast<int>(state.range(0)),
                       static_cast<int>(state.range(1)));

@@ -4,6 +4,7 @@ add_library(swarmtrack_widgets STATIC
   vtk_view_widget.cc
   vtk_gl_bridge.cc
   scene_view.cc
+  interactive_lod.cc
   document.cc
   document_commands.cc
   track_style.cc
@@ -33,3 +34,6 @@ target_link_libraries(swarmtrack_widgets PUBLIC
 vtk_module_autoinit(TARGETS swarmtrack_widgets MODULES ${VTK_LIBRARIES})
 
 swarmtrack_add_test(error_text_test.cc QT LIBS swarmtrack_widgets)
+
+swarmtrack_add_test(interactive_lod_test.cc LIBS swarmtrack_widgets)
+vtk_module_autoinit(TARGETS widgets_interactive_lod_test MODULES ${VTK_LIBRARIES})

@@ -71,6 +71,8 @@ SceneView::SceneView(QWidget* parent) : VtkViewWidget(parent) {
 
   setUnits(QString());
   setVolume(0, 0, 0, 1, 1, 1);
+  connect(this, &VtkViewWidget::interactionStarted, this, [this] { lod_.Begin(); });
+  connect(this, &VtkViewWidget::interactionFinished, this, [this] { lod_.End(); });
 }
 
 void SceneView::setUnits(const QString& units) {

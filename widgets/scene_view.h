@@ -1,5 +1,6 @@
 #pragma once
 
+#include "widgets/interactive_lod.h"
 #include "widgets/vtk_view_widget.h"
 
 #include <Eigen/Core>
@@ -59,6 +60,7 @@ class SceneView : public VtkViewWidget {
   std::array<double, 6> framed_bounds_{0, 1, 0, 1, 0, 1};
   bool refit_on_resize_ = true;
   QString units_;
+  InteractiveLod lod_{renderer()};  // lighter lines while the camera moves
   vtkSmartPointer<vtkActor> volume_actor_;
   vtkSmartPointer<vtkAxesActor> axes_actor_;
   vtkSmartPointer<vtkCubeAxesActor> cube_axes_;

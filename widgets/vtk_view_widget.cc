@@ -113,6 +113,12 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
   }
   interactor_->Initialize();
 
+  wheel_timer_.setSingleShot(true);
+  wheel_timer_.setInterval(300);
+  connect(&wheel_timer_, &QTimer::timeout, this, [this] {
+    if (QApplication::mouseButtons() == Qt::NoButton) setInteracting(false);
+  });
+
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(160, 120);
@@ -143,6 +149,17 @@ void VtkViewWidget::setInteractorStyle(vtkInteractorObserver* style) {
 void VtkViewWidget::requestRender() {
   needs_render_ = true;
   update();
+}
+
+void VtkViewWidget::setInteracting(bool interacting) {
+  if (interacting == interacting_) return;
+  interacting_ = interacting;
+  if (interacting) {
+    emit interactionStarted();
+  } else {
+    emit interactionFinished();
+    requestRender();
+  }
 }
 
 void VtkViewWidget::OnRenderWindowEvent(vtkObject*, unsigned long event_id, void* client_data,
@@ -251,6 +268,10 @@ void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
 
 void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
   setEventPosition(event->position(), event->modifiers());
+  if (event->buttons() == Qt::NoButton) {
+    wheel_timer_.stop();
+    setInteracting(false);
+  }
   switch (event->button()) {
     case Qt::LeftButton: {
       interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, event);
@@ -277,6 +298,8 @@ void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
                                  QApplication::startDragDistance()) {
     press_without_drag_ = false;
   }
+  // Before VTK moves the camera, so the moving frame is already the light one.
+  if (event->buttons() != Qt::NoButton) setInteracting(true);
   setEventPosition(event->position(), event->modifiers());
   interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, event);
 }
@@ -289,6 +312,8 @@ void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event) {
 }
 
 void VtkViewWidget::wheelEvent(QWheelEvent* event) {
+  setInteracting(true);
+  wheel_timer_.start();
   setEventPosition(event->position(), event->modifiers());
   if (event->angleDelta().y() > 0) {
     interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);

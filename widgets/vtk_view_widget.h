@@ -2,6 +2,7 @@
 
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
@@ -33,11 +34,18 @@ class VtkViewWidget : public QOpenGLWidget {
 
   // Schedules one VTK render on the next paint. Cheap; batch freely.
   void requestRender();
+  // True while the user moves the camera: a drag, or wheel steps in quick
+  // succession.
+  bool isInteracting() const { return interacting_; }
 
  signals:
   // A left click without a drag, in VTK display coordinates (pixels, y up,
   // device pixels) and in widget coordinates.
   void clicked(int display_x, int display_y, QPoint widget_position);
+  // The user started or stopped moving the camera. After the stop a full
+  // render is requested, so views may draw less while interacting.
+  void interactionStarted();
+  void interactionFinished();
 
  protected:
   void initializeGL() override;
@@ -56,6 +64,7 @@ class VtkViewWidget : public QOpenGLWidget {
 
  private:
   void cleanupGL();
+  void setInteracting(bool interacting);
   void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
   static void OnRenderWindowEvent(vtkObject* caller, unsigned long event_id, void* client_data,
                                   void* call_data);
@@ -71,6 +80,8 @@ class VtkViewWidget : public QOpenGLWidget {
   bool needs_render_ = true;
   bool in_paint_ = false;
   bool press_without_drag_ = false;
+  bool interacting_ = false;
+  QTimer wheel_timer_;  // ends a wheel interaction after a pause
   QPoint press_position_;
 };
 
