@@ -1,5 +1,7 @@
 #include "widgets/background_task.h"
 
+#include "widgets/error_text.h"
+
 #include <QMetaObject>
 #include <QThread>
 
@@ -29,7 +31,7 @@ bool BackgroundTask::start(Work work) {
     try {
       status = work([this](const Progress& p) { report(p); }, stop);
     } catch (const std::exception& exception) {
-      error = QString::fromStdString(exception.what());
+      error = ErrorText(exception);  // translated for the dialog that shows it
     }
     // Queued: the GUI thread sees the result after all earlier progress.
     QMetaObject::invokeMethod(

@@ -64,6 +64,11 @@ QString ErrorText(const Error& error, const QString& fallback_file) {
   return text;
 }
 
+QString ErrorText(const std::exception& error, const QString& fallback_file) {
+  if (const auto* core = dynamic_cast<const Error*>(&error)) return ErrorText(*core, fallback_file);
+  return QString::fromStdString(error.what());
+}
+
 QString StageText(const QString& stage) {
   if (stage == "background") {
     return QCoreApplication::translate("swarmtrack::StageText", "background estimation");

@@ -20,6 +20,9 @@ QString ErrorLocationText(const ErrorLocation& location, const QString& fallback
 // The summary, the location on its own line ("Location: ...") and the core
 // message ("Details: ..."), for error dialogs.
 QString ErrorText(const Error& error, const QString& fallback_file = {});
+// The same for any exception: a swarmtrack::Error as above, anything else
+// (std::bad_alloc, cv::Exception) as its what().
+QString ErrorText(const std::exception& error, const QString& fallback_file = {});
 
 // A progress stage of core (Progress::stage: "background", "detect",
 // "reconstruct", "render", "write") as a translated noun; unknown stages are

@@ -70,6 +70,13 @@ TEST(ErrorTextTest, UsesTheInstalledTranslator) {
             "READING OR WRITING THE FILE FAILED.\nLOCATION: a.csv, LINE 2\nDETAILS: disk full");
 }
 
+TEST(ErrorTextTest, AnyExceptionGivesText) {
+  const Error core(ErrorCode::kFileNotFound, "cannot open the file", ErrorLocation{"a.yml", 0, ""});
+  const std::exception& as_std = core;
+  EXPECT_EQ(ErrorText(as_std), ErrorText(core));
+  EXPECT_EQ(ErrorText(std::runtime_error("out of memory")), "out of memory");
+}
+
 TEST(ErrorTextTest, StagesOfCoreHaveNames) {
   EXPECT_EQ(StageText("detect"), "detection");
   EXPECT_EQ(StageText("render"), "rendering");
