@@ -1,10 +1,10 @@
 #include "app/cli/demo_steps.h"
 
+#include "core/evaluation/reconstruction_method.h"
 #include "core/io/error.h"
-#include "core/reconstruction/stereo_detection_source.h"
-#include "core/reconstruction/reconstruction_controller.h"
 
 #include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <unistd.h>
 
@@ -12,20 +12,25 @@ namespace swarmtrack::cli {
 
 TrackSet ReconstructDemo(const StereoRig& rig, const DetectionSequence& left,
                          const DetectionSequence& right, double* frames_per_second) {
-  DetectionSequenceSource source(left, right);
-  ReconstructionController reconstruction(rig, ReconstructionOptions(), &source);
   const bool terminal = isatty(STDERR_FILENO);
-  reconstruction.SetProgressCallback([terminal](const ReconstructionProgress& report) {
-    if (terminal) std::cerr << "\rreconstruct " << report.frame << "/" << report.total << "   ";
-  });
-  const RunStatus status = reconstruction.Run();
+  const auto start = std::chrono::steady_clock::now();
+  TrackSet tracks;
+  // The same call as the GUI's Reconstruct with default options.
+  const RunStatus status =
+      ReconstructDetections(rig, left, right, ReconstructionRunOptions(), &tracks,
+                            [terminal](const Progress& report) {
+                              if (terminal) {
+                                std::cerr << "\rreconstruct " << report.done << "/"
+                                          << report.total << "   ";
+                              }
+                            });
   if (terminal) std::cerr << "\r" << std::string(40, ' ') << "\r" << std::flush;
-  if (status == RunStatus::kFailed)
-    throw Error(ErrorCode::kInternal, reconstruction.error_message());
   if (status == RunStatus::kCancelled) throw Error(ErrorCode::kCancelled, "reconstruction stopped");
-  const ReconstructionStats& stats = reconstruction.stats();
-  *frames_per_second = stats.frames / std::max(stats.seconds, 1e-9);
-  return reconstruction.TakeTracks();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const size_t frames = std::max(left.frames.size(), right.frames.size());
+  *frames_per_second = static_cast<double>(frames) / std::max(seconds, 1e-9);
+  return tracks;
 }
 
 }  // namespace swarmtrack::cli

@@ -2,7 +2,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/detection_args.h"
 #include "core/calibration/rig_io.h"
-#include "core/evaluation/baselines.h"
+#include "core/evaluation/reconstruction_method.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/error.h"
@@ -202,9 +202,10 @@ int RunReconstructCommand(int argc, char** argv) {
   if (method != "joint") {
     const DetectionSequence left = video_input ? detected[0] : ReadDetectionsCsv(left_path);
     const DetectionSequence right = video_input ? detected[1] : ReadDetectionsCsv(right_path);
-    const TrackSet tracks = method == "rt"   ? ReconstructRt(left, right, rig, RtOptions())
-                            : method == "tr" ? ReconstructTr(left, right, rig, TrOptions())
-                                             : ReconstructTrs(left, right, rig, TrsOptions());
+    ReconstructionRunOptions run;  // the baselines with their defaults
+    run.method = *ParseReconstructionMethod(method);
+    TrackSet tracks;
+    ReconstructDetections(rig, left, right, run, &tracks);
     WriteTracksCsv(out_path, tracks);
     std::cout << "reconstructed " << tracks.size() << " tracks (" << method << ") -> " << out_path
               << "\n";
