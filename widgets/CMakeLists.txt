@@ -18,6 +18,10 @@ add_library(swarmtrack_widgets STATIC
   stereo_view_panel.cc
   rig_display.cc
   background_task.cc
+  background_recompute.cc
+  review_queue_model.cc
+  review_queue_panel.cc
+  evaluation_panel.cc
   options_form.cc
   detection_options_panel.cc
   reconstruction_options_panel.cc
