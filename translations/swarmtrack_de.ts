@@ -4,12 +4,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/proofreading_stage.cc" line="+91"/>
+        <location filename="../app/proofreading_stage.cc" line="+93"/>
         <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
         <translation>Identitätswechsel der Spuren %1 und %2 an Frame %3 (vorgemerkt)</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+37"/>
         <source>Delete frame %1 of track %2 (staged)</source>
         <translation>Frame %1 von Spur %2 löschen (vorgemerkt)</translation>
     </message>
@@ -3025,7 +3025,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::StageText</name>
     <message>
-        <location filename="../widgets/error_text.cc" line="+8"/>
+        <location filename="../widgets/error_text.cc" line="+13"/>
         <source>background estimation</source>
         <translation>Hintergrundschätzung</translation>
     </message>

@@ -4,12 +4,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/proofreading_stage.cc" line="+91"/>
+        <location filename="../app/proofreading_stage.cc" line="+93"/>
         <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
         <translation>轨迹 %1 与 %2 在第 %3 帧的身份互换（暂存）</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+37"/>
         <source>Delete frame %1 of track %2 (staged)</source>
         <translation>删除轨迹 %2 的第 %1 帧（暂存）</translation>
     </message>
@@ -2584,7 +2584,7 @@ Nothing was changed.</source>
     <message>
         <location line="+2"/>
         <source>Close approach</source>
-        <translation>近距离接近</translation>
+        <translation>近距离</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3010,7 +3010,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::StageText</name>
     <message>
-        <location filename="../widgets/error_text.cc" line="+8"/>
+        <location filename="../widgets/error_text.cc" line="+13"/>
         <source>background estimation</source>
         <translation>背景估计</translation>
     </message>
