@@ -7,6 +7,7 @@
 #include "app/project_options.h"
 #include "app/version.h"
 #include "widgets/document.h"
+#include "widgets/review_actions.h"
 #include "widgets/vtk_view_widget.h"
 
 #include <QAction>
@@ -67,6 +68,17 @@ int RunGui(int argc, char** argv) {
   parser.addOption(hover_track);
   QCommandLineOption statistics("statistics", "Raise the statistics dock.");
   parser.addOption(statistics);
+  QCommandLineOption tracks_file("tracks", "Open the tracks CSV <file> once data is open.", "file");
+  parser.addOption(tracks_file);
+  QCommandLineOption review("review", "Show the review queue and go to its first item.");
+  parser.addOption(review);
+  QCommandLineOption review_kind(
+      "review-kind", "With --review: go to the first item of <kind>, e.g. \"close approach\".",
+      "kind");
+  parser.addOption(review_kind);
+  QCommandLineOption evaluate("evaluate",
+                              "Show the evaluation and go to the first track with an error.");
+  parser.addOption(evaluate);
   QCommandLineOption reconstruct_demo(
       "reconstruct-demo",
       "Open the built-in demo and reconstruct it in the background (detection, then the joint "
@@ -158,8 +170,12 @@ int RunGui(int argc, char** argv) {
   if (parser.isSet(open_demo) || parser.isSet(reconstruct_demo)) {
     QObject::connect(&window, &MainWindow::demoOpened, &window,
                      [&window, &parser, &hover_track, &reconstruct_demo, reconstruct,
-                      take_screenshot, start_frame](bool ok) {
+                      &tracks_file, &review, &review_kind, &evaluate, take_screenshot,
+                      start_frame](bool ok) {
                        if (ok) window.document()->setCurrentFrame(start_frame);
+                       if (ok && parser.isSet(tracks_file)) {
+                         window.openTracks(parser.value(tracks_file));
+                       }
                        if (ok && parser.isSet(hover_track)) {
                          Document* document = window.document();
                          const Track* track =
@@ -177,6 +193,11 @@ int RunGui(int argc, char** argv) {
                        }
                        if (ok && parser.isSet(reconstruct_demo)) {
                          reconstruct();
+                       } else if (ok && parser.isSet(review)) {
+                         window.reviewActions()->reviewFirstItem(640, parser.value(review_kind),
+                                                                take_screenshot);
+                       } else if (ok && parser.isSet(evaluate)) {
+                         window.reviewActions()->evaluateFirstError(640, take_screenshot);
                        } else {
                          take_screenshot();
                        }

@@ -16,6 +16,7 @@
 #include "widgets/background_task.h"
 #include "widgets/document.h"
 #include "widgets/error_text.h"
+#include "widgets/review_actions.h"
 #include "widgets/rig_display.h"
 #include "widgets/scene_view.h"
 #include "widgets/statistics_panel.h"
@@ -72,6 +73,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createCentralWidgets();
   createDocks();
   createMenus();
+  // The review queue, next/previous suspicious and evaluation (issue 8).
+  review_actions_ = new ReviewActions(this, document_);
   // Tools > Detect and Reconstruct, run in the background (issue 7).
   run_actions_ = new RunActions(this, document_);
   connect(run_actions_, &RunActions::tracksReplaced, this, [this] {

@@ -21,6 +21,7 @@ class BackgroundTask;
 class Document;
 class EditActions;
 class ProjectActions;
+class ReviewActions;
 class RigDisplay;
 class RunActions;
 class SceneView;
@@ -48,6 +49,8 @@ class MainWindow : public QMainWindow {
   TimelinePanel* timeline() const { return timeline_; }
   TrackTablePanel* trackTable() const { return track_table_; }
   StatisticsPanel* statistics() const { return statistics_; }
+  // The Review and Evaluation docks and their actions.
+  ReviewActions* reviewActions() const { return review_actions_; }
   QDockWidget* statisticsDock() const { return statistics_dock_; }
   RunActions* runActions() const { return run_actions_; }
   EditActions* editActions() const { return edit_actions_; }
@@ -119,6 +122,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* table_dock_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
   QDockWidget* statistics_dock_ = nullptr;
+  ReviewActions* review_actions_ = nullptr;
   RunActions* run_actions_ = nullptr;
   // The simulation folder whose ground truth is shown as the tracks, until
   // a run's result replaces them.

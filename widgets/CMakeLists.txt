@@ -22,6 +22,7 @@ add_library(swarmtrack_widgets STATIC
   review_queue_model.cc
   review_queue_panel.cc
   evaluation_panel.cc
+  review_actions.cc
   options_form.cc
   detection_options_panel.cc
   reconstruction_options_panel.cc

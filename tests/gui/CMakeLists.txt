@@ -23,6 +23,9 @@ swarmtrack_add_test(document_test.cc QT LIBS swarmtrack_gui_fixture)
 swarmtrack_add_test(workspace_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_workspace_test MODULES ${VTK_LIBRARIES})
 
+swarmtrack_add_test(review_test.cc GL LIBS swarmtrack_app)
+vtk_module_autoinit(TARGETS gui_review_test MODULES ${VTK_LIBRARIES})
+
 swarmtrack_add_test(project_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_project_test MODULES ${VTK_LIBRARIES})
 # The recovery test starts the real program.
