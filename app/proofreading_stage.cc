@@ -11,6 +11,8 @@
 
 #include <QAction>
 #include <QCommandLineParser>
+#include <QDockWidget>
+#include <QSplitter>
 #include <QTimer>
 #include <QUndoStack>
 
@@ -38,32 +40,46 @@ struct Approach {
   double distance = std::numeric_limits<double>::infinity();
 };
 
-// The two tracks that come closest in the left image (yet stay two visible
-// markers), where an identity switch is most likely.
+// The two tracks that come closest in 3D (yet stay two visible markers in
+// the left image), where an identity switch is most likely.
 Approach ClosestApproach(const TrackSet& tracks) {
   Approach best;
   const FrameIndex last = tracks.MaxFrame();
   struct Mark {
     TrackId id;
     Eigen::Vector2d pixel;
+    Eigen::Vector3d position;
   };
   std::vector<Mark> marks;
   for (FrameIndex f = kContext; f + kContext <= last; ++f) {
     marks.clear();
     for (const Track& track : tracks.tracks()) {
       const TrackPoint* point = track.At(f);
-      if (point && point->HasLeft() && track.At(f - kContext) && track.At(f + kContext)) {
-        marks.push_back({track.id, point->left});
+      if (point && point->HasLeft() && point->HasPosition() && track.At(f - kContext) &&
+          track.At(f + kContext)) {
+        marks.push_back({track.id, point->left, point->position});
       }
     }
     for (size_t i = 0; i < marks.size(); ++i) {
       for (size_t j = i + 1; j < marks.size(); ++j) {
-        const double d = (marks[i].pixel - marks[j].pixel).norm();
-        if (d >= 6 && d < best.distance) best = {marks[i].id, marks[j].id, f, d};
+        const double d = (marks[i].position - marks[j].position).norm();
+        if (d < best.distance && (marks[i].pixel - marks[j].pixel).norm() >= 6) {
+          best = {marks[i].id, marks[j].id, f, d};
+        }
       }
     }
   }
   return best;
+}
+
+// The image views take most of the width; the track table steps aside.
+void WidenImageViews(MainWindow* window) {
+  for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+    if (window->dockWidgetArea(dock) == Qt::RightDockWidgetArea) dock->hide();
+  }
+  if (auto* splitter = window->findChild<QSplitter*>("CentralSplitter")) {
+    splitter->setSizes({1150, 450});
+  }
 }
 
 void StageSwap(MainWindow* window, bool fixed) {
@@ -81,12 +97,16 @@ void StageSwap(MainWindow* window, bool fixed) {
   document->setSelection({approach.a, approach.b});
   document->setCurrentFrame(from);
   if (fixed) window->findChild<QAction*>("SwapTracksAction")->trigger();
+  WidenImageViews(window);
   window->stereoViews()->setTrailLength(25);
-  document->setCurrentFrame(from + 8);
-  document->requestFocus({approach.a, approach.b});
+  document->setCurrentFrame(from + 6);
+  // Centred where the two tracks met, in each view.
   for (View view : {View::kLeft, View::kRight}) {
-    ImageView* image_view = window->stereoViews()->imageView(view);
-    image_view->matchView(4.0, image_view->mapToScene(image_view->viewport()->rect().center()));
+    const TrackPoint* a = document->tracks().Find(approach.a)->At(approach.frame);
+    const TrackPoint* b = document->tracks().Find(approach.b)->At(approach.frame);
+    const Eigen::Vector2d center =
+        view == View::kLeft ? 0.5 * (a->left + b->left) : 0.5 * (a->right + b->right);
+    window->stereoViews()->imageView(view)->matchView(3.0, QPointF(center.x(), center.y()));
   }
 }
 
@@ -109,6 +129,7 @@ void StageAddPoint(MainWindow* window) {
       new TrackEditCommand(document, DeletePoints(document->tracks(), id, frame, frame),
                            QObject::tr("Delete frame %1 of track %2 (staged)").arg(frame).arg(id)));
   document->setSelection({id});
+  WidenImageViews(window);
   window->findChild<QAction*>("AddPointAction")->trigger();
   window->editActions()->pointTool()->clickToAdd(View::kLeft,
                                                  QPointF(point.left.x(), point.left.y()), true);
