@@ -242,7 +242,7 @@
     <message>
         <location line="+3"/>
         <source>S&amp;wap Identities from Current Frame</source>
-        <translation>Identitäten ab aktuellem Frame &amp;tauschen</translation>
+        <translation>Identitäten ab aktuellem Frame t&amp;auschen</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -262,7 +262,7 @@
     <message>
         <location line="+4"/>
         <source>Mark &amp;Verified</source>
-        <translation>Als &amp;geprüft markieren</translation>
+        <translation>Als geprüft mar&amp;kieren</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -343,7 +343,7 @@
     <message>
         <location line="+3"/>
         <source>&amp;Go To</source>
-        <translation>&amp;Gehe zu</translation>
+        <translation>G&amp;ehe zu</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1213,7 +1213,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location line="+2"/>
         <source>Open &amp;Simulation Folder...</source>
-        <translation>&amp;Simulationsordner öffnen...</translation>
+        <translation>Si&amp;mulationsordner öffnen...</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1228,7 +1228,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location line="+4"/>
         <source>&amp;Save Tracks As...</source>
-        <translation>Spuren speichern &amp;unter...</translation>
+        <translation>Spuren speic&amp;hern unter...</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1381,7 +1381,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location line="+7"/>
         <source>Time &amp;Window</source>
-        <translation>&amp;Zeitfenster</translation>
+        <translation>Zeit&amp;fenster</translation>
     </message>
     <message>
         <location line="+4"/>

@@ -282,7 +282,7 @@
     <message>
         <location line="+3"/>
         <source>Interpolation &amp;Method</source>
-        <translation>插值方法(&amp;M)</translation>
+        <translation>插值方法(&amp;E)</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -343,7 +343,7 @@
     <message>
         <location line="+3"/>
         <source>&amp;Go To</source>
-        <translation>转到(&amp;G)</translation>
+        <translation>转到(&amp;O)</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1207,7 +1207,7 @@ Nothing was changed.</source>
     <message>
         <location line="+2"/>
         <source>Open &amp;Simulation Folder...</source>
-        <translation>打开模拟文件夹(&amp;S)...</translation>
+        <translation>打开模拟文件夹(&amp;M)...</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1217,12 +1217,12 @@ Nothing was changed.</source>
     <message>
         <location line="+3"/>
         <source>Open &amp;Recent</source>
-        <translation>最近打开(&amp;R)</translation>
+        <translation>最近打开(&amp;J)</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>&amp;Save Tracks As...</source>
-        <translation>轨迹另存为(&amp;S)...</translation>
+        <translation>轨迹另存为(&amp;V)...</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2516,7 +2516,7 @@ Nothing was changed.</source>
     <message>
         <location line="+17"/>
         <source>&amp;Review Queue</source>
-        <translation>审查队列(&amp;R)</translation>
+        <translation>审查队列(&amp;Q)</translation>
     </message>
     <message>
         <location line="+3"/>
