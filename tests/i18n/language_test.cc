@@ -105,6 +105,45 @@ TEST_F(LanguageTest, EveryMenuTitleIsTranslated) {
   }
 }
 
+// The accelerator of an entry: the letter after a single '&'.
+QChar Mnemonic(const QString& text) {
+  for (int i = 0; i + 1 < text.size(); ++i) {
+    if (text[i] != '&') continue;
+    if (text[i + 1] != '&') return text[i + 1].toLower();
+    ++i;  // "&&" is a literal '&'
+  }
+  return {};
+}
+
+// Entries of one menu that share an accelerator, e.g. "&Datei: s: A | B".
+QStringList AcceleratorClashes(const QString& path, const QList<QAction*>& actions) {
+  QStringList clashes;
+  QMap<QChar, QStringList> texts;
+  for (QAction* action : actions) {
+    if (action->isSeparator()) continue;
+    const QChar mnemonic = Mnemonic(action->text());
+    if (!mnemonic.isNull()) texts[mnemonic] << action->text();
+    if (action->menu()) {
+      clashes << AcceleratorClashes(path + " > " + action->text(), action->menu()->actions());
+    }
+  }
+  for (auto it = texts.begin(); it != texts.end(); ++it) {
+    if (it.value().size() > 1) clashes << path + ": " + it.key() + ": " + it.value().join(" | ");
+  }
+  return clashes;
+}
+
+// The translations choose their own accelerators: within one menu (and the
+// menu bar) no two entries share one.
+TEST_F(LanguageTest, TranslatedMenusHaveDistinctAccelerators) {
+  for (const char* language : {"de", "zh_CN"}) {
+    InstallTranslators(language);
+    MainWindow window;
+    const QStringList clashes = AcceleratorClashes(language, window.menuBar()->actions());
+    EXPECT_TRUE(clashes.isEmpty()) << clashes.join("\n").toStdString();
+  }
+}
+
 TEST_F(LanguageTest, QtsOwnTextsFollowWhenInstalled) {
   const QString qt_dir = QLibraryInfo::path(QLibraryInfo::TranslationsPath);
   if (!QFileInfo::exists(qt_dir + "/qtbase_de.qm")) {
