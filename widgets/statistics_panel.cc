@@ -111,6 +111,7 @@ void StatisticsPanel::rebuildLengths() {
   const double width = std::max(1.0, std::ceil(longest / static_cast<double>(kLengthBins)));
   std::vector<int> counts(kLengthBins, 0);
   for (const Track& track : document_->tracks().tracks()) {
+    if (track.empty()) continue;  // a track whose points were all deleted has no length
     const int bin = std::min(kLengthBins - 1, static_cast<int>((track.size() - 1) / width));
     ++counts[bin];
   }

@@ -271,7 +271,11 @@ TEST(BackgroundTask, AnExceptionBecomesAFailureWithItsMessage) {
   });
   ASSERT_TRUE(finished.wait(2000));
   EXPECT_EQ(finished.at(0).at(0).value<RunStatus>(), RunStatus::kFailed);
-  EXPECT_TRUE(finished.at(0).at(1).toString().contains("left.csv:7"));
+  // The message is ErrorText's: the problem, then where (file, line, key).
+  const QString message = finished.at(0).at(1).toString();
+  EXPECT_TRUE(message.contains("bad row")) << message.toStdString();
+  EXPECT_TRUE(message.contains("left.csv")) << message.toStdString();
+  EXPECT_TRUE(message.contains("line 7")) << message.toStdString();
 }
 
 TEST(StatisticsPanel, ChartsFollowTheData) {
@@ -302,6 +306,22 @@ TEST(StatisticsPanel, ChartsFollowTheData) {
   EXPECT_GT(median->at(5).y(), 0);
   document.loadTracks({});
   EXPECT_EQ(qobject_cast<QLineSeries*>(panel.countChart()->series().at(0))->at(6).y(), 0);
+}
+
+TEST(StatisticsPanel, ATrackWithoutPointsIsNotCounted) {
+  Document document;
+  LoadFixture(MakeHelixFixture(3, 10, false), &document);
+  TrackSet tracks = document.tracks();
+  Track empty;
+  empty.id = tracks.NextFreeId();
+  tracks.Add(empty);  // e.g. every point deleted in a range
+  document.loadTracks(tracks);
+  StatisticsPanel panel(&document);
+  auto* bars = qobject_cast<QBarSeries*>(panel.lengthChart()->series().at(0));
+  ASSERT_NE(bars, nullptr);
+  double total = 0;
+  for (int i = 0; i < bars->barSets().at(0)->count(); ++i) total += bars->barSets().at(0)->at(i);
+  EXPECT_EQ(total, 3);
 }
 
 TEST(PointGrid, FindsTheNearestPointWithinTheRadius) {
