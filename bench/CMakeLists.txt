@@ -19,3 +19,11 @@ if(SWARMTRACK_BUILD_GUI)
   vtk_module_autoinit(TARGETS bench_gui MODULES ${VTK_LIBRARIES})
 endif()
 
+# Edit latency in the main window (issue 8); run under xvfb-run, see
+# docs/benchmarks.md "Track edits".
+if(SWARMTRACK_BUILD_GUI)
+  add_executable(bench_gui_edits gui/edits_benchmark.cc)
+  swarmtrack_set_compile_options(bench_gui_edits)
+  target_link_libraries(bench_gui_edits PRIVATE swarmtrack_app Qt6::Test benchmark::benchmark)
+  vtk_module_autoinit(TARGETS bench_gui_edits MODULES ${VTK_LIBRARIES})
+endif()
