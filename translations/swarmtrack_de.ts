@@ -3083,7 +3083,7 @@ Es wurde nichts geändert.</translation>
         <translation>Anzahlen</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+52"/>
         <source>Tracks</source>
         <translation>Spuren</translation>
     </message>

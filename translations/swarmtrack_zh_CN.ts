@@ -3068,7 +3068,7 @@ Nothing was changed.</source>
         <translation>数量</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+52"/>
         <source>Tracks</source>
         <translation>轨迹</translation>
     </message>
