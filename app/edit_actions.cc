@@ -142,7 +142,7 @@ void EditActions::createEditMenu() {
 
 void EditActions::createTracksMenu() {
   QMenu* tools = MenuNamed(window_, "ToolsMenu");
-  tracks_menu_ = new QMenu(tr("&Tracks"), window_->menuBar());
+  tracks_menu_ = new QMenu(tr("T&racks"), window_->menuBar());
   tracks_menu_->setObjectName("TracksMenu");
   window_->menuBar()->insertMenu(tools ? tools->menuAction() : nullptr, tracks_menu_);
   QMenu* menu = tracks_menu_;
@@ -182,7 +182,7 @@ void EditActions::createTracksMenu() {
       tr("Fill the selected track's gap around the current frame with the chosen method"));
   connect(interpolate_, &QAction::triggered, this,
           [this] { interpolateSelectedGap(interpolationMethod()); });
-  QMenu* methods = menu->addMenu(tr("Interpolation &Method"));
+  QMenu* methods = menu->addMenu(tr("Interpolation Me&thod"));
   methods->setObjectName("InterpolationMethodMenu");
   method_group_ = new QActionGroup(this);
   for (auto [text, name, method] :
@@ -227,7 +227,7 @@ void EditActions::createTracksMenu() {
   new_track_->setStatusTip(tr("The next point you add starts a new track"));
   connect(new_track_, &QAction::triggered, point_tool_, &PointEditTool::startNewTrack);
 
-  QMenu* go = menu->addMenu(tr("&Go To"));
+  QMenu* go = menu->addMenu(tr("Go T&o"));
   go->setObjectName("TrackNavigationMenu");
   QAction* next_frame =
       addAction(go, tr("Next Frame"), "GroundTruthNextFrameAction", QKeySequence(Qt::Key_F));

@@ -2,9 +2,9 @@
 
 #include "app/language.h"
 #include "app/main_window.h"
-#include "app/run_actions.h"
 #include "app/proofreading_stage.h"
 #include "app/project_options.h"
+#include "app/run_actions.h"
 #include "app/version.h"
 #include "widgets/document.h"
 #include "widgets/review_actions.h"
@@ -68,6 +68,7 @@ int RunGui(int argc, char** argv) {
   parser.addOption(hover_track);
   QCommandLineOption statistics("statistics", "Raise the statistics dock.");
   parser.addOption(statistics);
+  AddProofreadingOptions(&parser);
   QCommandLineOption tracks_file("tracks", "Open the tracks CSV <file> once data is open.", "file");
   parser.addOption(tracks_file);
   QCommandLineOption review("review", "Show the review queue and go to its first item.");
@@ -89,7 +90,6 @@ int RunGui(int argc, char** argv) {
                              "<percent> % of the frames are reconstructed, then cancel and quit.",
                              "percent");
   parser.addOption(mid_run);
-  AddProofreadingOptions(&parser);
   QCommandLineOption language_option(
       "lang", "Use the interface language <name> for this run: en, de or zh_CN.", "name");
   parser.addOption(language_option);

@@ -1,10 +1,10 @@
 #include "app/main_window.h"
 
-#include "app/main_toolbar.h"
-#include "app/project_actions.h"
-#include "app/preferences_dialog.h"
-#include "app/resources_init.h"
 #include "app/edit_actions.h"
+#include "app/main_toolbar.h"
+#include "app/preferences_dialog.h"
+#include "app/project_actions.h"
+#include "app/resources_init.h"
 #include "app/run_actions.h"
 #include "app/version.h"
 #include "core/calibration/rig_io.h"
@@ -73,8 +73,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createCentralWidgets();
   createDocks();
   createMenus();
-  // The review queue, next/previous suspicious and evaluation (issue 8).
-  review_actions_ = new ReviewActions(this, document_);
   // Tools > Detect and Reconstruct, run in the background (issue 7).
   run_actions_ = new RunActions(this, document_);
   connect(run_actions_, &RunActions::tracksReplaced, this, [this] {
@@ -83,6 +81,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     truth_folder_.clear();
     updateWindowTitle();
   });
+  // The review queue, next/previous suspicious and evaluation (issue 8).
+  review_actions_ = new ReviewActions(this, document_);
   // Undo/Redo, the Tracks menu, point editing (issue 8).
   edit_actions_ = new EditActions(this, document_, stereo_views_);
   connect(document_, &Document::currentFrameChanged, this, &MainWindow::updateStatus);
@@ -107,8 +107,7 @@ MainWindow::~MainWindow() {
   // The undo stack emits cleanChanged() when it is destroyed with edits on it,
   // after this part of the window is gone.
   disconnect(document_->undoStack(), nullptr, this, nullptr);
-  // It watches the undo stack, which emits cleanChanged() when it is destroyed
-  // with edits on it; and it removes the recovery files (a clean exit).
+  // It watches the undo stack too and removes the recovery files (a clean exit).
   delete project_actions_;
   project_actions_ = nullptr;
   // The adapters hold VTK actors of the scene view: remove them first.
@@ -196,16 +195,16 @@ void MainWindow::createMenus() {
   demo->setToolTip(
       tr("A simulated swarm of 150 objects over 200 frames, with its calibration "
          "and ground truth; generated on first use"));
-  file_menu->addAction(tr("Open &Simulation Folder..."), this, [this] {
+  file_menu->addAction(tr("Open Si&mulation Folder..."), this, [this] {
     if (!project_actions_->maybeSaveChanges()) return;
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Simulation Folder"));
     if (!dir.isEmpty()) openSimulationFolder(dir);
   });
-  recent_menu_ = file_menu->addMenu(tr("Open &Recent"));
+  recent_menu_ = file_menu->addMenu(tr("O&pen Recent"));
   recent_menu_->setObjectName("RecentMenu");
   rebuildRecentMenu();
   file_menu->addSeparator();
-  file_menu->addAction(tr("&Save Tracks As..."), this, [this] {
+  file_menu->addAction(tr("Save Trac&ks As..."), this, [this] {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save Tracks"), {}, tr("Tracks CSV (*.csv)"));
     if (path.isEmpty()) return;
@@ -370,11 +369,12 @@ void MainWindow::updateWindowTitle() {
   const QString name = project_name_.isEmpty() ? tr("Untitled") : project_name_;
   setWindowTitle(tr("%1[*] - SwarmTrack").arg(name));
   setWindowModified(project_actions_ ? project_actions_->isModified()
-                                    : !document_->undoStack()->isClean());
+                                     : !document_->undoStack()->isClean());
 }
 
 void MainWindow::setProjectName(const QString& name) {
   project_name_ = name;
+  truth_folder_.clear();
   updateWindowTitle();
 }
 
@@ -543,7 +543,8 @@ void MainWindow::openDemo() {
                    double seconds_left) {
             dialog->setMaximum(static_cast<int>(total));
             dialog->setValue(static_cast<int>(done));
-            QString text = tr("Generating the demo: %1 %2 of %3").arg(StageText(stage)).arg(done).arg(total);
+            QString text =
+                tr("Generating the demo: %1 %2 of %3").arg(StageText(stage)).arg(done).arg(total);
             if (seconds_left >= 0) text += tr(" (%1 s left)").arg(qRound(seconds_left));
             dialog->setLabelText(text);
           });
@@ -624,10 +625,13 @@ void MainWindow::addRecentFile(const QString& kind, const QString& path) {
 void MainWindow::rebuildRecentMenu() {
   recent_menu_->clear();
   const QStringList entries = QSettings().value(kRecentKey).toStringList();
-  const QMap<QString, QString> kind_names = {
-      {"project", tr("project")},                 {"calibration", tr("calibration")},         {"simulation", tr("simulation")},
-      {"tracks", tr("tracks")},                   {"truth", tr("ground truth")},
-      {"left-detections", tr("left detections")}, {"right-detections", tr("right detections")}};
+  const QMap<QString, QString> kind_names = {{"project", tr("project")},
+                                             {"calibration", tr("calibration")},
+                                             {"simulation", tr("simulation")},
+                                             {"tracks", tr("tracks")},
+                                             {"truth", tr("ground truth")},
+                                             {"left-detections", tr("left detections")},
+                                             {"right-detections", tr("right detections")}};
   for (const QString& entry : entries) {
     const QString kind = entry.section('|', 0, 0);
     const QString path = entry.section('|', 1);

@@ -19,8 +19,8 @@ namespace swarmtrack {
 
 class BackgroundTask;
 class Document;
-class EditActions;
 class ProjectActions;
+class EditActions;
 class ReviewActions;
 class RigDisplay;
 class RunActions;
@@ -122,15 +122,15 @@ class MainWindow : public QMainWindow {
   QDockWidget* table_dock_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
   QDockWidget* statistics_dock_ = nullptr;
-  ReviewActions* review_actions_ = nullptr;
   RunActions* run_actions_ = nullptr;
   // The simulation folder whose ground truth is shown as the tracks, until
   // a run's result replaces them.
   QString truth_folder_;
+  ReviewActions* review_actions_ = nullptr;
   EditActions* edit_actions_ = nullptr;
+  ProjectActions* project_actions_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QString project_name_;
-  ProjectActions* project_actions_ = nullptr;
   BackgroundTask* demo_task_ = nullptr;
   QPointer<QProgressDialog> demo_dialog_;
 };

@@ -9,6 +9,7 @@
 #include "core/project/options_json.h"
 #include "core/tracks/tracks_csv.h"
 #include "widgets/document.h"
+#include "widgets/error_text.h"
 #include "widgets/scene_view.h"
 
 #include <QAction>
@@ -42,7 +43,8 @@ constexpr const char* kLockName = "session.lock";
 std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
 QString FromPath(const std::string& path) { return QFile::decodeName(path.c_str()); }
 
-QString ErrorMessage(const std::exception& error) { return QString::fromStdString(error.what()); }
+// The translated problem, its location and the core's detail (ErrorText).
+QString ErrorMessage(const std::exception& error) { return ErrorText(error); }
 
 }  // namespace
 

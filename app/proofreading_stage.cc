@@ -11,6 +11,7 @@
 
 #include <QAction>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QSplitter>
 #include <QTimer>
@@ -88,12 +89,13 @@ void StageSwap(MainWindow* window, bool fixed) {
   if (approach.a < 0) return;
   // The tracker's mistake, made as an edit so that the history shows it.
   const FrameIndex from = approach.frame + 1;
-  document->undoStack()->push(
-      new TrackEditCommand(document, SwapTracks(document->tracks(), approach.a, approach.b, from),
-                           QObject::tr("Identity switch of tracks %1 and %2 at frame %3 (staged)")
-                               .arg(approach.a)
-                               .arg(approach.b)
-                               .arg(from)));
+  document->undoStack()->push(new TrackEditCommand(
+      document, SwapTracks(document->tracks(), approach.a, approach.b, from),
+      QCoreApplication::translate("swarmtrack::ProofreadingStage",
+                                  "Identity switch of tracks %1 and %2 at frame %3 (staged)")
+          .arg(approach.a)
+          .arg(approach.b)
+          .arg(from)));
   document->setSelection({approach.a, approach.b});
   document->setCurrentFrame(from);
   if (fixed) window->findChild<QAction*>("SwapTracksAction")->trigger();
@@ -127,7 +129,10 @@ void StageAddPoint(MainWindow* window) {
   const TrackPoint point = *chosen->At(frame);
   document->undoStack()->push(
       new TrackEditCommand(document, DeletePoints(document->tracks(), id, frame, frame),
-                           QObject::tr("Delete frame %1 of track %2 (staged)").arg(frame).arg(id)));
+                           QCoreApplication::translate("swarmtrack::ProofreadingStage",
+                                                       "Delete frame %1 of track %2 (staged)")
+                               .arg(frame)
+                               .arg(id)));
   document->setSelection({id});
   WidenImageViews(window);
   window->findChild<QAction*>("AddPointAction")->trigger();

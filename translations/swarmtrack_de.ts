@@ -2,19 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
-    <name>QObject</name>
-    <message>
-        <location filename="../app/proofreading_stage.cc" line="+93"/>
-        <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
-        <translation>Identitätswechsel der Spuren %1 und %2 an Frame %3 (vorgemerkt)</translation>
-    </message>
-    <message>
-        <location line="+37"/>
-        <source>Delete frame %1 of track %2 (staged)</source>
-        <translation>Frame %1 von Spur %2 löschen (vorgemerkt)</translation>
-    </message>
-</context>
-<context>
     <name>swarmtrack::DetectionOptionsPanel</name>
     <message>
         <location filename="../widgets/detection_options_panel.cc" line="+10"/>
@@ -216,7 +203,7 @@
     </message>
     <message>
         <location line="+11"/>
-        <source>&amp;Tracks</source>
+        <source>T&amp;racks</source>
         <translation>S&amp;puren</translation>
     </message>
     <message>
@@ -281,7 +268,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>Interpolation &amp;Method</source>
+        <source>Interpolation Me&amp;thod</source>
         <translation>Interpolations&amp;methode</translation>
     </message>
     <message>
@@ -342,7 +329,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>&amp;Go To</source>
+        <source>Go T&amp;o</source>
         <translation>G&amp;ehe zu</translation>
     </message>
     <message>
@@ -731,7 +718,7 @@ Wo beide einen Punkt haben:</translation>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="+200"/>
+        <location filename="../widgets/evaluation_panel.cc" line="+201"/>
         <source>Load Ground Truth...</source>
         <translation>Ground Truth laden...</translation>
     </message>
@@ -911,12 +898,7 @@ Wo beide einen Punkt haben:</translation>
         <translation>Die Werte beruhen auf den letzten gültigen Optionen: %1</translation>
     </message>
     <message>
-        <location line="+40"/>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+39"/>
         <source>Could not load the ground truth: %1</source>
         <translation>Ground Truth konnte nicht geladen werden: %1</translation>
     </message>
@@ -1212,7 +1194,7 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Open &amp;Simulation Folder...</source>
+        <source>Open Si&amp;mulation Folder...</source>
         <translation>Si&amp;mulationsordner öffnen...</translation>
     </message>
     <message>
@@ -1222,12 +1204,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Open &amp;Recent</source>
+        <source>O&amp;pen Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>&amp;Save Tracks As...</source>
+        <source>Save Trac&amp;ks As...</source>
         <translation>Spuren speic&amp;hern unter...</translation>
     </message>
     <message>
@@ -1852,7 +1834,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message>
-        <location filename="../app/project_actions.cc" line="+76"/>
+        <location filename="../app/project_actions.cc" line="+78"/>
         <source>&amp;Open Project...</source>
         <translation>Projekt ö&amp;ffnen...</translation>
     </message>
@@ -2131,6 +2113,19 @@ Es wurde nichts geändert.</translation>
         <location line="+15"/>
         <source>Restored the unsaved work from %1.</source>
         <translation>Ungespeicherte Arbeit aus %1 wiederhergestellt.</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ProofreadingStage</name>
+    <message>
+        <location filename="../app/proofreading_stage.cc" line="+94"/>
+        <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
+        <translation>Identitätswechsel der Spuren %1 und %2 an Frame %3 (vorgemerkt)</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Delete frame %1 of track %2 (staged)</source>
+        <translation>Frame %1 von Spur %2 löschen (vorgemerkt)</translation>
     </message>
 </context>
 <context>
@@ -2526,7 +2521,7 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+17"/>
-        <source>&amp;Review Queue</source>
+        <source>Re&amp;view Queue</source>
         <translation>&amp;Prüfliste</translation>
     </message>
     <message>
@@ -3216,7 +3211,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="-491"/>
+        <location filename="../widgets/evaluation_panel.cc" line="-489"/>
         <source>Complete</source>
         <translation>Vollständig</translation>
     </message>

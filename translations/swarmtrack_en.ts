@@ -31,7 +31,7 @@
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/evaluation_panel.cc" line="+496"/>
+        <location filename="../widgets/evaluation_panel.cc" line="+495"/>
         <source>Ground truth: %n track(s)</source>
         <translation>
             <numerusform>Ground truth: %n track</numerusform>
@@ -93,7 +93,7 @@
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message numerus="yes">
-        <location filename="../app/project_actions.cc" line="+442"/>
+        <location filename="../app/project_actions.cc" line="+444"/>
         <source>Imported %n track(s) from %1.</source>
         <translation>
             <numerusform>Imported %n track from %1.</numerusform>

@@ -2,19 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
-    <name>QObject</name>
-    <message>
-        <location filename="../app/proofreading_stage.cc" line="+93"/>
-        <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
-        <translation>轨迹 %1 与 %2 在第 %3 帧的身份互换（暂存）</translation>
-    </message>
-    <message>
-        <location line="+37"/>
-        <source>Delete frame %1 of track %2 (staged)</source>
-        <translation>删除轨迹 %2 的第 %1 帧（暂存）</translation>
-    </message>
-</context>
-<context>
     <name>swarmtrack::DetectionOptionsPanel</name>
     <message>
         <location filename="../widgets/detection_options_panel.cc" line="+10"/>
@@ -216,7 +203,7 @@
     </message>
     <message>
         <location line="+11"/>
-        <source>&amp;Tracks</source>
+        <source>T&amp;racks</source>
         <translation>轨迹(&amp;K)</translation>
     </message>
     <message>
@@ -281,7 +268,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>Interpolation &amp;Method</source>
+        <source>Interpolation Me&amp;thod</source>
         <translation>插值方法(&amp;E)</translation>
     </message>
     <message>
@@ -342,7 +329,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>&amp;Go To</source>
+        <source>Go T&amp;o</source>
         <translation>转到(&amp;O)</translation>
     </message>
     <message>
@@ -728,7 +715,7 @@ Where both have a point:</source>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="+200"/>
+        <location filename="../widgets/evaluation_panel.cc" line="+201"/>
         <source>Load Ground Truth...</source>
         <translation>加载真值...</translation>
     </message>
@@ -908,12 +895,7 @@ Where both have a point:</source>
         <translation>数值沿用上次有效的选项：%1</translation>
     </message>
     <message>
-        <location line="+40"/>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+39"/>
         <source>Could not load the ground truth: %1</source>
         <translation>无法加载真值：%1</translation>
     </message>
@@ -1206,7 +1188,7 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+2"/>
-        <source>Open &amp;Simulation Folder...</source>
+        <source>Open Si&amp;mulation Folder...</source>
         <translation>打开模拟文件夹(&amp;M)...</translation>
     </message>
     <message>
@@ -1216,12 +1198,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+3"/>
-        <source>Open &amp;Recent</source>
+        <source>O&amp;pen Recent</source>
         <translation>最近打开(&amp;J)</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>&amp;Save Tracks As...</source>
+        <source>Save Trac&amp;ks As...</source>
         <translation>轨迹另存为(&amp;V)...</translation>
     </message>
     <message>
@@ -1842,7 +1824,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message>
-        <location filename="../app/project_actions.cc" line="+76"/>
+        <location filename="../app/project_actions.cc" line="+78"/>
         <source>&amp;Open Project...</source>
         <translation>打开项目(&amp;O)...</translation>
     </message>
@@ -2120,6 +2102,19 @@ Nothing was changed.</source>
         <location line="+15"/>
         <source>Restored the unsaved work from %1.</source>
         <translation>已从 %1 恢复未保存的工作。</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ProofreadingStage</name>
+    <message>
+        <location filename="../app/proofreading_stage.cc" line="+94"/>
+        <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
+        <translation>轨迹 %1 与 %2 在第 %3 帧的身份互换（暂存）</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Delete frame %1 of track %2 (staged)</source>
+        <translation>删除轨迹 %2 的第 %1 帧（暂存）</translation>
     </message>
 </context>
 <context>
@@ -2515,7 +2510,7 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+17"/>
-        <source>&amp;Review Queue</source>
+        <source>Re&amp;view Queue</source>
         <translation>审查队列(&amp;Q)</translation>
     </message>
     <message>
@@ -3201,7 +3196,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="-491"/>
+        <location filename="../widgets/evaluation_panel.cc" line="-489"/>
         <source>Complete</source>
         <translation>完整</translation>
     </message>

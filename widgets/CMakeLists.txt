@@ -18,15 +18,15 @@ add_library(swarmtrack_widgets STATIC
   stereo_view_panel.cc
   rig_display.cc
   background_task.cc
+  options_form.cc
+  detection_options_panel.cc
+  reconstruction_options_panel.cc
+  run_progress_widget.cc
   background_recompute.cc
   review_queue_model.cc
   review_queue_panel.cc
   evaluation_panel.cc
   review_actions.cc
-  options_form.cc
-  detection_options_panel.cc
-  reconstruction_options_panel.cc
-  run_progress_widget.cc
   statistics_panel.cc
   point_edit_tool.cc
   error_text.cc)

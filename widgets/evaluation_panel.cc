@@ -3,6 +3,7 @@
 #include "core/io/error.h"
 #include "widgets/background_recompute.h"
 #include "widgets/document.h"
+#include "widgets/error_text.h"
 
 #include <QCheckBox>
 #include <QColor>
@@ -460,9 +461,7 @@ bool EvaluationPanel::loadGroundTruth(const QString& path) {
   try {
     truth = ReadTracksForEvaluation(QFile::encodeName(path).toStdString());
   } catch (const std::exception& error) {
-    QString problem = QString::fromStdString(error.what());
-    const auto* located = dynamic_cast<const Error*>(&error);
-    if (!located || located->location().file.empty()) problem = tr("%1: %2").arg(path, problem);
+    const QString problem = ErrorText(error, path);
     status_label_->setText(tr("Could not load the ground truth: %1").arg(problem));
     // Window-modal and non-blocking, like the main window's errors.
     auto* box = new QMessageBox(QMessageBox::Critical, tr("Could not load the ground truth"),

@@ -64,7 +64,7 @@ ReviewActions::ReviewActions(QMainWindow* window, Document* document)
   }
   evaluation_dock_->hide();
 
-  review_queue_action_ = new QAction(tr("&Review Queue"), this);
+  review_queue_action_ = new QAction(tr("Re&view Queue"), this);
   review_queue_action_->setObjectName("ReviewQueueAction");
   review_queue_action_->setCheckable(true);
   review_queue_action_->setToolTip(tr("Show the ranked queue of suspicious places"));

@@ -26,15 +26,15 @@ vtk_module_autoinit(TARGETS gui_workspace_test MODULES ${VTK_LIBRARIES})
 swarmtrack_add_test(review_test.cc GL LIBS swarmtrack_app)
 vtk_module_autoinit(TARGETS gui_review_test MODULES ${VTK_LIBRARIES})
 
+swarmtrack_add_test(run_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_run_test MODULES ${VTK_LIBRARIES})
+
+swarmtrack_add_test(proofreading_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_proofreading_test MODULES ${VTK_LIBRARIES})
+
 swarmtrack_add_test(project_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_project_test MODULES ${VTK_LIBRARIES})
 # The recovery test starts the real program.
 target_compile_definitions(gui_project_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(gui_project_test swarmtrack)
-
-swarmtrack_add_test(proofreading_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
-vtk_module_autoinit(TARGETS gui_proofreading_test MODULES ${VTK_LIBRARIES})
-
-swarmtrack_add_test(run_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
-vtk_module_autoinit(TARGETS gui_run_test MODULES ${VTK_LIBRARIES})

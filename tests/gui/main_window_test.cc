@@ -69,7 +69,7 @@ TEST(MainWindow, HasTheStandardMenus) {
   MainWindow window;
   QStringList titles;
   for (QAction* action : window.menuBar()->actions()) titles << action->text();
-  EXPECT_EQ(titles, (QStringList{"&File", "&Edit", "&View", "&Tools", "&Help"}));
+  EXPECT_EQ(titles, (QStringList{"&File", "&Edit", "&View", "T&racks", "&Tools", "&Help"}));
   EXPECT_TRUE(MainWindow::versionReport().contains("VTK 9."));
   EXPECT_TRUE(MainWindow::versionReport().contains("OpenCV 4."));
 }

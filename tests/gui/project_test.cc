@@ -181,7 +181,8 @@ TEST_F(ProjectGuiTest, NewerVersionIsRefusedAndNothingChanges) {
   WriteText(Path("broken.csv"), "track_id,frame,x,y,z\n0,0,1,2,3\n0,oops,1,2,3\n");
   WriteProject(ToPath(Path("broken.swarmproj")), project);
   EXPECT_FALSE(window->projectActions()->openProjectFile(Path("broken.swarmproj")));
-  EXPECT_TRUE(TakeErrorText(window.get()).contains("broken.csv:3")) << "line number expected";
+  EXPECT_TRUE(TakeErrorText(window.get()).contains("broken.csv, line 3"))
+      << "file and line number expected";
   EXPECT_EQ(window->document()->tracks(), before);
 }
 
@@ -276,11 +277,11 @@ TEST_F(ProjectGuiTest, MalformedImportChangesNothing) {
 
   WriteText(Path("bad.csv"), "track_id,frame,x,y,z\n0,0,0.1,0.2,0.3\n0,1,0.1,zz,0.3\n");
   EXPECT_FALSE(actions->importTracks(Path("bad.csv"), TracksFormat::kCsv));
-  EXPECT_TRUE(TakeErrorText(window.get()).contains(":3")) << "the line number";
+  EXPECT_TRUE(TakeErrorText(window.get()).contains("line 3")) << "the line number";
 
   WriteText(Path("bad_xyzpts.csv"), "pt1_X,pt1_Y,pt1_Z\n0.1,0.2,0.3\nNaN,NaN,NaN\n0.1,0.2\n");
   EXPECT_FALSE(actions->importTracks(Path("bad_xyzpts.csv"), TracksFormat::kXyzpts));
-  EXPECT_TRUE(TakeErrorText(window.get()).contains(":4"));
+  EXPECT_TRUE(TakeErrorText(window.get()).contains("line 4"));
 
   WriteText(Path("bad_xypts.csv"), "pt1_cam1_X,pt1_cam1_Y,pt1_cam2_X\n1,2,3\n");
   EXPECT_FALSE(actions->importTracks(Path("bad_xypts.csv"), TracksFormat::kXypts));

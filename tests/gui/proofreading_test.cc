@@ -116,7 +116,7 @@ TEST_F(Proofreading, MenusCarryTheSharedActionNamesAndShortcuts) {
   // The Tracks menu sits between View and Tools.
   QStringList titles;
   for (QAction* menu : window_->menuBar()->actions()) titles << menu->text();
-  const int tracks_at = titles.indexOf(QObject::tr("&Tracks"));
+  const int tracks_at = titles.indexOf(QObject::tr("T&racks"));
   ASSERT_GE(tracks_at, 1) << titles.join(",").toStdString();
   EXPECT_EQ(titles[tracks_at - 1], QObject::tr("&View"));
   // Nothing selected: the selection-bound edits are off.
