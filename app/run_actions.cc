@@ -4,6 +4,7 @@
 #include "core/detection/detection_controller.h"
 #include "core/io/error.h"
 #include "core/io/video_source.h"
+#include "core/project/options_json.h"
 #include "widgets/background_task.h"
 #include "widgets/detection_options_panel.h"
 #include "widgets/document.h"
@@ -19,6 +20,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScopedValueRollback>
 #include <QStatusBar>
 
 #include <memory>
@@ -103,6 +105,10 @@ RunActions::RunActions(QMainWindow* window, Document* document)
   connect(detect_action_, &QAction::triggered, this, [this] { showPanel(detection_dock_); });
   connect(reconstruct_action_, &QAction::triggered, this,
           [this] { showPanel(reconstruction_dock_); });
+  pullParameters();
+  connect(detection_panel_->form(), &OptionsForm::edited, this, &RunActions::pushParameters);
+  connect(reconstruction_panel_->form(), &OptionsForm::edited, this, &RunActions::pushParameters);
+  connect(document_, &Document::parametersChanged, this, &RunActions::pullParameters);
   connect(detection_panel_, &OptionsPanel::runRequested, this,
           &RunActions::startDetectionFromPanel);
   connect(reconstruction_panel_, &OptionsPanel::runRequested, this,
@@ -137,6 +143,36 @@ void RunActions::cancel() {
   task_->cancel();
   cancel_action_->setEnabled(false);
   window_->statusBar()->showMessage(tr("Stopping the run..."));
+}
+
+void RunActions::pushParameters() {
+  if (syncing_parameters_) return;
+  QScopedValueRollback<bool> guard(syncing_parameters_, true);
+  // Compared through the project tables, so only real changes mark the
+  // project modified.
+  if (detection_panel_->form()->isValid() &&
+      DetectionOptionsTable().ToJson(detection_panel_->options()) !=
+          DetectionOptionsTable().ToJson(document_->detectionOptions())) {
+    document_->setDetectionOptions(detection_panel_->options());
+  }
+  if (reconstruction_panel_->form()->isValid() &&
+      ReconstructionRunOptionsTable().ToJson(reconstruction_panel_->runOptions()) !=
+          ReconstructionRunOptionsTable().ToJson(document_->reconstructionOptions())) {
+    document_->setReconstructionOptions(reconstruction_panel_->runOptions());
+  }
+}
+
+void RunActions::pullParameters() {
+  if (syncing_parameters_) return;
+  QScopedValueRollback<bool> guard(syncing_parameters_, true);
+  if (DetectionOptionsTable().ToJson(detection_panel_->options()) !=
+      DetectionOptionsTable().ToJson(document_->detectionOptions())) {
+    detection_panel_->setOptions(document_->detectionOptions());
+  }
+  if (ReconstructionRunOptionsTable().ToJson(reconstruction_panel_->runOptions()) !=
+      ReconstructionRunOptionsTable().ToJson(document_->reconstructionOptions())) {
+    reconstruction_panel_->setRunOptions(document_->reconstructionOptions());
+  }
 }
 
 void RunActions::showPanel(QDockWidget* dock) {

@@ -4,6 +4,11 @@
 
 namespace swarmtrack {
 
+void DetectionOptionsPanel::setOptions(const DetectionOptions& options) {
+  options_ = options;
+  form()->reload();
+}
+
 DetectionOptionsPanel::DetectionOptionsPanel(QWidget* parent) : OptionsPanel(parent) {
   setObjectName("DetectionOptionsPanel");
   OptionsForm* f = form();

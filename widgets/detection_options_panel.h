@@ -14,6 +14,8 @@ class DetectionOptionsPanel : public OptionsPanel {
   explicit DetectionOptionsPanel(QWidget* parent = nullptr);
 
   const DetectionOptions& options() const { return options_; }
+  // E.g. from an opened project; the fields show them.
+  void setOptions(const DetectionOptions& options);
 
  private:
   void updateEnabled();

@@ -171,6 +171,14 @@ void OptionsForm::resetToDefaults() {
   validate();
 }
 
+void OptionsForm::reload() {
+  {
+    QScopedValueRollback<bool> guard(writing_, true);
+    for (Field& field : fields_) field.write();
+  }
+  validate();
+}
+
 void OptionsForm::setFieldEnabled(const QString& key, bool enabled) {
   for (Field& field : fields_) {
     if (field.key != key) continue;

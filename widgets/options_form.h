@@ -56,6 +56,8 @@ class OptionsForm : public QWidget {
   void revalidate();
   // Puts every field back to its default.
   void resetToDefaults();
+  // Shows the members' current values, after they were set from outside.
+  void reload();
   void setFieldEnabled(const QString& key, bool enabled);
   // The editor widget of a field (objectName = key), or nullptr.
   QWidget* field(const QString& key) const;

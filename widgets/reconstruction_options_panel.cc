@@ -4,6 +4,11 @@
 
 namespace swarmtrack {
 
+void ReconstructionOptionsPanel::setRunOptions(const ReconstructionRunOptions& options) {
+  run_ = options;
+  form()->reload();
+}
+
 ReconstructionOptionsPanel::ReconstructionOptionsPanel(Document* document, QWidget* parent)
     : OptionsPanel(parent), document_(document) {
   setObjectName("ReconstructionOptionsPanel");

@@ -23,6 +23,8 @@ class ReconstructionOptionsPanel : public OptionsPanel {
   explicit ReconstructionOptionsPanel(Document* document, QWidget* parent = nullptr);
 
   const ReconstructionRunOptions& runOptions() const { return run_; }
+  // E.g. from an opened project; the fields show them.
+  void setRunOptions(const ReconstructionRunOptions& options);
   // The frames to run on; first = 0, last = -1 (the end) for all frames.
   RangeRerunOptions range() const;
   // Detect blobs in the images (with the Detect options) before reconstructing.

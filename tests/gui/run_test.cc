@@ -209,6 +209,28 @@ TEST_F(RunTest, InvalidOptionsAreMarkedAndDisableRun) {
   EXPECT_FALSE(panel()->form()->fieldProblems("kinetic_model").isEmpty());
 }
 
+TEST_F(RunTest, PanelsAndTheProjectParametersStayEqual) {
+  runs()->reconstructAction()->trigger();
+  QLineEdit* gate = field("epipolar_threshold_px");
+  ASSERT_NE(gate, nullptr);
+  // A valid edit reaches the Document, which is what a project saves.
+  Retype(gate, "3.25");
+  EXPECT_DOUBLE_EQ(document()->reconstructionOptions().joint.epipolar_threshold_px, 3.25);
+  // An invalid one does not: the project keeps the last valid value.
+  Retype(gate, "-1");
+  EXPECT_DOUBLE_EQ(document()->reconstructionOptions().joint.epipolar_threshold_px, 3.25);
+  // Parameters set on the Document (an opened project) show in the panels.
+  ReconstructionRunOptions run = document()->reconstructionOptions();
+  run.joint.epipolar_threshold_px = 2.75;
+  document()->setReconstructionOptions(run);
+  EXPECT_EQ(gate->text(), "2.75");
+  EXPECT_TRUE(panel()->runButton()->isEnabled());
+  DetectionOptions detection = document()->detectionOptions();
+  detection.min_area = detection.min_area + 3;
+  document()->setDetectionOptions(detection);
+  EXPECT_EQ(runs()->detectionPanel()->options().min_area, detection.min_area);
+}
+
 TEST_F(RunTest, RangeRerunKeepsVerifiedTracksAndPointsOutsideTheRange) {
   TrackSet tracks = fixture_.tracks;
   for (TrackPoint& point : tracks.Find(4)->points) point.flags |= kFlagVerified;
