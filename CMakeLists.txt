@@ -14,6 +14,8 @@ endif()
 
 option(SWARMTRACK_BUILD_GUI "Build the Qt6/VTK application and widgets" ON)
 option(SWARMTRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SWARMTRACK_BUILD_FUZZERS
+       "Build the libFuzzer targets in tests/fuzz (clang; instruments everything)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -45,6 +47,17 @@ endif()
 
 include(cmake/SwarmTrack.cmake)
 
+if(SWARMTRACK_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SWARMTRACK_BUILD_FUZZERS needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  # Every library gets coverage and sanitizer instrumentation; only the
+  # fuzz targets link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 enable_testing()
 
 add_subdirectory(core)
@@ -55,6 +68,9 @@ add_subdirectory(app)
 add_subdirectory(tests)
 if(SWARMTRACK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SWARMTRACK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 swarmtrack_check_core_is_qt_free()

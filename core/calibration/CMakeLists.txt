@@ -1,5 +1,6 @@
 swarmtrack_core_library(calibration
-  SOURCES rig_file_storage.cc rig_io.cc
-  DEPS swarmtrack_geometry swarmtrack_io ${OpenCV_LIBS})
+  SOURCES rig_file_storage.cc rig_io.cc board.cc stereo_calibration.cc
+  DEPS swarmtrack_geometry swarmtrack_io ${OpenCV_LIBS} TBB::tbb nlohmann_json::nlohmann_json)
 
 swarmtrack_add_test(rig_io_test.cc LIBS swarmtrack_calibration)
+swarmtrack_add_test(stereo_calibration_test.cc LIBS swarmtrack_calibration swarmtrack_simulation)
