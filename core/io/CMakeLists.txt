@@ -4,5 +4,6 @@ swarmtrack_core_library(io
 target_sources(swarmtrack_io PRIVATE video_source.cc)
 
 swarmtrack_add_test(csv_test.cc LIBS swarmtrack_io)
+swarmtrack_add_test(atomic_file_test.cc LIBS swarmtrack_io)
 swarmtrack_add_test(detections_test.cc LIBS swarmtrack_io)
 swarmtrack_add_test(video_source_test.cc LIBS swarmtrack_io)
