@@ -118,6 +118,20 @@ const char* ThresholdModeName(ThresholdMode mode) {
   return "unknown";
 }
 
+const char* BadFramePolicyName(BadFramePolicy policy) {
+  switch (policy) {
+    case BadFramePolicy::kFail:
+      return "fail";
+    case BadFramePolicy::kSkip:
+      return "skip";
+  }
+  return "unknown";
+}
+
+bool IsUnreadableFrameError(const Error& error) {
+  return error.code() == ErrorCode::kParse || error.code() == ErrorCode::kValidation;
+}
+
 std::vector<std::string> DetectionOptions::Validate() const {
   std::vector<std::string> problems;
   if (background_frames < 1 || background_frames > 1000) {
@@ -161,7 +175,8 @@ std::vector<std::string> DetectionOptions::Validate() const {
 }
 
 std::vector<cv::Mat> SampleFrames(FrameSource& source, int sample_count, const StopToken& stop,
-                                  const ProgressCallback& progress) {
+                                  const ProgressCallback& progress,
+                                  std::vector<SkippedFrame>* skipped) {
   ST_CHECK(sample_count >= 1, "sampling needs at least one frame");
   const int frame_count = source.FrameCount();
   const int count = std::min(sample_count, frame_count);
@@ -172,7 +187,12 @@ std::vector<cv::Mat> SampleFrames(FrameSource& source, int sample_count, const S
     const int index = count == 1 ? frame_count / 2
                                  : static_cast<int>(std::lround(static_cast<double>(k) *
                                                                 (frame_count - 1) / (count - 1)));
-    frames.push_back(source.Frame(index));
+    try {
+      frames.push_back(source.Frame(index));
+    } catch (const Error& error) {
+      if (!skipped || !IsUnreadableFrameError(error)) throw;
+      skipped->push_back({source.path(), index, error.what()});
+    }
     if (progress) progress({"background", k + 1, count, source.path()});
   }
   return frames;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/io/detections.h"
+#include "core/io/error.h"
 #include "core/io/progress.h"
 #include "core/io/video_source.h"
 
@@ -22,8 +23,23 @@ enum class ThresholdMode {
   kAbsolute,   // the fixed `threshold` in grey levels
 };
 
+// What a frame that cannot be read (corrupt image, video data that ends
+// early, a frame of another size) does to a detection run.
+enum class BadFramePolicy {
+  kFail,  // the run fails with an error naming the file and the frame
+  kSkip,  // the frame counts as one without detections, with a warning
+};
+
 const char* PolarityName(Polarity polarity);
 const char* ThresholdModeName(ThresholdMode mode);
+const char* BadFramePolicyName(BadFramePolicy policy);
+
+// A frame left out under BadFramePolicy::kSkip.
+struct SkippedFrame {
+  std::string source;  // the video or image folder
+  int frame = 0;       // synchronized frame index
+  std::string reason;  // the read error, naming the file and the frame
+};
 
 struct DetectionOptions {
   // Objects darker or brighter than the background.
@@ -54,16 +70,24 @@ struct DetectionOptions {
   int first_frame = 0;
   // Last frame to process, inclusive; -1 = the last frame of the source.
   int last_frame = -1;
+  // Unreadable frames fail the run or are skipped with a warning.
+  BadFramePolicy bad_frames = BadFramePolicy::kFail;
 
   std::vector<std::string> Validate() const;
 };
 
 // Up to `sample_count` frames spread evenly over the whole source, both ends
 // included (all frames if it has fewer). Checks the stop token per frame and
-// returns what it has read so far when stopped.
+// returns what it has read so far when stopped. With `skipped`, frames that
+// cannot be read are left out and listed there instead of throwing.
 std::vector<cv::Mat> SampleFrames(FrameSource& source, int sample_count,
                                   const StopToken& stop = StopToken(),
-                                  const ProgressCallback& progress = nullptr);
+                                  const ProgressCallback& progress = nullptr,
+                                  std::vector<SkippedFrame>* skipped = nullptr);
+
+// True for the errors FrameSource::Frame() throws for a frame that cannot be
+// read (undecodable data, another size or depth), which kSkip skips.
+bool IsUnreadableFrameError(const Error& error);
 
 // Per-pixel median (the upper one for an even count): objects that move
 // vanish from it. Frames share size and depth.

@@ -16,6 +16,8 @@ struct PipelineItem {
   int frame = 0;
   std::vector<cv::Mat> images;                     // one per camera
   std::vector<std::vector<Detection>> detections;  // one per camera
+  std::vector<char> unreadable;                    // per camera: skipped (kSkip)
+  std::vector<SkippedFrame> skipped;               // why, in camera order
 };
 
 std::string JoinProblems(const std::vector<std::string>& problems) {
@@ -40,8 +42,20 @@ bool DetectionController::PrepareCamera(FrameSource& source, CameraDetectionSumm
   const ProgressCallback forward = [this](const Progress& progress) {
     if (progress_) progress_(progress);
   };
-  std::vector<cv::Mat> samples = SampleFrames(source, options_.background_frames, stop_, forward);
+  // Unreadable samples are left out of the background; the detection pass
+  // lists each unreadable frame of the range once.
+  std::vector<SkippedFrame> unreadable;
+  const bool skip = options_.bad_frames == BadFramePolicy::kSkip;
+  std::vector<cv::Mat> samples = SampleFrames(source, options_.background_frames, stop_, forward,
+                                              skip ? &unreadable : nullptr);
   if (stop_.StopRequested()) return false;
+  if (samples.empty()) {
+    throw Error(ErrorCode::kParse,
+                "none of the " + std::to_string(unreadable.size()) +
+                    " frames sampled for the background can be read; the first: " +
+                    unreadable.front().reason,
+                {source.path(), 0, ""});
+  }
   summary->background = MedianBackground(samples);
   if (options_.threshold_mode == ThresholdMode::kAbsolute) {
     summary->threshold = options_.threshold;
@@ -68,6 +82,7 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
   error_.reset();
   detections_.assign(sources.size(), DetectionSequence());
   summaries_.assign(sources.size(), CameraDetectionSummary());
+  skipped_.clear();
   frames_done_ = 0;
   try {
     const std::vector<std::string> problems = options_.Validate();
@@ -97,6 +112,17 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
     tbb::enumerable_thread_specific<std::vector<DetectionWorkspace>> workspaces(
         [&] { return std::vector<DetectionWorkspace>(sources.size()); });
     using Item = std::shared_ptr<PipelineItem>;
+    // Reads one camera's frame of the item; under kSkip an unreadable frame
+    // is noted in the item instead of failing the run.
+    const auto read_frame = [&](PipelineItem* item, size_t camera) {
+      try {
+        item->images[camera] = sources[camera]->Frame(item->frame);
+      } catch (const Error& error) {
+        if (options_.bad_frames != BadFramePolicy::kSkip || !IsUnreadableFrameError(error)) throw;
+        item->unreadable[camera] = 1;
+        item->skipped.push_back({sources[camera]->path(), item->frame, error.what()});
+      }
+    };
     const auto read = [&](tbb::flow_control& control) -> Item {
       if (next_frame > last || stop_.StopRequested()) {
         control.stop();
@@ -107,10 +133,9 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
       // Stateful decoders (videos) read here, in order; the others decode in
       // parallel in the detect stage.
       item->images.resize(sources.size());
+      item->unreadable.assign(sources.size(), 0);
       for (size_t camera = 0; camera < sources.size(); ++camera) {
-        if (!sources[camera]->SupportsConcurrentReads()) {
-          item->images[camera] = sources[camera]->Frame(item->frame);
-        }
+        if (!sources[camera]->SupportsConcurrentReads()) read_frame(item.get(), camera);
       }
       return item;
     };
@@ -118,9 +143,10 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
       std::vector<DetectionWorkspace>& workspace = workspaces.local();
       item->detections.resize(sources.size());
       for (size_t camera = 0; camera < sources.size(); ++camera) {
-        if (item->images[camera].empty()) {
-          item->images[camera] = sources[camera]->Frame(item->frame);
+        if (item->images[camera].empty() && !item->unreadable[camera]) {
+          read_frame(item.get(), camera);
         }
+        if (item->unreadable[camera]) continue;
         item->detections[camera] =
             detectors[camera].Detect(item->images[camera], &workspace[camera]);
       }
@@ -131,6 +157,7 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
       for (size_t camera = 0; camera < sources.size(); ++camera) {
         detections_[camera].frames[item->frame] = std::move(item->detections[camera]);
       }
+      for (SkippedFrame& skipped : item->skipped) skipped_.push_back(std::move(skipped));
       ++frames_done_;
       if (progress_) progress_({"detect", frames_done_, total, ""});
     };

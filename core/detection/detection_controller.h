@@ -31,6 +31,8 @@ struct CameraDetectionSummary {
 // the thread count. Progress is reported from one
 // thread at a time: stage "background" per sampled frame, then "detect" per
 // frame (pair). The stop token is checked before every frame is read.
+// A frame that cannot be read fails the run, or with BadFramePolicy::kSkip
+// is listed in skipped_frames() and has no detections.
 class DetectionController {
  public:
   explicit DetectionController(DetectionOptions options);
@@ -50,6 +52,9 @@ class DetectionController {
   // the first frame of the range are empty. Partial after a cancel.
   const std::vector<DetectionSequence>& detections() const { return detections_; }
   const std::vector<CameraDetectionSummary>& summaries() const { return summaries_; }
+  // Frames of the range left out under BadFramePolicy::kSkip, in frame
+  // order; each has no detections in its camera.
+  const std::vector<SkippedFrame>& skipped_frames() const { return skipped_; }
   // Frames (pairs) detected, including those finished after a stop request.
   int frames_done() const { return frames_done_; }
 
@@ -65,6 +70,7 @@ class DetectionController {
   std::optional<Error> error_;
   std::vector<DetectionSequence> detections_;
   std::vector<CameraDetectionSummary> summaries_;
+  std::vector<SkippedFrame> skipped_;
   int frames_done_ = 0;
 };
 

@@ -344,6 +344,47 @@ TEST_F(DetectionControllerTest, CorruptFrameFailsWithItsIndex) {
   EXPECT_NE(what.find("000005.png"), std::string::npos) << what;
 }
 
+// With BadFramePolicy::kSkip the run goes on: the unreadable frames (one
+// cut PNG, one of another size, one sampled for the background) are listed
+// once each and have no detections; the others are detected as without them.
+TEST_F(DetectionControllerTest, SkipPolicyLeavesUnreadableFramesOut) {
+  SyntheticFrameOptions frame_options = SimulatorLikeOptions();
+  frame_options.size = {200, 160};
+  frame_options.blob_count = 15;
+  std::vector<cv::Mat> images = Images(RenderSyntheticSequence(frame_options, 9, 1));
+  images[6] = cv::Mat(80, 100, CV_8U, cv::Scalar(200));
+  const std::string folder = WriteImages("seq", images, ".png");
+  fs::resize_file(dir_ / "seq" / "000005.png", 100);
+  fs::resize_file(dir_ / "seq" / "000004.png", 60);  // a background sample
+  DetectionOptions options;
+  options.background_frames = 3;  // samples 0, 4, 8
+  options.threshold_mode = ThresholdMode::kAbsolute;
+  options.bad_frames = BadFramePolicy::kSkip;
+  DetectionController controller(options);
+  auto source = OpenFrameSource(folder);
+  ASSERT_EQ(controller.Run(*source), RunStatus::kSuccess) << controller.error()->what();
+  const std::vector<SkippedFrame>& skipped = controller.skipped_frames();
+  ASSERT_EQ(skipped.size(), 3u);
+  EXPECT_EQ(skipped[0].frame, 4);
+  EXPECT_EQ(skipped[1].frame, 5);
+  EXPECT_EQ(skipped[2].frame, 6);
+  EXPECT_EQ(skipped[0].source, folder);
+  EXPECT_NE(skipped[1].reason.find("000005.png"), std::string::npos) << skipped[1].reason;
+  EXPECT_NE(skipped[2].reason.find("100x80 pixels; expected 200x160"), std::string::npos)
+      << skipped[2].reason;
+  const DetectionSequence& detections = controller.detections()[0];
+  ASSERT_EQ(detections.frames.size(), 9u);
+  for (int frame = 0; frame < 9; ++frame) {
+    EXPECT_EQ(detections.frames[frame].empty(), frame >= 4 && frame <= 6) << frame;
+  }
+
+  // The same folder fails by default, at the first unreadable frame.
+  options.bad_frames = BadFramePolicy::kFail;
+  DetectionController strict(options);
+  EXPECT_EQ(strict.Run(*source), RunStatus::kFailed);
+  EXPECT_NE(std::string(strict.error()->what()).find("frame 4"), std::string::npos);
+}
+
 TEST_F(DetectionControllerTest, CancellationStopsWithinAFewFrames) {
   SyntheticFrameOptions frame_options = SimulatorLikeOptions();
   frame_options.size = {200, 160};

@@ -127,6 +127,8 @@ class CachedFrameSource : public FrameSource {
   // Decodes the file's frame raw_index; returns an empty Mat when the data
   // cannot be decoded. May throw Error with a more specific message.
   virtual cv::Mat Decode(int raw_index) = 0;
+  // Why the last Decode() returned nothing, for the message.
+  virtual std::string FailureReason() const { return "the data is missing or corrupt"; }
   // Names the frame in messages, e.g. "frame 4 (image '000004.png')".
   virtual std::string DescribeFrame(int index, int raw_index) const {
     std::string text = "frame " + std::to_string(index);
@@ -167,10 +169,9 @@ class CachedFrameSource : public FrameSource {
                   {path(), 0, ""});
     }
     if (decoded.empty()) {
-      throw Error(
-          ErrorCode::kParse,
-          "cannot decode " + DescribeFrame(index, raw_index) + ": the data is missing or corrupt",
-          {path(), 0, ""});
+      throw Error(ErrorCode::kParse,
+                  "cannot decode " + DescribeFrame(index, raw_index) + ": " + FailureReason(),
+                  {path(), 0, ""});
     }
     return decoded;
   }
@@ -226,13 +227,24 @@ class VideoFileSource : public CachedFrameSource {
     if (frame_count == 0) {
       throw Error(ErrorCode::kValidation, "the video holds no frames", {path, 0, ""});
     }
+    header_frames_ = frame_count;
+    readable_end_ = frame_count;
     Initialize(frame_count);
   }
 
   double Fps() const override { return fps_; }
 
  protected:
+  std::string FailureReason() const override {
+    if (readable_end_ >= header_frames_) return "the data is missing or corrupt";
+    return "the video ends after file frame " + std::to_string(readable_end_ - 1) +
+           " although its header says " + std::to_string(header_frames_) + " frames";
+  }
+
   cv::Mat Decode(int raw_index) override {
+    // Past the end of the data the file really holds: fail at once instead of
+    // decoding the whole readable part again for every lost frame.
+    if (raw_index >= readable_end_) return {};
     // Short forward jumps decode through (exact and cheap); other jumps seek.
     // Once a read has failed (e.g. a truncated file without an index), seeking
     // cannot be trusted to land on the right frame: reopen and decode from 0.
@@ -244,9 +256,11 @@ class VideoFileSource : public CachedFrameSource {
         capture_.release();
         if (!Open()) return Fail();
         next_position_ = 0;
+        position_exact_ = true;
       } else {
         capture_.set(cv::CAP_PROP_POS_FRAMES, raw_index);
         next_position_ = raw_index;
+        position_exact_ = false;
       }
     }
     for (; next_position_ < raw_index; ++next_position_) {
@@ -272,6 +286,10 @@ class VideoFileSource : public CachedFrameSource {
   }
 
   cv::Mat Fail() {
+    // Reached by decoding from the start: the data ends here.
+    if (position_exact_ && next_position_ >= 0) {
+      readable_end_ = std::min(readable_end_, next_position_);
+    }
     next_position_ = -1;  // unknown
     seek_unreliable_ = true;
     return {};
@@ -282,8 +300,11 @@ class VideoFileSource : public CachedFrameSource {
 
   cv::VideoCapture capture_;
   double fps_ = 0;
-  int next_position_ = 0;  // file frame the next read() returns, -1 if unknown
+  int next_position_ = 0;       // file frame the next read() returns, -1 if unknown
+  bool position_exact_ = true;  // next_position_ was reached without seeking
   bool seek_unreliable_ = false;
+  int header_frames_ = 0;  // frame count the container reports
+  int readable_end_ = 0;   // first file frame known to be lost (truncated data)
 };
 
 class ImageSequenceSource : public CachedFrameSource {

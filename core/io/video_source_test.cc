@@ -293,6 +293,35 @@ TEST_F(VideoSourceTest, TruncatedVideoReportsTheLostFrames) {
   EXPECT_TRUE(SameImage(source->Frame(2), PatternFrame(2)));
 }
 
+// Once reading from the start has met the end of the data, every later
+// frame fails at once with the same reason instead of decoding the readable
+// part again, so a long truncated video does not take quadratic time.
+TEST_F(VideoSourceTest, TruncatedVideoNamesWhereItsDataEnds) {
+  const std::string path = WriteVideo("cut.avi", 60, cv::VideoWriter::fourcc('F', 'F', 'V', '1'));
+  fs::resize_file(path, fs::file_size(path) / 3);
+  auto source = OpenFrameSource(path);
+  ASSERT_EQ(source->FrameCount(), 60);
+  int first_lost = -1;
+  std::string reason;
+  for (int frame = 0; frame < 60; ++frame) {
+    try {
+      source->Frame(frame);
+      EXPECT_EQ(first_lost, -1) << "frame " << frame << " read after a lost frame";
+    } catch (const Error& error) {
+      if (first_lost < 0) first_lost = frame;
+      reason = error.what();
+    }
+  }
+  ASSERT_GT(first_lost, 0);
+  EXPECT_LT(first_lost, 60);
+  EXPECT_NE(reason.find("cannot decode frame 59: the video ends after file frame " +
+                        std::to_string(first_lost - 1) + " although its header says 60 frames"),
+            std::string::npos)
+      << reason;
+  // Frames before the end still read after the failures.
+  EXPECT_TRUE(SameImage(source->Frame(0), PatternFrame(0)));
+}
+
 TEST_F(VideoSourceTest, FrameOfAnotherSizeOrDepthIsRejected) {
   const std::string folder = WriteSequence("seq", 5, ".png", [](int i) {
     return i == 4 ? PatternFrame(i, {32, 48}) : PatternFrame(i);

@@ -20,7 +20,9 @@ const OptionsTable<DetectionOptions>& DetectionOptionsTable() {
           .Number("merged_area_factor", &O::merged_area_factor)
           .Number("typical_area", &O::typical_area)
           .Integer("first_frame", &O::first_frame)
-          .Integer("last_frame", &O::last_frame);
+          .Integer("last_frame", &O::last_frame)
+          .Choice("bad_frames", &O::bad_frames, {BadFramePolicy::kFail, BadFramePolicy::kSkip},
+                  &BadFramePolicyName);
   return table;
 }
 

@@ -370,6 +370,8 @@ TEST_F(ProjectTest, EveryOptionFieldRoundTrips) {
       value = value.get<double>() + 0.5;
     } else if (key == "polarity") {
       value = "bright";
+    } else if (key == "bad_frames") {
+      value = "skip";
     } else {
       value = "absolute";
     }
