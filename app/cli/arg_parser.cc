@@ -142,6 +142,7 @@ std::optional<int> ArgParser::Parse(int argc, char** argv, std::ostream& out,
       return usage_error(arg + ": " + problem);
     }
     it->given = true;
+    given_values_[it->name] = value;
   }
   for (const Option& option : options_) {
     if (option.required && !option.given) {
@@ -149,6 +150,30 @@ std::optional<int> ArgParser::Parse(int argc, char** argv, std::ostream& out,
     }
   }
   return std::nullopt;
+}
+
+std::vector<std::string> ArgParser::NameOptions(
+    const std::vector<std::string>& problems,
+    const std::function<std::vector<std::string>()>& validate) {
+  if (problems.empty()) return {};
+  std::vector<std::string> names(problems.size());
+  for (Option& option : options_) {
+    // Flags cannot be put back to false; required options have no default.
+    if (!option.given || option.value_name.empty() || option.required) continue;
+    option.set(option.default_text);
+    const std::vector<std::string> remaining = validate();
+    option.set(given_values_[option.name]);
+    for (size_t k = 0; k < problems.size(); ++k) {
+      if (std::find(remaining.begin(), remaining.end(), problems[k]) != remaining.end()) continue;
+      names[k] += (names[k].empty() ? "" : ", ") + option.name;
+    }
+  }
+  validate();  // whatever it derives from the variables is as given again
+  std::vector<std::string> named;
+  for (size_t k = 0; k < problems.size(); ++k) {
+    named.push_back(names[k].empty() ? problems[k] : names[k] + ": " + problems[k]);
+  }
+  return named;
 }
 
 void ArgParser::PrintUsage(std::ostream& out) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -51,6 +52,13 @@ class ArgParser {
 
   // True when the option appeared on the command line.
   bool Given(const std::string& name) const;
+  // Names the given options behind each of `problems` (from `validate`,
+  // which re-checks the bound variables): an option is named when putting
+  // it back to its default makes the problem go away; `validate` runs once
+  // more at the end with every variable as given. Returns
+  // "--option: problem", or the problem alone when no single option explains it.
+  std::vector<std::string> NameOptions(const std::vector<std::string>& problems,
+                                       const std::function<std::vector<std::string>()>& validate);
   void PrintUsage(std::ostream& out) const;
 
  private:
@@ -69,6 +77,7 @@ class ArgParser {
   std::string summary_;
   std::string epilog_;
   std::vector<Option> options_;
+  std::map<std::string, std::string> given_values_;  // option name -> value as given
 };
 
 }  // namespace swarmtrack::cli

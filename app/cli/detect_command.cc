@@ -43,7 +43,9 @@ int RunDetectCommand(int argc, char** argv) {
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
 
   const std::vector<std::string> problems = detection.Resolve();
-  if (!problems.empty()) return PrintProblems(problems);
+  if (!problems.empty()) {
+    return PrintProblems(args.NameOptions(problems, [&] { return detection.Resolve(); }));
+  }
 
   StereoSource stereo = OpenStereo(detection, left_path, right_path, "detect");
   if (!rig_path.empty()) {
@@ -60,7 +62,7 @@ int RunDetectCommand(int argc, char** argv) {
   }
 
   DetectionController controller(detection.options);
-  const RunStatus status = RunDetection(&stereo, &controller);
+  const RunStatus status = RunDetection(&stereo, &controller, "detect");
   if (status == RunStatus::kCancelled) {
     std::cerr << "swarmtrack detect: cancelled after " << controller.frames_done()
               << " frames; nothing written\n";

@@ -2,6 +2,7 @@
 
 #include "core/io/error.h"
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -76,6 +77,10 @@ void DetectionArgs::Bind(ArgParser* args) {
   args->Add(named("--typical-area"), &options.typical_area, "PX",
             "typical blob area for the merged test (0 = median of all blobs)");
   args->AddFlag(named("--no-merged"), &no_merged, "do not mark merged blobs");
+  bad_frames = BadFramePolicyName(options.bad_frames);
+  args->AddChoice(named("--bad-frames"), &bad_frames, {"fail", "skip"},
+                  "a frame that cannot be read (corrupt, video ends early): fail, or skip it "
+                  "with a warning (no detections in that camera's frame)");
   args->Add(named("--left-offset"), &left_source.frame_offset, "N",
             "leading left frames to skip, for synchronization");
   args->Add(named("--right-offset"), &right_source.frame_offset, "N",
@@ -94,11 +99,11 @@ std::vector<std::string> DetectionArgs::GivenFlags(const ArgParser& args) const 
 
 std::vector<std::string> DetectionArgs::Resolve() {
   options.polarity = polarity == "bright" ? Polarity::kBrightOnDark : Polarity::kDarkOnBright;
-  if (threshold != 0) {
-    options.threshold_mode = ThresholdMode::kAbsolute;
-    options.threshold = threshold;
-  }
+  // Both ways, so that ArgParser::NameOptions can resolve again.
+  options.threshold_mode = threshold != 0 ? ThresholdMode::kAbsolute : ThresholdMode::kAutomatic;
+  if (threshold != 0) options.threshold = threshold;
   options.mark_merged = !no_merged;
+  options.bad_frames = bad_frames == "skip" ? BadFramePolicy::kSkip : BadFramePolicy::kFail;
   right_source.cache_frames = left_source.cache_frames;
   std::vector<std::string> problems = options.Validate();
   for (const auto& problem : left_source.Validate()) problems.push_back("left: " + problem);
@@ -116,7 +121,8 @@ StereoSource OpenStereo(const DetectionArgs& args, const std::string& left_path,
   return stereo;
 }
 
-RunStatus RunDetection(StereoSource* stereo, DetectionController* controller) {
+RunStatus RunDetection(StereoSource* stereo, DetectionController* controller,
+                       const std::string& command) {
   TerminalProgress progress;
   StopToken stop;
   interrupt_token = &stop;
@@ -128,6 +134,16 @@ RunStatus RunDetection(StereoSource* stereo, DetectionController* controller) {
   interrupt_token = nullptr;
   progress.Finish();
   if (status == RunStatus::kFailed) throw *controller->error();
+  // A video that ends early skips every later frame: show the first few.
+  constexpr size_t kShown = 10;
+  const std::vector<SkippedFrame>& skipped = controller->skipped_frames();
+  for (size_t k = 0; k < std::min(skipped.size(), kShown); ++k) {
+    std::cerr << "swarmtrack " << command << ": warning: skipped " << skipped[k].reason << "\n";
+  }
+  if (skipped.size() > kShown) {
+    std::cerr << "swarmtrack " << command << ": warning: skipped " << skipped.size() - kShown
+              << " more unreadable frames (" << skipped.size() << " in all)\n";
+  }
   return status;
 }
 

@@ -18,6 +18,7 @@ struct DetectionArgs {
   std::string polarity = "dark";        // "dark" or "bright" objects
   double threshold = 0;                 // absolute threshold in grey levels; 0 = automatic
   bool no_merged = false;               // do not mark merged blobs
+  std::string bad_frames = "fail";      // "fail" or "skip" unreadable frames
   std::vector<std::string> flag_names;  // the options Bind() registered
 
   // Binds --first, --last, --polarity, --threshold, ... to the fields.
@@ -34,8 +35,10 @@ StereoSource OpenStereo(const DetectionArgs& args, const std::string& left_path,
                         const std::string& right_path, const std::string& command);
 
 // Detects in both cameras with progress on a terminal (stderr) and Ctrl-C as
-// a stop request. Returns kSuccess or kCancelled; throws the controller's
-// error when it failed.
-RunStatus RunDetection(StereoSource* stereo, DetectionController* controller);
+// a stop request. Prints a warning per skipped frame (the first few, then
+// their count), prefixed with "swarmtrack <command>". Returns kSuccess or
+// kCancelled; throws the controller's error when it failed.
+RunStatus RunDetection(StereoSource* stereo, DetectionController* controller,
+                       const std::string& command);
 
 }  // namespace swarmtrack::cli

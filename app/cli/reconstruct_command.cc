@@ -155,7 +155,11 @@ int RunReconstructCommand(int argc, char** argv) {
     input_problems.push_back("--left-video and --right-video go together");
   }
   if (video_input) {
-    for (const std::string& problem : detection.Resolve()) input_problems.push_back(problem);
+    const std::vector<std::string> problems = detection.Resolve();
+    for (const std::string& problem :
+         args.NameOptions(problems, [&] { return detection.Resolve(); })) {
+      input_problems.push_back(problem);
+    }
   } else {
     for (const std::string& name : detection.GivenFlags(args)) {
       input_problems.push_back(name + " needs --left-video and --right-video");
@@ -168,11 +172,14 @@ int RunReconstructCommand(int argc, char** argv) {
     return kExitUsage;
   }
 
-  options.kinetic_model = *ParseKineticModel(kinetic);
-  options.blob_sharing = *ParseBlobSharing(sharing);
-  const std::vector<std::string> problems = options.Validate();
+  const auto validate = [&] {
+    options.kinetic_model = *ParseKineticModel(kinetic);
+    options.blob_sharing = *ParseBlobSharing(sharing);
+    return options.Validate();
+  };
+  const std::vector<std::string> problems = validate();
   if (!problems.empty()) {
-    for (const std::string& problem : problems) {
+    for (const std::string& problem : args.NameOptions(problems, validate)) {
       std::cerr << "swarmtrack reconstruct: " << problem << "\n";
     }
     return kExitUsage;
@@ -191,7 +198,7 @@ int RunReconstructCommand(int argc, char** argv) {
     stereo.CheckImageSizes({rig.left.width, rig.left.height}, {rig.right.width, rig.right.height},
                            rig_path);
     DetectionController detector(detection.options);
-    if (RunDetection(&stereo, &detector) == RunStatus::kCancelled) {
+    if (RunDetection(&stereo, &detector, "reconstruct") == RunStatus::kCancelled) {
       std::cerr << "swarmtrack reconstruct: cancelled while detecting; nothing written\n";
       return kExitFailure;
     }

@@ -24,3 +24,6 @@ swarmtrack_add_cli_test(bench_command_test.cc LIBS ${OpenCV_LIBS} TIMEOUT 300)
 target_compile_definitions(cli_bench_command_test PRIVATE
   $<$<BOOL:${SWARMTRACK_BUILD_GUI}>:SWARMTRACK_BENCH_PLOTS>)
 swarmtrack_add_cli_test(demo_command_test.cc TIMEOUT 300)
+swarmtrack_add_cli_test(fault_injection_test.cc
+  LIBS swarmtrack_simulation swarmtrack_calibration swarmtrack_detection swarmtrack_tracks
+       swarmtrack_io ${OpenCV_LIBS})

@@ -21,4 +21,11 @@ std::filesystem::path ScratchDir(const std::string& suite, const std::string& na
 // and captures stdout and stderr through files in scratch_dir.
 Output RunSwarmtrack(const std::string& arguments, const std::filesystem::path& scratch_dir);
 
+// Like RunSwarmtrack, with the file size limit (RLIMIT_FSIZE) set to
+// `max_file_bytes` and SIGXFSZ ignored, so writing more fails with EFBIG the
+// way a full disk fails with ENOSPC (for root too).
+Output RunSwarmtrackWithFileSizeLimit(const std::string& arguments,
+                                      const std::filesystem::path& scratch_dir,
+                                      long max_file_bytes);
+
 }  // namespace swarmtrack::cli_test
