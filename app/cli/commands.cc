@@ -11,6 +11,8 @@ const std::vector<Command>& Commands() {
       {"version", "print the versions of SwarmTrack and its libraries", &RunVersionCommand},
       {"simulate", "simulate a swarm: rig, detections, ground truth", &RunSimulateCommand},
       {"evaluate", "score tracks against ground truth (CT, CP, PR, MOTA, IDF1)", &RunEvaluateCommand},
+      {"calibrate", "calibrate two cameras from videos or images of a chessboard or circle grid", &RunCalibrateCommand},
+      {"check-scale", "check a rig's scale with two points a known distance apart", &RunCheckScaleCommand},
       {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
       {"reconstruct", "reconstruct 3D trajectories from stereo detections (joint matching and tracking)", &RunReconstructCommand},
       {"export", "export tracks as tracks CSV, DLTdv8 xypts/xyzpts or JSON", &RunExportCommand},

@@ -30,5 +30,7 @@ int RunReconstructCommand(int argc, char** argv);
 int RunExportCommand(int argc, char** argv);
 int RunBenchCommand(int argc, char** argv);
 int RunDemoCommand(int argc, char** argv);
+int RunCalibrateCommand(int argc, char** argv);
+int RunCheckScaleCommand(int argc, char** argv);
 
 }  // namespace swarmtrack::cli

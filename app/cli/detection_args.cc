@@ -1,54 +1,12 @@
 #include "app/cli/detection_args.h"
 
+#include "app/cli/terminal_progress.h"
 #include "core/io/error.h"
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <iostream>
-#include <unistd.h>
 
 namespace swarmtrack::cli {
-namespace {
-
-// Ctrl-C asks the controller to stop after the frames in flight.
-std::atomic<StopToken*> interrupt_token{nullptr};
-void RequestStopOnSignal(int) {
-  if (StopToken* token = interrupt_token.load()) token->RequestStop();
-}
-
-// "\r" progress on a terminal; nothing when stderr is a file or a pipe.
-class TerminalProgress {
- public:
-  TerminalProgress() : enabled_(isatty(STDERR_FILENO) == 1) {}
-  ~TerminalProgress() { Finish(); }
-
-  void Report(const Progress& progress) {
-    if (!enabled_) return;
-    const int percent =
-        progress.total > 0 ? static_cast<int>(100 * progress.done / progress.total) : 0;
-    if (progress.stage == stage_ && percent == percent_ && progress.done != progress.total) return;
-    stage_ = progress.stage;
-    percent_ = percent;
-    // "\033[K" clears what a longer previous line left behind.
-    std::cerr << "\r" << progress.stage << ": " << progress.done << "/" << progress.total << " ("
-              << percent << "%)\033[K" << std::flush;
-    shown_ = true;
-  }
-
-  void Finish() {
-    if (shown_) std::cerr << "\n";
-    shown_ = false;
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-  std::string stage_;
-  int percent_ = -1;
-};
-
-}  // namespace
 
 void DetectionArgs::Bind(ArgParser* args) {
   flag_names.clear();
@@ -125,13 +83,13 @@ RunStatus RunDetection(StereoSource* stereo, DetectionController* controller,
                        const std::string& command) {
   TerminalProgress progress;
   StopToken stop;
-  interrupt_token = &stop;
-  const auto previous_handler = std::signal(SIGINT, RequestStopOnSignal);
-  controller->SetStopToken(stop);
-  controller->SetProgressCallback([&](const Progress& report) { progress.Report(report); });
-  const RunStatus status = controller->Run(*stereo);
-  std::signal(SIGINT, previous_handler);
-  interrupt_token = nullptr;
+  RunStatus status;
+  {
+    const ScopedInterruptStop interrupt(stop);
+    controller->SetStopToken(stop);
+    controller->SetProgressCallback([&](const Progress& report) { progress.Report(report); });
+    status = controller->Run(*stereo);
+  }
   progress.Finish();
   if (status == RunStatus::kFailed) throw *controller->error();
   // A video that ends early skips every later frame: show the first few.

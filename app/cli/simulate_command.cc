@@ -1,8 +1,10 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "core/simulation/board_images.h"
 #include "core/simulation/simulation_folder.h"
 #include "core/simulation/simulator.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace swarmtrack::cli {
@@ -24,10 +26,17 @@ int RunSimulateCommand(int argc, char** argv) {
   args.Add("--clutter", &options.clutter_per_frame, "C",
            "mean number of false detections per frame and camera");
   args.AddFlag("--render", &options.render, "also write left/ and right/ PNG frames");
+  int board_views = 0;
+  args.Add("--board-views", &board_views, "N",
+           "also write calibration/left and calibration/right: N views of a 9x6 chessboard "
+           "(0.08 m squares) seen by the same rig, for swarmtrack calibrate");
   args.Required("--out", &out_dir, "DIR", "output folder (created if missing)");
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
 
-  const std::vector<std::string> problems = options.Validate();
+  std::vector<std::string> problems = options.Validate();
+  if (board_views < 0 || board_views > 1000) {
+    problems.push_back("--board-views must be between 0 and 1000");
+  }
   if (!problems.empty()) {
     for (const std::string& problem : problems) {
       std::cerr << "swarmtrack simulate: " << problem << "\n";
@@ -47,6 +56,16 @@ int RunSimulateCommand(int argc, char** argv) {
   if (status != RunStatus::kSuccess) {
     std::cerr << "swarmtrack simulate: " << RunStatusName(status) << "\n";
     return kExitFailure;
+  }
+  if (board_views > 0) {
+    BoardSpec board;
+    board.square_size = 0.08;
+    const std::vector<BoardPose> poses =
+        RandomBoardPoses(result.rig, board, board_views, 25, options.seed);
+    const std::string folder = (std::filesystem::path(out_dir) / "calibration").string();
+    WriteBoardImageFolders(folder, result.rig, board, poses, BoardImageOptions{}, options.seed);
+    std::cout << "wrote " << folder << ": " << board_views
+              << " views of a 9x6 chessboard with 0.08 m squares\n";
   }
   std::cout << "wrote " << out_dir << ": " << options.num_objects << " objects, " << options.frames
             << " frames, " << result.truth.size() << " ground-truth tracks, "

@@ -162,9 +162,15 @@ std::vector<BoardPose> RandomBoardPoses(const StereoRig& rig, const BoardSpec& b
   const double distance = rig.left.K(0, 0) * board_width / (0.5 * rig.left.width);
   const Eigen::Vector3d board_center_offset = (low + high) / 2;
   const double tilt = max_tilt_deg * M_PI / 180;
+  // Untilted, the board faces both cameras alike: z along their mean optical
+  // axis, x along their mean x axis.
+  const Eigen::Vector3d mean_x = rig.left.R.row(0).transpose() + rig.right.R.row(0).transpose();
+  Eigen::Matrix3d facing;
+  facing.col(2) = forward;
+  facing.col(1) = forward.cross(mean_x).normalized();
+  facing.col(0) = facing.col(1).cross(forward);
   std::vector<BoardPose> poses;
   for (int attempt = 0; attempt < 10000 && static_cast<int>(poses.size()) < count; ++attempt) {
-    const Eigen::Matrix3d facing = rig.left.R.transpose();  // board axes along the left camera's
     const Eigen::Matrix3d tilted =
         (Eigen::AngleAxisd(random.Uniform(-tilt, tilt), Eigen::Vector3d::UnitX()) *
          Eigen::AngleAxisd(random.Uniform(-tilt, tilt), Eigen::Vector3d::UnitY()) *
@@ -182,7 +188,8 @@ std::vector<BoardPose> RandomBoardPoses(const StereoRig& rig, const BoardSpec& b
       for (const cv::Point3f& point : board.ObjectPoints()) {
         const Eigen::Vector3d world = BoardToWorld(pose, point);
         const Eigen::Vector2d pixel = camera->Project(world);
-        inside = inside && camera->IsInFront(world) && pixel.x() >= margin_px &&
+        const bool front_side = pose.world_from_board_R.col(2).dot(world - camera->Center()) > 0;
+        inside = inside && front_side && camera->IsInFront(world) && pixel.x() >= margin_px &&
                  pixel.y() >= margin_px && pixel.x() < camera->width - margin_px &&
                  pixel.y() < camera->height - margin_px;
       }

@@ -20,6 +20,8 @@ swarmtrack_add_cli_test(reconstruct_command_test.cc
   LIBS swarmtrack_simulation swarmtrack_calibration swarmtrack_tracks swarmtrack_io)
 swarmtrack_add_cli_test(export_command_test.cc
   LIBS swarmtrack_calibration swarmtrack_tracks swarmtrack_geometry swarmtrack_io)
+swarmtrack_add_cli_test(calibrate_command_test.cc
+  LIBS swarmtrack_calibration ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 swarmtrack_add_cli_test(bench_command_test.cc LIBS ${OpenCV_LIBS} TIMEOUT 300)
 target_compile_definitions(cli_bench_command_test PRIVATE
   $<$<BOOL:${SWARMTRACK_BUILD_GUI}>:SWARMTRACK_BENCH_PLOTS>)
