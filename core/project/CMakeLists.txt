@@ -4,3 +4,4 @@ swarmtrack_core_library(project
        swarmtrack_reconstruction swarmtrack_evaluation nlohmann_json::nlohmann_json)
 
 swarmtrack_add_test(project_test.cc LIBS swarmtrack_project)
+swarmtrack_add_test(project_kill_test.cc LIBS swarmtrack_project)
