@@ -252,7 +252,18 @@ void CheckReadable(const std::string& path) {
 cv::FileStorage OpenStorage(const std::string& path) {
   CheckReadable(path);
   return WithFileErrors(path, [&] {
-    cv::FileStorage storage(path, cv::FileStorage::READ);
+    cv::FileStorage storage;
+    try {
+      storage.open(path, cv::FileStorage::READ);
+    } catch (const cv::Exception&) {
+      throw;
+    } catch (const std::exception& e) {
+      // OpenCV's parsers let standard exceptions through on some malformed
+      // files (an empty YAML key gives std::length_error).
+      throw Error(ErrorCode::kParse,
+                  std::string("malformed OpenCV FileStorage file (") + e.what() + ")",
+                  ErrorLocation{path, 0, ""});
+    }
     if (!storage.isOpened()) {
       throw Error(ErrorCode::kFileNotFound, "cannot open the file", ErrorLocation{path, 0, ""});
     }

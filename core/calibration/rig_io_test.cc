@@ -382,6 +382,8 @@ TEST(RigIo, BadFilesGetMessagesNamingTheProblem) {
       {"opencv_missing_T.yml", "T", "missing key"},
       {"opencv_rational_distortion.yml", "D2", "only the 5-parameter model"},
       {"projection_singular.yml", "P2", "singular"},
+      // Found by rig_fuzzer: OpenCV's YAML parser throws std::length_error here.
+      {"empty_key.yml", "", "malformed OpenCV FileStorage file"},
   };
   std::set<std::string> covered;
   for (const BadCase& bad : cases) {

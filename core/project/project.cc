@@ -51,6 +51,16 @@ int LineOf(const std::string& text, size_t byte) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + byte, '\n'));
 }
 
+// nlohmann reports a number too large for a double (out_of_range.406) without
+// a position; its message quotes the number, so look for that text.
+size_t OffsetOfQuotedText(const std::string& text, const std::string& message) {
+  const size_t open = message.find('\'');
+  const size_t close = message.rfind('\'');
+  if (open == std::string::npos || close <= open) return 0;
+  const size_t at = text.find(message.substr(open + 1, close - open - 1));
+  return at == std::string::npos ? 0 : at;
+}
+
 // Reading: every accessor names the key path it failed at.
 class Reader {
  public:
@@ -283,6 +293,9 @@ Project ParseProject(const std::string& text, const std::string& project_path) {
   } catch (const json::parse_error& error) {
     throw Error(ErrorCode::kParse, "not valid JSON (" + std::string(error.what()) + ")",
                 {project_path, LineOf(text, error.byte == 0 ? 0 : error.byte - 1), ""});
+  } catch (const json::out_of_range& error) {
+    throw Error(ErrorCode::kParse, "not valid JSON (" + std::string(error.what()) + ")",
+                {project_path, LineOf(text, OffsetOfQuotedText(text, error.what())), ""});
   }
   return Reader(project_path, ProjectFolder(project_path)).Read(root);
 }

@@ -189,6 +189,19 @@ TEST_F(ProjectTest, SyntaxErrorNamesTheLine) {
     EXPECT_EQ(error.location().file, Path("bad.swarmproj"));
     EXPECT_EQ(error.location().line, 3);
   }
+  // nlohmann's out_of_range for a number beyond double (found by tracks_json_fuzzer
+  // in the same JSON parser): a located parse error too.
+  WriteText(Path("overflow.swarmproj"),
+            "{\n  \"format\": \"swarmtrack-project\",\n"
+            "  \"version\": -2e83687345\n}\n");
+  try {
+    ReadProject(Path("overflow.swarmproj"));
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_EQ(error.code(), ErrorCode::kParse);
+    EXPECT_EQ(error.location().line, 3);
+    EXPECT_NE(error.message().find("number overflow"), std::string::npos) << error.what();
+  }
   WriteText(Path("empty.swarmproj"), "");
   EXPECT_THROW(ReadProject(Path("empty.swarmproj")), Error);
   try {

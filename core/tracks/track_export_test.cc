@@ -257,6 +257,11 @@ TEST_F(TrackExportTest, MalformedXyzptsCsvAndJsonImportsAreRefused) {
                               "{\n \"format\": \"swarmtrack-tracks\",\n"
                               " \"version\": 1,\n \"tracks\": [\n  {\"id\": 1,,}\n"),
                     TracksFormat::kJson, ErrorCode::kParse, 5, "invalid JSON");
+  // Found by tracks_json_fuzzer: nlohmann throws out_of_range, not parse_error,
+  // for a number beyond the range of double.
+  ExpectImportError(WriteText("overflow.json",
+                              "{\n \"format\": \"swarmtrack-tracks\",\n \"version\": 1e999\n}\n"),
+                    TracksFormat::kJson, ErrorCode::kParse, 3, "number overflow");
 
   // Well-formed JSON with wrong content: located by key.
   const std::string good = TempPath("good.json");

@@ -19,6 +19,21 @@ constexpr int kJsonVersion = 1;
 constexpr const char* kFormatName = "swarmtrack-tracks";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// nlohmann reports a number too large for a double (out_of_range.406) without
+// a position; its message quotes the number, so look for that text.
+size_t OffsetOfQuotedText(const std::string& text, const std::string& message) {
+  const size_t open = message.find('\'');
+  const size_t close = message.rfind('\'');
+  if (open == std::string::npos || close <= open) return 0;
+  const size_t at = text.find(message.substr(open + 1, close - open - 1));
+  return at == std::string::npos ? 0 : at;
+}
+
+int LineOf(const std::string& text, size_t byte) {
+  byte = std::min(byte, text.size());
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + byte, '\n'));
+}
+
 template <typename Derived>
 json ToArray(const Eigen::MatrixBase<Derived>& m) {
   json array = json::array();
@@ -298,9 +313,11 @@ TracksJson ReadTracksJson(const std::string& path) {
   try {
     document = json::parse(text);
   } catch (const json::parse_error& error) {
-    const size_t end = std::min<size_t>(error.byte, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
-    throw Error(ErrorCode::kParse, std::string("invalid JSON: ") + error.what(), {path, line, ""});
+    throw Error(ErrorCode::kParse, std::string("invalid JSON: ") + error.what(),
+                {path, LineOf(text, error.byte), ""});
+  } catch (const json::out_of_range& error) {
+    throw Error(ErrorCode::kParse, std::string("invalid JSON: ") + error.what(),
+                {path, LineOf(text, OffsetOfQuotedText(text, error.what())), ""});
   }
   const Reader reader(path);
   if (!document.is_object()) reader.Fail("", "expected a JSON object");

@@ -1,0 +1,7 @@
+%YAML:1.0
+---
+cameras:
+   -
+      K: !!opencv-matrix
+         rows: 3
+         : d
