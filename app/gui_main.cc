@@ -1,9 +1,10 @@
 #include "app/gui_main.h"
 
+#include "app/calibration_wizard.h"
 #include "app/language.h"
 #include "app/main_window.h"
-#include "app/proofreading_stage.h"
 #include "app/project_options.h"
+#include "app/proofreading_stage.h"
 #include "app/run_actions.h"
 #include "app/version.h"
 #include "widgets/document.h"
@@ -13,6 +14,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
 #include <QDockWidget>
 #include <QTimer>
 
@@ -90,6 +92,13 @@ int RunGui(int argc, char** argv) {
                              "<percent> % of the frames are reconstructed, then cancel and quit.",
                              "percent");
   parser.addOption(mid_run);
+  QCommandLineOption calibration_wizard(
+      "calibration-wizard",
+      "Open the calibration wizard on <dir>/left and <dir>/right (as `swarmtrack simulate "
+      "--board-views` writes them) with a 9x6 board of 0.08 m squares, and go through it to "
+      "the report; with --screenshot, save the wizard once the report shows.",
+      "dir");
+  parser.addOption(calibration_wizard);
   QCommandLineOption language_option(
       "lang", "Use the interface language <name> for this run: en, de or zh_CN.", "name");
   parser.addOption(language_option);
@@ -147,31 +156,47 @@ int RunGui(int argc, char** argv) {
       const qint64 percent = parser.value(mid_run).toLongLong();
       const QString path = parser.value(screenshot);
       auto taken = std::make_shared<bool>(false);
-      QObject::connect(runs, &RunActions::progress, &window,
-                       [&window, runs, percent, path, taken](const QString& stage, qint64 done,
-                                                             qint64 total) {
-                         if (*taken || stage != "reconstruct" || total <= 0 ||
-                             100 * done < percent * total)
-                           return;
-                         *taken = true;
-                         if (!window.grab().save(path)) {
-                           std::cerr << "swarmtrack: cannot write the screenshot "
-                                     << path.toStdString() << "\n";
-                         }
-                         runs->cancel();
-                         window.close();
-                       });
+      QObject::connect(
+          runs, &RunActions::progress, &window,
+          [&window, runs, percent, path, taken](const QString& stage, qint64 done, qint64 total) {
+            if (*taken || stage != "reconstruct" || total <= 0 || 100 * done < percent * total)
+              return;
+            *taken = true;
+            if (!window.grab().save(path)) {
+              std::cerr << "swarmtrack: cannot write the screenshot " << path.toStdString() << "\n";
+            }
+            runs->cancel();
+            window.close();
+          });
     } else {
       QObject::connect(runs, &RunActions::runFinished, &window,
                        [take_screenshot] { take_screenshot(); });
     }
     if (!runs->reconstructWithDefaults()) take_screenshot();
   };
-  if (parser.isSet(open_demo) || parser.isSet(reconstruct_demo)) {
+  if (parser.isSet(calibration_wizard)) {
+    const QDir folder(parser.value(calibration_wizard));
+    CalibrationWizard* wizard = window.showCalibrationWizard();
+    wizard->setSources(folder.filePath("left"), folder.filePath("right"));
+    BoardSpec board;
+    board.square_size = 0.08;
+    wizard->setBoard(board);
+    if (parser.isSet(screenshot)) {
+      const QString path = parser.value(screenshot);
+      QObject::connect(wizard, &CalibrationWizard::calibrationFinished, wizard, [wizard, path] {
+        QTimer::singleShot(500, wizard, [wizard, path] {
+          if (!wizard->grab().save(path)) {
+            std::cerr << "swarmtrack: cannot write the screenshot " << path.toStdString() << "\n";
+          }
+          QApplication::exit(0);
+        });
+      });
+    }
+    wizard->setAutoAdvance(true);
+  } else if (parser.isSet(open_demo) || parser.isSet(reconstruct_demo)) {
     QObject::connect(&window, &MainWindow::demoOpened, &window,
-                     [&window, &parser, &hover_track, &reconstruct_demo, reconstruct,
-                      &tracks_file, &review, &review_kind, &evaluate, take_screenshot,
-                      start_frame](bool ok) {
+                     [&window, &parser, &hover_track, &reconstruct_demo, reconstruct, &tracks_file,
+                      &review, &review_kind, &evaluate, take_screenshot, start_frame](bool ok) {
                        if (ok) window.document()->setCurrentFrame(start_frame);
                        if (ok && parser.isSet(tracks_file)) {
                          window.openTracks(parser.value(tracks_file));
@@ -195,7 +220,7 @@ int RunGui(int argc, char** argv) {
                          reconstruct();
                        } else if (ok && parser.isSet(review)) {
                          window.reviewActions()->reviewFirstItem(640, parser.value(review_kind),
-                                                                take_screenshot);
+                                                                 take_screenshot);
                        } else if (ok && parser.isSet(evaluate)) {
                          window.reviewActions()->evaluateFirstError(640, take_screenshot);
                        } else {

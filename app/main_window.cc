@@ -1,5 +1,6 @@
 #include "app/main_window.h"
 
+#include "app/calibration_wizard.h"
 #include "app/edit_actions.h"
 #include "app/main_toolbar.h"
 #include "app/preferences_dialog.h"
@@ -232,6 +233,12 @@ void MainWindow::createMenus() {
 
   QMenu* tools_menu = menuBar()->addMenu(tr("&Tools"));
   tools_menu->setObjectName("ToolsMenu");
+  QAction* calibrate =
+      tools_menu->addAction(tr("&Calibrate Cameras..."), this, [this] { showCalibrationWizard(); });
+  calibrate->setObjectName("CalibrateAction");
+  calibrate->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+  calibrate->setToolTip(tr("Make a rig file from recordings of a chessboard or circle grid"));
+  tools_menu->addSeparator();
 
   QMenu* help_menu = menuBar()->addMenu(tr("&Help"));
   help_menu->setObjectName("HelpMenu");
@@ -402,6 +409,18 @@ bool MainWindow::tryLoad(const QString& what, const QString& path,
   showError(tr("Could not %1").arg(what), tr("Could not %1 from\n%2\n\n%3\n\nNothing was changed.")
                                               .arg(what, QFileInfo(path).fileName(), problem));
   return false;
+}
+
+CalibrationWizard* MainWindow::showCalibrationWizard() {
+  auto* wizard = new CalibrationWizard(this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  connect(wizard, &CalibrationWizard::rigSaved, this,
+          [this](const QString& path, bool use_in_project) {
+            statusBar()->showMessage(tr("Saved the rig to %1.").arg(path), 5000);
+            if (use_in_project) openCalibration(path);
+          });
+  wizard->show();
+  return wizard;
 }
 
 bool MainWindow::openCalibration(const QString& path) {

@@ -18,6 +18,7 @@ class QUndoStack;
 namespace swarmtrack {
 
 class BackgroundTask;
+class CalibrationWizard;
 class Document;
 class ProjectActions;
 class EditActions;
@@ -64,6 +65,9 @@ class MainWindow : public QMainWindow {
   // Loaders: on bad input they show an error dialog naming the file and the
   // problem, leave the document as it was and return false.
   bool openCalibration(const QString& path);
+  // Tools > Calibrate Cameras...: a modeless wizard; a rig it saves can be
+  // loaded into the project at once.
+  CalibrationWizard* showCalibrationWizard();
   bool openTracks(const QString& path);
   bool openGroundTruth(const QString& path);
   bool openDetections(View view, const QString& path);

@@ -18,6 +18,7 @@ add_library(swarmtrack_widgets STATIC
   stereo_view_panel.cc
   rig_display.cc
   background_task.cc
+  annotated_image_widget.cc
   options_form.cc
   detection_options_panel.cc
   reconstruction_options_panel.cc

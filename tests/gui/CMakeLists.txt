@@ -20,6 +20,9 @@ target_link_libraries(swarmtrack_gui_fixture PUBLIC SwarmTrack::widgets)
 
 swarmtrack_add_test(document_test.cc QT LIBS swarmtrack_gui_fixture)
 
+# The calibration wizard paints with QPainter and Qt Charts only: offscreen.
+swarmtrack_add_test(calibration_wizard_test.cc QT LIBS swarmtrack_app swarmtrack_simulation)
+
 swarmtrack_add_test(workspace_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_workspace_test MODULES ${VTK_LIBRARIES})
 

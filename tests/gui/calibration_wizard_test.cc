@@ -1,0 +1,192 @@
+#include "app/calibration_wizard.h"
+
+#include "core/calibration/rig_io.h"
+#include "core/simulation/board_images.h"
+#include "widgets/annotated_image_widget.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTest>
+#include <QTimer>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace swarmtrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+StereoRig SmallRig() {
+  StereoRig rig;
+  rig.left = Camera::LookAt("left", 480, 360, 600.0, Eigen::Vector2d(239.5, 179.5),
+                            Eigen::Vector3d(-0.1, 0, 0), Eigen::Vector3d(0, 0, 1.2),
+                            Eigen::Vector3d(0, -1, 0));
+  rig.right = Camera::LookAt("right", 480, 360, 610.0, Eigen::Vector2d(242.0, 178.0),
+                             Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0, 0, 1.2),
+                             Eigen::Vector3d(0, -1, 0));
+  rig.left.dist << -0.08, 0.02, 0, 0, 0;
+  rig.UpdateFundamental();
+  return rig;
+}
+
+BoardSpec TestBoard() {
+  BoardSpec board;
+  board.square_size = 0.03;
+  return board;
+}
+
+// Closes the message box a page opens, so a test never blocks on it.
+void CloseNextDialog() {
+  QTimer::singleShot(300, [] {
+    if (QWidget* dialog = QApplication::activeModalWidget()) dialog->close();
+  });
+}
+
+class CalibrationWizardTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) /
+           ("calibration_wizard_" +
+            std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    poses_ = RandomBoardPoses(rig_, TestBoard(), 10, 30, 17);
+    WriteBoardImageFolders(dir_.string(), rig_, TestBoard(), poses_, {}, 5);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  QString Folder(const char* camera) const {
+    return QString::fromStdString((dir_ / camera).string());
+  }
+
+  // Fills the first page and goes to the views page; waits for the search.
+  void SearchViews(CalibrationWizard* wizard) {
+    wizard->setSources(Folder("left"), Folder("right"));
+    wizard->setBoard(TestBoard());
+    wizard->setFrameStep(1);
+    wizard->show();
+    wizard->next();
+    ASSERT_EQ(wizard->currentId(), CalibrationWizard::kViewsPage);
+    QTRY_VERIFY_WITH_TIMEOUT(!wizard->viewsPage()->isSearching(), 60000);
+  }
+
+  const StereoRig rig_ = SmallRig();
+  std::vector<BoardPose> poses_;
+  fs::path dir_;
+};
+
+TEST_F(CalibrationWizardTest, CalibratesShowsTheReportAndSavesTheRig) {
+  CalibrationWizard wizard;
+  SearchViews(&wizard);
+  CalibrationViewsPage* views = wizard.viewsPage();
+  ASSERT_EQ(views->viewTable()->rowCount(), 10);
+  EXPECT_EQ(views->usableViewCount(), 10);
+  EXPECT_TRUE(views->statusLabel()->text().contains("10"))
+      << views->statusLabel()->text().toStdString();
+  EXPECT_FALSE(views->preview(0)->image().isNull());
+  EXPECT_FALSE(views->preview(1)->image().isNull());
+  // Leaving a view out.
+  views->viewTable()->item(2, 0)->setCheckState(Qt::Unchecked);
+  EXPECT_FALSE(wizard.state().views.views[2].included);
+  EXPECT_EQ(views->usableViewCount(), 9);
+  EXPECT_TRUE(views->isComplete());
+
+  QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), CalibrationWizard::kReportPage);
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+  EXPECT_TRUE(finished.at(0).at(0).toBool());
+  ASSERT_TRUE(wizard.state().result.has_value());
+  CalibrationReportPage* report = wizard.reportPage();
+  const QString summary = report->summaryLabel()->text();
+  EXPECT_TRUE(summary.contains("Stereo pair")) << summary.toStdString();
+  EXPECT_TRUE(summary.contains("Held-out views")) << summary.toStdString();
+  ASSERT_EQ(report->viewTable()->rowCount(), 10);
+  EXPECT_EQ(report->viewTable()->item(2, 1)->text(), "excluded");
+  EXPECT_EQ(report->chartBarCount(), 3 * 9);  // left, right and stereo bars per included view
+  EXPECT_TRUE(report->scaleCheckButton()->isEnabled());
+
+  const QString rig_path = QString::fromStdString((dir_ / "out" / "rig.yml").string());
+  fs::create_directories(dir_ / "out");
+  report->pathEdit()->setText(rig_path);
+  QSignalSpy saved(&wizard, &CalibrationWizard::rigSaved);
+  wizard.accept();
+  ASSERT_EQ(saved.count(), 1);
+  EXPECT_EQ(saved.at(0).at(0).toString(), rig_path);
+  EXPECT_TRUE(saved.at(0).at(1).toBool());
+  const StereoRig rig = ReadRig(rig_path.toStdString());
+  EXPECT_NEAR(rig.left.K(0, 0) / rig_.left.K(0, 0), 1.0, 0.01);
+  EXPECT_NEAR(rig.Baseline() / rig_.Baseline(), 1.0, 0.01);
+}
+
+TEST_F(CalibrationWizardTest, ChecksTheScaleWithPickedPoints) {
+  CalibrationWizard wizard;
+  SearchViews(&wizard);
+  QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+  wizard.next();
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+  ASSERT_TRUE(wizard.state().result.has_value());
+
+  ScaleCheckDialog dialog(&wizard.state());
+  EXPECT_FALSE(dialog.picker(0)->image().isNull());
+  // Corners 0 and 8 of the first board: 8 squares, 0.24 m apart.
+  const BoardSpec board = TestBoard();
+  for (int camera = 0; camera < 2; ++camera) {
+    const std::vector<cv::Point2f> corners = ProjectBoard(rig_.camera(camera), board, poses_[0]);
+    dialog.setPoint(camera, 0, QPointF(corners[0].x, corners[0].y));
+    dialog.setPoint(camera, 1, QPointF(corners[8].x, corners[8].y));
+  }
+  EXPECT_EQ(dialog.picker(0)->markers().size(), 2);
+  dialog.lengthSpin()->setValue(0.24);
+  QPushButton* measure = nullptr;
+  for (QPushButton* button : dialog.findChildren<QPushButton*>()) {
+    if (button->text().contains("Measure")) measure = button;
+  }
+  ASSERT_NE(measure, nullptr);
+  ASSERT_TRUE(measure->isEnabled());
+  measure->click();
+  const QString result = dialog.resultLabel()->text();
+  EXPECT_TRUE(result.contains("off by")) << result.toStdString();
+  // "off by X %": the calibrated rig measures 0.24 m within half a percent.
+  const QString number = result.section("off by ", 1).section(' ', 0, 0);
+  EXPECT_LT(std::abs(number.toDouble()), 0.5) << result.toStdString();
+}
+
+TEST_F(CalibrationWizardTest, RefusesMissingSourcesAndTooFewViews) {
+  CalibrationWizard wizard;
+  wizard.setSources(QString::fromStdString((dir_ / "missing").string()), Folder("right"));
+  wizard.show();
+  CloseNextDialog();
+  wizard.next();
+  EXPECT_EQ(wizard.currentId(), CalibrationWizard::kSourcesPage);
+  EXPECT_FALSE(wizard.state().left);
+
+  // A board size that does not match: no views, and Next stays disabled.
+  BoardSpec wrong = TestBoard();
+  wrong.columns = 7;
+  wizard.setSources(Folder("left"), Folder("right"));
+  wizard.setBoard(wrong);
+  wizard.setFrameStep(3);
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), CalibrationWizard::kViewsPage);
+  QTRY_VERIFY_WITH_TIMEOUT(!wizard.viewsPage()->isSearching(), 60000);
+  EXPECT_EQ(wizard.viewsPage()->usableViewCount(), 0);
+  EXPECT_FALSE(wizard.viewsPage()->isComplete());
+  EXPECT_TRUE(wizard.viewsPage()->statusLabel()->text().contains("At least 5"))
+      << wizard.viewsPage()->statusLabel()->text().toStdString();
+}
+
+}  // namespace
+}  // namespace swarmtrack
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
