@@ -7,7 +7,6 @@
 #include "widgets/background_task.h"
 #include "widgets/error_text.h"
 
-#include <QBarCategoryAxis>
 #include <QBarSeries>
 #include <QBarSet>
 #include <QChart>
@@ -591,6 +590,7 @@ bool CalibrationViewsPage::validatePage() {
 
 namespace {
 enum ReportColumn {
+  kReportViewColumn,
   kReportFrameColumn,
   kReportUseColumn,
   kReportLeftColumn,
@@ -631,7 +631,7 @@ CalibrationReportPage::CalibrationReportPage(CalibrationWizardState* state, QWid
   table_ = new QTableWidget(0, kReportColumnCount);
   table_->setObjectName("CalibrationReportTable");
   table_->setHorizontalHeaderLabels(
-      {tr("Frame"), tr("Use"), tr("Left (px)"), tr("Right (px)"), tr("Stereo (px)")});
+      {tr("View"), tr("Frame"), tr("Use"), tr("Left (px)"), tr("Right (px)"), tr("Stereo (px)")});
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
   table_->setMinimumWidth(420);
@@ -775,10 +775,10 @@ void CalibrationReportPage::showReport() {
   auto* left = new QBarSet(tr("Left"));
   auto* right = new QBarSet(tr("Right"));
   auto* stereo = new QBarSet(tr("Stereo"));
-  QStringList categories;
   double highest = 0;
   for (int i = 0; i < table_->rowCount(); ++i) {
     const ViewReport& view = report.views[i];
+    table_->setItem(i, kReportViewColumn, new QTableWidgetItem(QString::number(i)));
     table_->setItem(i, kReportFrameColumn, new QTableWidgetItem(QString::number(view.frame)));
     auto* use = new QTableWidgetItem(UseText(view.use));
     if (view.use != ViewUse::kUsed && view.use != ViewUse::kHeldOut) {
@@ -788,7 +788,7 @@ void CalibrationReportPage::showReport() {
     table_->setItem(i, kReportLeftColumn, new QTableWidgetItem(Pixels(view.left_rms)));
     table_->setItem(i, kReportRightColumn, new QTableWidgetItem(Pixels(view.right_rms)));
     table_->setItem(i, kReportStereoColumn, new QTableWidgetItem(Pixels(view.stereo_rms)));
-    if (view.use == ViewUse::kBoardNotFound || view.use == ViewUse::kExcludedByUser) continue;
+    // Every view has its bars (none where it was not fitted), so bar i is table row i.
     const auto value = [&highest](double v) {
       if (!std::isfinite(v)) return 0.0;
       highest = std::max(highest, v);
@@ -797,7 +797,6 @@ void CalibrationReportPage::showReport() {
     left->append(value(view.left_rms));
     right->append(value(view.right_rms));
     stereo->append(value(view.stereo_rms));
-    categories << QString::number(view.frame);
   }
   table_->resizeColumnsToContents();
   auto* series = new QBarSeries;
@@ -807,9 +806,15 @@ void CalibrationReportPage::showReport() {
   QChart* chart = static_cast<QChartView*>(chart_view_)->chart();
   for (QAbstractAxis* axis : chart->axes()) chart->removeAxis(axis);
   chart->addSeries(series);
-  auto* x = new QBarCategoryAxis;
-  x->append(categories);
-  x->setTitleText(tr("Frame"));
+  // A numeric axis labels every few views; category labels for each would not fit.
+  const int count = table_->rowCount();
+  auto* x = new QValueAxis;
+  x->setRange(-0.5, count - 0.5);
+  x->setLabelFormat(QStringLiteral("%d"));
+  x->setTickType(QValueAxis::TicksDynamic);
+  x->setTickAnchor(0);
+  x->setTickInterval(count <= 15 ? 1 : (count <= 40 ? 5 : 10 * std::ceil(count / 150.0)));
+  x->setTitleText(tr("View"));
   auto* y = new QValueAxis;
   y->setRange(0, highest > 0 ? highest * 1.1 : 1.0);
   y->setTitleText(tr("RMS error (px)"));

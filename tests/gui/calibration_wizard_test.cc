@@ -108,8 +108,8 @@ TEST_F(CalibrationWizardTest, CalibratesShowsTheReportAndSavesTheRig) {
   EXPECT_TRUE(summary.contains("Stereo pair")) << summary.toStdString();
   EXPECT_TRUE(summary.contains("Held-out views")) << summary.toStdString();
   ASSERT_EQ(report->viewTable()->rowCount(), 10);
-  EXPECT_EQ(report->viewTable()->item(2, 1)->text(), "excluded");
-  EXPECT_EQ(report->chartBarCount(), 3 * 9);  // left, right and stereo bars per included view
+  EXPECT_EQ(report->viewTable()->item(2, 2)->text(), "excluded");
+  EXPECT_EQ(report->chartBarCount(), 3 * 10);  // left, right and stereo bars per view
   EXPECT_TRUE(report->scaleCheckButton()->isEnabled());
 
   const QString rig_path = QString::fromStdString((dir_ / "out" / "rig.yml").string());
