@@ -2,9 +2,533 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>swarmtrack::CalibrationReportPage</name>
+    <message>
+        <location filename="../app/calibration_wizard.cc" line="+597"/>
+        <source>Report</source>
+        <translation>Bericht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How well the model fits the corners, per camera and per view, and how well it predicts views it was not fitted to.</source>
+        <translation>Wie gut das Modell die Ecken trifft, je Kamera und je Ansicht, und wie gut es Ansichten vorhersagt, an die es nicht angepasst wurde.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Reprojection error per view</source>
+        <translation>Rückprojektionsfehler je Ansicht</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Frame</source>
+        <translation>Frame</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Use</source>
+        <translation>Verwendung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left (px)</source>
+        <translation>Links (px)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right (px)</source>
+        <translation>Rechts (px)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Stereo (px)</source>
+        <translation>Stereo (px)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+183"/>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <location line="-171"/>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Use it in the current project</source>
+        <translation>Im aktuellen Projekt &amp;verwenden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Check &amp;Scale...</source>
+        <translation>&amp;Maßstab prüfen...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Click two points a known distance apart in both images and compare the measured distance with the true one.</source>
+        <translation>Zwei Punkte mit bekanntem Abstand in beiden Bildern anklicken und den gemessenen Abstand mit dem wahren vergleichen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save the rig as:</source>
+        <translation>Kamera-Rig speichern unter:</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Save Rig</source>
+        <translation>Kamera-Rig speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rig (*.yml *.yaml *.xml *.json)</source>
+        <translation>Kamera-Rig (*.yml *.yaml *.xml *.json)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Calibrating...</source>
+        <translation>Kalibrierung läuft...</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>The calibration was cancelled. Go back to change the views or the options, and come here again to calibrate.</source>
+        <translation>Die Kalibrierung wurde abgebrochen. Gehen Sie zurück, um die Ansichten oder die Optionen zu ändern, und kommen Sie dann wieder hierher, um zu kalibrieren.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;b&gt;The calibration failed.&lt;/b&gt;&lt;br&gt;%1</source>
+        <translation>&lt;b&gt;Die Kalibrierung ist fehlgeschlagen.&lt;/b&gt;&lt;br&gt;%1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Left camera</source>
+        <translation>Linke Kamera</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <source>RMS %1 px over %2 views; focal length %3 px</source>
+        <translation>RMS %1 px über %2 Ansichten; Brennweite %3 px</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right camera</source>
+        <translation>Rechte Kamera</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stereo pair</source>
+        <translation>Stereopaar</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>RMS %1 px over %2 views; baseline %3 %4</source>
+        <translation>RMS %1 px über %2 Ansichten; Basislinie %3 %4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Held-out views</source>
+        <translation>Zurückgehaltene Ansichten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 views, %2 corner pairs: epipolar distance mean %3 px, median %4 px, max %5 px; board length error mean %6 %, max %7 %</source>
+        <translation>%1 Ansichten, %2 Eckenpaare: epipolarer Abstand Mittel %3 px, Median %4 px, max. %5 px; Längenfehler am Kalibriermuster Mittel %6 %, max. %7 %</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Note</source>
+        <translation>Hinweis</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Left</source>
+        <translation>Linke Kamera</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Right</source>
+        <translation>Rechte Kamera</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stereo</source>
+        <translation>Stereo</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>RMS error (px)</source>
+        <translation>RMS-Fehler (px)</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::CalibrationSourcesPage</name>
+    <message>
+        <location line="-639"/>
+        <source>Recordings and board</source>
+        <translation>Aufnahmen und Kalibriermuster</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Two synchronized videos or image folders of a calibration board, moved and tilted through the volume where the animals fly.</source>
+        <translation>Zwei synchronisierte Videos oder Bildordner eines Kalibriermusters, das durch das Volumen bewegt und gekippt wird, in dem die Tiere fliegen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Left camera:</source>
+        <translation>&amp;Linke Kamera:</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left Camera Recording</source>
+        <translation>Aufnahme der linken Kamera</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Right camera:</source>
+        <translation>&amp;Rechte Kamera:</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right Camera Recording</source>
+        <translation>Aufnahme der rechten Kamera</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Chessboard</source>
+        <translation>Schachbrett</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Circle grid</source>
+        <translation>Kreisraster</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Asymmetric circle grid</source>
+        <translation>Asymmetrisches Kreisraster</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Pattern:</source>
+        <translation>&amp;Muster:</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Inner corners per row and per column (for circle grids: circles). A chessboard of 10 × 7 squares has 9 × 6 inner corners.</source>
+        <translation>Innere Ecken pro Zeile und pro Spalte (bei Kreisrastern: Kreise). Ein Schachbrett mit 10 × 7 Feldern hat 9 × 6 innere Ecken.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Board &amp;size:</source>
+        <translation>Muster&amp;größe:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The distance between neighbouring corners (or circle centres), measured on the printed board. It fixes the scale of the rig.</source>
+        <translation>Der Abstand benachbarter Ecken (oder Kreismittelpunkte), gemessen am gedruckten Kalibriermuster. Er legt den Maßstab des Kamera-Rigs fest.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>S&amp;quare size:</source>
+        <translation>&amp;Feldgröße:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Automatic (about 60 frames)</source>
+        <translation>Automatisch (etwa 60 Frames)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Look at every k-th frame. Neighbouring video frames show nearly the same board pose and add little.</source>
+        <translation>Jeden k-ten Frame untersuchen. Benachbarte Video-Frames zeigen das Kalibriermuster in fast derselben Lage und bringen wenig.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Use every &amp;k-th frame:</source>
+        <translation>Jeden &amp;k-ten Frame verwenden:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The end</source>
+        <translation>Ende</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Frames:</source>
+        <translation>Fr&amp;ames:</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>A video file or a folder of numbered images</source>
+        <translation>Eine Videodatei oder ein Ordner mit nummerierten Bildern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Browse</source>
+        <translation>Durchsuchen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Video File...</source>
+        <translation>Videodatei...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov);;All (*)</source>
+        <translation>Videos (*.avi *.mp4 *.mkv *.mov);;Alle (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Image Folder...</source>
+        <translation>Bildordner...</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Check the board</source>
+        <translation>Kalibriermuster prüfen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Could not open the recording</source>
+        <translation>Aufnahme konnte nicht geöffnet werden</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::CalibrationViewsPage</name>
+    <message>
+        <location line="+24"/>
+        <source>Views</source>
+        <translation>Ansichten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The frames where the board was found. Uncheck a view to leave it out; select one to see its corners, numbered from the red one.</source>
+        <translation>Die Frames, in denen das Kalibriermuster gefunden wurde. Entfernen Sie das Häkchen einer Ansicht, um sie auszulassen; wählen Sie eine aus, um ihre Ecken zu sehen, nummeriert ab der roten.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cancel Search</source>
+        <translation>Suche abbrechen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Use</source>
+        <translation>Verwenden</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Frame</source>
+        <translation>Frame</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left</source>
+        <translation>Links</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right</source>
+        <translation>Rechts</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+1"/>
+        <source>Select a view</source>
+        <translation>Wählen Sie eine Ansicht</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Calibration options</source>
+        <translation>Kalibrieroptionen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The left camera</source>
+        <translation>Die linke Kamera</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The board in the selected view</source>
+        <translation>Das Kalibriermuster der ausgewählten Ansicht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Where the rig&apos;s origin and axes are: the left camera&apos;s centre and axes, or the first board corner of the selected view.</source>
+        <translation>Wo Ursprung und Achsen des Kamera-Rigs liegen: Zentrum und Achsen der linken Kamera oder die erste Ecke des Kalibriermusters der ausgewählten Ansicht.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;World frame:</source>
+        <translation>Welt&amp;koordinatensystem:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The board&apos;s plane is the floor (z up toward the cameras)</source>
+        <translation>Die Ebene des Kalibriermusters ist der Boden (z nach oben, zu den Kameras hin)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>A view whose error is this many times the median is left out and the cameras are calibrated again.</source>
+        <translation>Eine Ansicht, deren Fehler das so Vielfache des Medians beträgt, wird ausgelassen, und die Kameras werden erneut kalibriert.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Outlier factor:</source>
+        <translation>&amp;Ausreißerfaktor:</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Fewest views:</source>
+        <translation>&amp;Mindestzahl an Ansichten:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit the third radial distortion term (wide-angle lenses)</source>
+        <translation>Dritten radialen Verzeichnungsterm mitschätzen (Weitwinkelobjektive)</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Looking for the board in both recordings...</source>
+        <translation>Kalibriermuster wird in beiden Aufnahmen gesucht...</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>&lt;b&gt;The search failed.&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Die Suche ist fehlgeschlagen.&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>(Search stopped: only the frames looked at so far are listed.)</source>
+        <translation>(Suche angehalten: Nur die bisher untersuchten Frames sind aufgeführt.)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location line="+1"/>
+        <source>found</source>
+        <translation>gefunden</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <location line="+1"/>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+46"/>
+        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</source>
+        <translation>
+            <numerusform>%n Frame untersucht; Kalibriermuster links in %1 und rechts in %2 gefunden; Ansichten mit beiden in Verwendung: %3.</numerusform>
+            <numerusform>%n Frames untersucht; Kalibriermuster links in %1 und rechts in %2 gefunden; Ansichten mit beiden in Verwendung: %3.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>At least %1 are needed: check the board size (inner corners) or use more frames.</source>
+        <translation>Mindestens %1 sind nötig: Prüfen Sie die Mustergröße (innere Ecken) oder verwenden Sie mehr Frames.</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Choose the board view</source>
+        <translation>Ansicht des Kalibriermusters wählen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a view whose board the left camera saw: its board becomes the world frame.</source>
+        <translation>Wählen Sie eine Ansicht, in der die linke Kamera das Kalibriermuster gesehen hat: Dieses Muster wird zum Weltkoordinatensystem.</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::CalibrationWizard</name>
+    <message>
+        <location line="-509"/>
+        <source>used</source>
+        <translation>verwendet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>held out for the check</source>
+        <translation>für die Prüfung zurückgehalten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>excluded</source>
+        <translation>ausgeschlossen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>board not found</source>
+        <translation>Kalibriermuster nicht gefunden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>left outlier</source>
+        <translation>Ausreißer links</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>right outlier</source>
+        <translation>Ausreißer rechts</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stereo outlier</source>
+        <translation>Stereo-Ausreißer</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Finding the board</source>
+        <translation>Kalibriermuster wird gesucht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrating</source>
+        <translation>Kalibrierung läuft</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: %2 of %3</source>
+        <translation>%1: %2 von %3</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Calibrate Cameras</source>
+        <translation>Kameras kalibrieren</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Save Rig</source>
+        <translation>Kamera-Rig &amp;speichern</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>Could not save the rig</source>
+        <translation>Kamera-Rig konnte nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The rig could not be written; the calibration is kept, so you can choose another file.
+
+%1</source>
+        <translation>Das Kamera-Rig konnte nicht geschrieben werden; die Kalibrierung bleibt erhalten, Sie können also eine andere Datei wählen.
+
+%1</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::DetectionOptionsPanel</name>
     <message>
-        <location filename="../widgets/detection_options_panel.cc" line="+10"/>
+        <location filename="../widgets/detection_options_panel.cc" line="+15"/>
         <source>Objects</source>
         <translation>Objekte</translation>
     </message>
@@ -172,6 +696,26 @@
         <location line="+1"/>
         <source>The last frame to detect in, included; -1 = the end of the recording.</source>
         <translation>Der letzte Frame, in dem detektiert wird (einschließlich); -1 = das Ende der Aufnahme.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Unreadable frames</source>
+        <translation>Unlesbare Frames</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What a frame that cannot be read (a corrupt image, a video that ends early) does: stop the run with an error naming the file and the frame, or skip it (no detections in that camera&apos;s frame) and list it when the run ends.</source>
+        <translation>Was mit einem Frame geschieht, der nicht gelesen werden kann (ein beschädigtes Bild, ein Video, das zu früh endet): den Lauf mit einem Fehler anhalten, der die Datei und den Frame nennt, oder ihn überspringen (keine Detektionen im Frame dieser Kamera) und am Ende des Laufs auflisten.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>stop with an error</source>
+        <translation>mit einem Fehler anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>skip with a warning</source>
+        <translation>mit einer Warnung überspringen</translation>
     </message>
 </context>
 <context>
@@ -1091,7 +1635,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+140"/>
+        <location filename="../app/main_window.cc" line="+141"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -1127,12 +1671,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+435"/>
+        <location line="+453"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-432"/>
+        <location line="-450"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -1251,6 +1795,16 @@ Es wurde nichts geändert.</translation>
         <location line="+4"/>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Calibrate Cameras...</source>
+        <translation>Kameras &amp;kalibrieren...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Make a rig file from recordings of a chessboard or circle grid</source>
+        <translation>Eine Kamera-Rig-Datei aus Aufnahmen eines Schachbretts oder Kreisrasters erstellen</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1445,7 +1999,12 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
+        <source>Saved the rig to %1.</source>
+        <translation>Kamera-Rig unter %1 gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <location line="+41"/>
         <source>open the calibration</source>
         <translation>Öffnen der Kalibrierung</translation>
@@ -1683,7 +2242,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+174"/>
+        <location line="+182"/>
         <source>&amp;Defaults</source>
         <translation>&amp;Standardwerte</translation>
     </message>
@@ -1965,7 +2524,7 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
         <translation>%1 gespeichert.</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+88"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: Schreiben nicht möglich: %2</translation>
     </message>
@@ -1975,7 +2534,7 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
         <translation>%1: Schreiben fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>The untitled project</source>
         <translation>Das unbenannte Projekt</translation>
     </message>
@@ -2131,7 +2690,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+13"/>
+        <location filename="../widgets/reconstruction_options_panel.cc" line="+18"/>
         <location line="+2"/>
         <source>Method</source>
         <translation>Methode</translation>
@@ -2822,7 +3381,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+77"/>
+        <location filename="../app/run_actions.cc" line="+82"/>
         <source>&amp;Detect...</source>
         <translation>&amp;Detektieren...</translation>
     </message>
@@ -2853,24 +3412,24 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+113"/>
+        <location line="+147"/>
         <source>Detect</source>
         <translation>Detektion</translation>
     </message>
     <message>
-        <location line="-109"/>
-        <location line="+150"/>
-        <location line="+49"/>
+        <location line="-143"/>
+        <location line="+185"/>
+        <location line="+50"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-188"/>
         <source>Stopping the run...</source>
         <translation>Lauf wird angehalten...</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+56"/>
         <source>A run is going</source>
         <translation>Ein Lauf ist aktiv</translation>
     </message>
@@ -2895,7 +3454,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Die Detektion braucht die linken und rechten Bilder: Öffnen Sie zuerst ein Projekt mit Bildern.</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>Die Rekonstruktion braucht eine Kalibrierung: Öffnen Sie zuerst ein Projekt oder eine Kalibrierung.</translation>
     </message>
@@ -2910,7 +3469,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Rekonstruktion nicht möglich</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1 fehlgeschlagen; es wurde nichts geändert.</translation>
     </message>
@@ -2957,6 +3516,19 @@ Es wurde nichts geändert.</translation>
         <location line="+6"/>
         <source>Detected %1 blobs on the left, %2 on the right.</source>
         <translation>%1 Blobs links und %2 rechts detektiert.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Unreadable frames skipped</source>
+        <translation>Unlesbare Frames übersprungen</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n frame(s) could not be read and have no detections:</source>
+        <translation>
+            <numerusform>%n Frame konnte nicht gelesen werden und hat keine Detektionen:</numerusform>
+            <numerusform>%n Frames konnten nicht gelesen werden und haben keine Detektionen:</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3015,6 +3587,49 @@ Es wurde nichts geändert.</translation>
         <location line="+7"/>
         <source>, %1 frames/s</source>
         <translation>, %1 Frames/s</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ScaleCheckDialog</name>
+    <message>
+        <location filename="../app/calibration_wizard.cc" line="+678"/>
+        <source>Check Scale</source>
+        <translation>Maßstab prüfen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Frame %1</source>
+        <translation>Frame %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;Measure</source>
+        <translation>&amp;Messen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Click point A, then point B, in the left image and the same two points in the right image.</source>
+        <translation>Klicken Sie im linken Bild auf Punkt A, dann auf Punkt B, und im rechten Bild auf dieselben zwei Punkte.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Clear Points</source>
+        <translation>Punkte &amp;löschen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>View:</source>
+        <translation>Ansicht:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>True distance A–B:</source>
+        <translation>Wahrer Abstand A–B:</translation>
+    </message>
+    <message>
+        <location line="+83"/>
+        <source>Measured %1 %2 for a true %3 %2: the scale is off by %4 %.</source>
+        <translation>Gemessen: %1 %2 bei wahren %3 %2; der Maßstab weicht um %4 % ab.</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,17 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>swarmtrack::CalibrationViewsPage</name>
+    <message numerus="yes">
+        <location filename="../app/calibration_wizard.cc" line="+537"/>
+        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</source>
+        <translation>
+            <numerusform>%n frame looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</numerusform>
+            <numerusform>%n frames looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::EditActions</name>
     <message numerus="yes">
         <location filename="../app/edit_actions.cc" line="+299"/>
@@ -58,7 +69,7 @@
 <context>
     <name>swarmtrack::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/main_window.cc" line="+279"/>
+        <location filename="../app/main_window.cc" line="+286"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n frame</numerusform>
@@ -93,7 +104,7 @@
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message numerus="yes">
-        <location filename="../app/project_actions.cc" line="+444"/>
+        <location filename="../app/project_actions.cc" line="+452"/>
         <source>Imported %n track(s) from %1.</source>
         <translation>
             <numerusform>Imported %n track from %1.</numerusform>
@@ -123,7 +134,7 @@
 <context>
     <name>swarmtrack::RunActions</name>
     <message numerus="yes">
-        <location filename="../app/run_actions.cc" line="+296"/>
+        <location filename="../app/run_actions.cc" line="+337"/>
         <source>Reconstructed: %n track(s).</source>
         <translation>
             <numerusform>Reconstructed: %n track.</numerusform>
@@ -136,6 +147,14 @@
         <translation>
             <numerusform>%n detection of verified tracks was left out.</numerusform>
             <numerusform>%n detections of verified tracks were left out.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+26"/>
+        <source>%n frame(s) could not be read and have no detections:</source>
+        <translation>
+            <numerusform>%n frame could not be read and has no detections:</numerusform>
+            <numerusform>%n frames could not be read and have no detections:</numerusform>
         </translation>
     </message>
 </context>

@@ -2,9 +2,532 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>swarmtrack::CalibrationReportPage</name>
+    <message>
+        <location filename="../app/calibration_wizard.cc" line="+597"/>
+        <source>Report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How well the model fits the corners, per camera and per view, and how well it predicts views it was not fitted to.</source>
+        <translation>模型对角点的拟合程度（按相机和视图），以及它对未参与拟合的视图的预测效果。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Reprojection error per view</source>
+        <translation>各视图的重投影误差</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Frame</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Use</source>
+        <translation>使用情况</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left (px)</source>
+        <translation>左（像素）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right (px)</source>
+        <translation>右（像素）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Stereo (px)</source>
+        <translation>立体（像素）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+183"/>
+        <source>View</source>
+        <translation>视图</translation>
+    </message>
+    <message>
+        <location line="-171"/>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Use it in the current project</source>
+        <translation>在当前项目中使用(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Check &amp;Scale...</source>
+        <translation>检查尺度(&amp;S)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Click two points a known distance apart in both images and compare the measured distance with the true one.</source>
+        <translation>在两幅图像中点击相距已知距离的两个点，并将测得的距离与真实距离进行比较。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save the rig as:</source>
+        <translation>相机组保存为：</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Save Rig</source>
+        <translation>保存相机组</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rig (*.yml *.yaml *.xml *.json)</source>
+        <translation>相机组文件 (*.yml *.yaml *.xml *.json)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Calibrating...</source>
+        <translation>正在标定...</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>The calibration was cancelled. Go back to change the views or the options, and come here again to calibrate.</source>
+        <translation>标定已取消。请返回修改视图或选项，然后再回到此页进行标定。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;b&gt;The calibration failed.&lt;/b&gt;&lt;br&gt;%1</source>
+        <translation>&lt;b&gt;标定失败。&lt;/b&gt;&lt;br&gt;%1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Left camera</source>
+        <translation>左相机</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <source>RMS %1 px over %2 views; focal length %3 px</source>
+        <translation>RMS %1 像素（%2 个视图）；焦距 %3 像素</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right camera</source>
+        <translation>右相机</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stereo pair</source>
+        <translation>立体相机对</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>RMS %1 px over %2 views; baseline %3 %4</source>
+        <translation>RMS %1 像素（%2 个视图）；基线 %3 %4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Held-out views</source>
+        <translation>留出视图</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 views, %2 corner pairs: epipolar distance mean %3 px, median %4 px, max %5 px; board length error mean %6 %, max %7 %</source>
+        <translation>%1 个视图，%2 对角点：极线距离均值 %3 像素，中位数 %4 像素，最大 %5 像素；标定板长度误差均值 %6 %，最大 %7 %</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Note</source>
+        <translation>注意</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Left</source>
+        <translation>左相机</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Right</source>
+        <translation>右相机</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stereo</source>
+        <translation>立体</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>RMS error (px)</source>
+        <translation>RMS 误差（像素）</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::CalibrationSourcesPage</name>
+    <message>
+        <location line="-639"/>
+        <source>Recordings and board</source>
+        <translation>录像与标定板</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Two synchronized videos or image folders of a calibration board, moved and tilted through the volume where the animals fly.</source>
+        <translation>两段同步的视频或图像文件夹，拍摄标定板在动物飞行的空间内移动和倾斜的过程。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Left camera:</source>
+        <translation>左相机(&amp;L)：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left Camera Recording</source>
+        <translation>左相机录像</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Right camera:</source>
+        <translation>右相机(&amp;R)：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right Camera Recording</source>
+        <translation>右相机录像</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Chessboard</source>
+        <translation>棋盘格</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Circle grid</source>
+        <translation>圆点阵列</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Asymmetric circle grid</source>
+        <translation>非对称圆点阵列</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Pattern:</source>
+        <translation>图案(&amp;P)：</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Inner corners per row and per column (for circle grids: circles). A chessboard of 10 × 7 squares has 9 × 6 inner corners.</source>
+        <translation>每行和每列的内角点数（圆点阵列：圆点数）。10 × 7 个方格的棋盘格有 9 × 6 个内角点。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Board &amp;size:</source>
+        <translation>标定板尺寸(&amp;S)：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The distance between neighbouring corners (or circle centres), measured on the printed board. It fixes the scale of the rig.</source>
+        <translation>相邻角点（或圆心）之间的距离，在打印的标定板上测量。它决定相机组的尺度。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>S&amp;quare size:</source>
+        <translation>方格尺寸(&amp;Q)：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Automatic (about 60 frames)</source>
+        <translation>自动（约 60 帧）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Look at every k-th frame. Neighbouring video frames show nearly the same board pose and add little.</source>
+        <translation>每 k 帧查看一帧。相邻视频帧中标定板的姿态几乎相同，增益很小。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Use every &amp;k-th frame:</source>
+        <translation>每 k 帧取一帧(&amp;K)：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The end</source>
+        <translation>末尾</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Frames:</source>
+        <translation>帧范围(&amp;F)：</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>A video file or a folder of numbered images</source>
+        <translation>视频文件或包含编号图像的文件夹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Browse</source>
+        <translation>浏览</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Video File...</source>
+        <translation>视频文件...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov);;All (*)</source>
+        <translation>视频 (*.avi *.mp4 *.mkv *.mov);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Image Folder...</source>
+        <translation>图像文件夹...</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Check the board</source>
+        <translation>请检查标定板</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Could not open the recording</source>
+        <translation>无法打开录像</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::CalibrationViewsPage</name>
+    <message>
+        <location line="+24"/>
+        <source>Views</source>
+        <translation>视图</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The frames where the board was found. Uncheck a view to leave it out; select one to see its corners, numbered from the red one.</source>
+        <translation>找到标定板的帧。取消勾选某个视图即可将其排除；选中一个视图可查看其角点，从红色角点开始编号。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cancel Search</source>
+        <translation>取消搜索</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Use</source>
+        <translation>使用</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Frame</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+1"/>
+        <source>Select a view</source>
+        <translation>请选择一个视图</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Calibration options</source>
+        <translation>标定选项</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The left camera</source>
+        <translation>左相机</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The board in the selected view</source>
+        <translation>所选视图中的标定板</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Where the rig&apos;s origin and axes are: the left camera&apos;s centre and axes, or the first board corner of the selected view.</source>
+        <translation>相机组的原点和坐标轴位置：左相机的中心和坐标轴，或所选视图中标定板的第一个角点。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;World frame:</source>
+        <translation>世界坐标系(&amp;W)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The board&apos;s plane is the floor (z up toward the cameras)</source>
+        <translation>标定板所在平面为地面（z 轴向上指向相机）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>A view whose error is this many times the median is left out and the cameras are calibrated again.</source>
+        <translation>误差达到中位数此倍数的视图将被排除，并重新标定相机。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Outlier factor:</source>
+        <translation>离群系数(&amp;O)：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Fewest views:</source>
+        <translation>最少视图数(&amp;F)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit the third radial distortion term (wide-angle lenses)</source>
+        <translation>拟合第三个径向畸变项（广角镜头）</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Looking for the board in both recordings...</source>
+        <translation>正在两段录像中查找标定板...</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>&lt;b&gt;The search failed.&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;搜索失败。&lt;/b&gt;%1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>(Search stopped: only the frames looked at so far are listed.)</source>
+        <translation>（搜索已停止：仅列出目前已查看的帧。）</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location line="+1"/>
+        <source>found</source>
+        <translation>已找到</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <location line="+1"/>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+46"/>
+        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</source>
+        <translation>
+            <numerusform>已查看 %n 帧；左侧 %1 帧、右侧 %2 帧中找到标定板；两侧均找到的 %3 个视图正在使用。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>At least %1 are needed: check the board size (inner corners) or use more frames.</source>
+        <translation>至少需要 %1 个：请检查标定板尺寸（内角点数）或使用更多帧。</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Choose the board view</source>
+        <translation>请选择标定板视图</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a view whose board the left camera saw: its board becomes the world frame.</source>
+        <translation>请选择左相机拍到标定板的视图：该标定板将作为世界坐标系。</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::CalibrationWizard</name>
+    <message>
+        <location line="-509"/>
+        <source>used</source>
+        <translation>已使用</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>held out for the check</source>
+        <translation>留出用于检验</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>excluded</source>
+        <translation>已排除</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>board not found</source>
+        <translation>未找到标定板</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>left outlier</source>
+        <translation>左相机离群</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>right outlier</source>
+        <translation>右相机离群</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stereo outlier</source>
+        <translation>立体离群</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Finding the board</source>
+        <translation>正在查找标定板</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrating</source>
+        <translation>正在标定</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: %2 of %3</source>
+        <translation>%1：%2/%3</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Calibrate Cameras</source>
+        <translation>标定相机</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Save Rig</source>
+        <translation>保存相机组(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>Could not save the rig</source>
+        <translation>无法保存相机组</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The rig could not be written; the calibration is kept, so you can choose another file.
+
+%1</source>
+        <translation>无法写入相机组；标定结果已保留，您可以选择其他文件。
+
+%1</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::DetectionOptionsPanel</name>
     <message>
-        <location filename="../widgets/detection_options_panel.cc" line="+10"/>
+        <location filename="../widgets/detection_options_panel.cc" line="+15"/>
         <source>Objects</source>
         <translation>目标</translation>
     </message>
@@ -172,6 +695,26 @@
         <location line="+1"/>
         <source>The last frame to detect in, included; -1 = the end of the recording.</source>
         <translation>检测的最后一帧（含）；-1 = 录像末尾。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Unreadable frames</source>
+        <translation>无法读取的帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What a frame that cannot be read (a corrupt image, a video that ends early) does: stop the run with an error naming the file and the frame, or skip it (no detections in that camera&apos;s frame) and list it when the run ends.</source>
+        <translation>无法读取的帧（损坏的图像、提前结束的视频）如何处理：停止运行并给出指明文件和帧的错误，或者跳过它（该相机的这一帧没有检测结果），并在运行结束时列出。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>stop with an error</source>
+        <translation>报错并停止</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>skip with a warning</source>
+        <translation>跳过并给出警告</translation>
     </message>
 </context>
 <context>
@@ -1085,7 +1628,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+140"/>
+        <location filename="../app/main_window.cc" line="+141"/>
         <source>Timeline</source>
         <translation>时间轴</translation>
     </message>
@@ -1121,12 +1664,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+435"/>
+        <location line="+453"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-432"/>
+        <location line="-450"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -1245,6 +1788,16 @@ Nothing was changed.</source>
         <location line="+4"/>
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Calibrate Cameras...</source>
+        <translation>标定相机(&amp;C)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Make a rig file from recordings of a chessboard or circle grid</source>
+        <translation>根据棋盘格或圆点阵列标定板的录像生成相机组文件</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1435,7 +1988,12 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
+        <source>Saved the rig to %1.</source>
+        <translation>已将相机组保存到 %1。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <location line="+41"/>
         <source>open the calibration</source>
         <translation>打开标定</translation>
@@ -1673,7 +2231,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+174"/>
+        <location line="+182"/>
         <source>&amp;Defaults</source>
         <translation>默认值(&amp;D)</translation>
     </message>
@@ -1955,7 +2513,7 @@ The files on disk were not replaced.</source>
         <translation>已保存 %1。</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+88"/>
         <source>%1: cannot write: %2</source>
         <translation>%1：无法写入：%2</translation>
     </message>
@@ -1965,7 +2523,7 @@ The files on disk were not replaced.</source>
         <translation>%1：写入失败：%2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>The untitled project</source>
         <translation>未命名项目</translation>
     </message>
@@ -2120,7 +2678,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+13"/>
+        <location filename="../widgets/reconstruction_options_panel.cc" line="+18"/>
         <location line="+2"/>
         <source>Method</source>
         <translation>方法</translation>
@@ -2809,7 +3367,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+77"/>
+        <location filename="../app/run_actions.cc" line="+82"/>
         <source>&amp;Detect...</source>
         <translation>检测(&amp;D)...</translation>
     </message>
@@ -2840,24 +3398,24 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+113"/>
+        <location line="+147"/>
         <source>Detect</source>
         <translation>检测</translation>
     </message>
     <message>
-        <location line="-109"/>
-        <location line="+150"/>
-        <location line="+49"/>
+        <location line="-143"/>
+        <location line="+185"/>
+        <location line="+50"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-188"/>
         <source>Stopping the run...</source>
         <translation>正在停止运行...</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+56"/>
         <source>A run is going</source>
         <translation>有任务正在运行</translation>
     </message>
@@ -2882,7 +3440,7 @@ Reviewed: every track involved is verified.</source>
         <translation>检测需要左右图像：请先打开包含图像的项目。</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>重建需要标定：请先打开项目或标定文件。</translation>
     </message>
@@ -2897,7 +3455,7 @@ Reviewed: every track involved is verified.</source>
         <translation>无法重建</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1失败；未做任何更改。</translation>
     </message>
@@ -2942,6 +3500,18 @@ Nothing was changed.</source>
         <location line="+6"/>
         <source>Detected %1 blobs on the left, %2 on the right.</source>
         <translation>检测到左侧 %1 个斑点，右侧 %2 个。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Unreadable frames skipped</source>
+        <translation>已跳过无法读取的帧</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n frame(s) could not be read and have no detections:</source>
+        <translation>
+            <numerusform>%n 帧无法读取，没有检测结果：</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3000,6 +3570,49 @@ Nothing was changed.</source>
         <location line="+7"/>
         <source>, %1 frames/s</source>
         <translation>，%1 帧/秒</translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::ScaleCheckDialog</name>
+    <message>
+        <location filename="../app/calibration_wizard.cc" line="+678"/>
+        <source>Check Scale</source>
+        <translation>检查尺度</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Frame %1</source>
+        <translation>第 %1 帧</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;Measure</source>
+        <translation>测量(&amp;M)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Click point A, then point B, in the left image and the same two points in the right image.</source>
+        <translation>在左图像中依次点击点 A 和点 B，再在右图像中点击相同的两个点。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Clear Points</source>
+        <translation>清除点(&amp;C)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>View:</source>
+        <translation>视图：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>True distance A–B:</source>
+        <translation>A–B 真实距离：</translation>
+    </message>
+    <message>
+        <location line="+83"/>
+        <source>Measured %1 %2 for a true %3 %2: the scale is off by %4 %.</source>
+        <translation>测得 %1 %2，真实值为 %3 %2：尺度偏差 %4 %。</translation>
     </message>
 </context>
 <context>
