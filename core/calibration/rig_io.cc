@@ -247,6 +247,22 @@ void CheckReadable(const std::string& path) {
   if (in.peek() == std::ifstream::traits_type::eof()) {
     throw Error(ErrorCode::kParse, "the file is empty", ErrorLocation{path, 0, ""});
   }
+  // OpenCV's parsers crash on some text with NUL bytes (found by rig_fuzzer),
+  // and a calibration file is text: stop at the first NUL (a video given by
+  // mistake stops within its first bytes).
+  int line = 1;
+  std::array<char, 1 << 16> chunk;
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    const char* begin = chunk.data();
+    const char* end = begin + in.gcount();
+    const char* nul = std::find(begin, end, '\0');
+    line += static_cast<int>(std::count(begin, nul, '\n'));
+    if (nul != end) {
+      throw Error(ErrorCode::kParse,
+                  "binary data (a NUL byte): expected a text file (YAML, XML or JSON)",
+                  ErrorLocation{path, line, ""});
+    }
+  }
 }
 
 cv::FileStorage OpenStorage(const std::string& path) {

@@ -384,6 +384,8 @@ TEST(RigIo, BadFilesGetMessagesNamingTheProblem) {
       {"projection_singular.yml", "P2", "singular"},
       // Found by rig_fuzzer: OpenCV's YAML parser throws std::length_error here.
       {"empty_key.yml", "", "malformed OpenCV FileStorage file"},
+      // Found by rig_fuzzer: OpenCV's XML parser dereferences null on these NUL bytes.
+      {"nul_bytes.yml", "", "binary data (a NUL byte)", 1},
   };
   std::set<std::string> covered;
   for (const BadCase& bad : cases) {
