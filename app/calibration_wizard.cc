@@ -6,6 +6,7 @@
 #include "widgets/annotated_image_widget.h"
 #include "widgets/background_task.h"
 #include "widgets/error_text.h"
+#include "widgets/gray_image.h"
 
 #include <QBarSeries>
 #include <QBarSet>
@@ -43,15 +44,6 @@ namespace swarmtrack {
 namespace {
 
 std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
-
-QImage ToQImage(const cv::Mat& mat) {
-  if (mat.empty()) return {};
-  cv::Mat gray8 = mat;
-  if (mat.depth() == CV_16U) mat.convertTo(gray8, CV_8U, 1.0 / 256.0);
-  const QImage view(gray8.data, gray8.cols, gray8.rows, static_cast<int>(gray8.step),
-                    QImage::Format_Grayscale8);
-  return view.copy();  // the Mat may live in the source's cache
-}
 
 QVector<QPointF> ToQPoints(const std::vector<cv::Point2f>& points) {
   QVector<QPointF> result;
@@ -516,7 +508,7 @@ void CalibrationViewsPage::showView(int row) {
     FrameSource& source = camera == 0 ? *state_->left : *state_->right;
     const auto& points = camera == 0 ? view.left : view.right;
     try {
-      widget->setImage(ToQImage(source.Frame(view.frame)));
+      widget->setImage(GrayFrameToQImage(source.Frame(view.frame)));
     } catch (const std::exception& error) {
       widget->setImage({});
       widget->setPlaceholderText(ErrorText(error));
@@ -908,7 +900,7 @@ void ScaleCheckDialog::showView(int index) {
     AnnotatedImageWidget* picker = camera == 0 ? left_ : right_;
     FrameSource& source = camera == 0 ? *state_->left : *state_->right;
     try {
-      picker->setImage(ToQImage(source.Frame(view.frame)));
+      picker->setImage(GrayFrameToQImage(source.Frame(view.frame)));
     } catch (const std::exception& error) {
       picker->setImage({});
       picker->setPlaceholderText(ErrorText(error));

@@ -19,6 +19,7 @@ add_library(swarmtrack_widgets STATIC
   rig_display.cc
   background_task.cc
   annotated_image_widget.cc
+  gray_image.cc
   options_form.cc
   detection_options_panel.cc
   reconstruction_options_panel.cc

@@ -1,6 +1,7 @@
 #include "widgets/document.h"
 
 #include "widgets/document_commands.h"
+#include "widgets/gray_image.h"
 
 #include <QScopedValueRollback>
 #include <QUndoStack>
@@ -37,16 +38,7 @@ QImage Document::frameImage(View view, FrameIndex frame) const {
     frame_error_ = QString::fromStdString(error.what());
     return {};
   }
-  if (mat.empty()) return {};
-  cv::Mat gray8;
-  if (mat.depth() == CV_16U) {
-    mat.convertTo(gray8, CV_8U, 1.0 / 256.0);
-  } else {
-    gray8 = mat;
-  }
-  const QImage view_of_mat(gray8.data, gray8.cols, gray8.rows, static_cast<int>(gray8.step),
-                           QImage::Format_Grayscale8);
-  return view_of_mat.copy();  // the Mat may live in the source's cache
+  return GrayFrameToQImage(mat);
 }
 
 QSize Document::imageSize(View view) const {
