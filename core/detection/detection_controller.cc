@@ -111,7 +111,13 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
     int next_frame = first;
     tbb::enumerable_thread_specific<std::vector<DetectionWorkspace>> workspaces(
         [&] { return std::vector<DetectionWorkspace>(sources.size()); });
-    using Item = std::shared_ptr<PipelineItem>;
+    // The items live in `slots`, not in TBB: parallel_pipeline does not destroy
+    // the objects in flight when a stage throws (LeakSanitizer found them), so
+    // the stages pass pointers. At most max_items tokens are alive and frames
+    // enter in order, so frame f's slot is free again when f is read.
+    const size_t max_items = 2 * static_cast<size_t>(tbb::this_task_arena::max_concurrency());
+    std::vector<PipelineItem> slots(max_items);
+    using Item = PipelineItem*;
     // Reads one camera's frame of the item; under kSkip an unreadable frame
     // is noted in the item instead of failing the run.
     const auto read_frame = [&](PipelineItem* item, size_t camera) {
@@ -128,14 +134,15 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
         control.stop();
         return nullptr;
       }
-      auto item = std::make_shared<PipelineItem>();
+      Item item = &slots[static_cast<size_t>(next_frame - first) % max_items];
+      *item = PipelineItem{};
       item->frame = next_frame++;
       // Stateful decoders (videos) read here, in order; the others decode in
       // parallel in the detect stage.
       item->images.resize(sources.size());
       item->unreadable.assign(sources.size(), 0);
       for (size_t camera = 0; camera < sources.size(); ++camera) {
-        if (!sources[camera]->SupportsConcurrentReads()) read_frame(item.get(), camera);
+        if (!sources[camera]->SupportsConcurrentReads()) read_frame(item, camera);
       }
       return item;
     };
@@ -144,7 +151,7 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
       item->detections.resize(sources.size());
       for (size_t camera = 0; camera < sources.size(); ++camera) {
         if (item->images[camera].empty() && !item->unreadable[camera]) {
-          read_frame(item.get(), camera);
+          read_frame(item, camera);
         }
         if (item->unreadable[camera]) continue;
         item->detections[camera] =
@@ -161,7 +168,6 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
       ++frames_done_;
       if (progress_) progress_({"detect", frames_done_, total, ""});
     };
-    const size_t max_items = 2 * static_cast<size_t>(tbb::this_task_arena::max_concurrency());
     tbb::parallel_pipeline(
         max_items, tbb::make_filter<void, Item>(tbb::filter_mode::serial_in_order, read) &
                        tbb::make_filter<Item, Item>(tbb::filter_mode::parallel, detect) &
