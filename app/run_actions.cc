@@ -22,7 +22,9 @@
 #include <QPushButton>
 #include <QScopedValueRollback>
 #include <QStatusBar>
+#include <QStringList>
 
+#include <algorithm>
 #include <memory>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -68,6 +70,7 @@ struct RunActions::Result {
   bool reconstructed = false;
   TrackSet tracks;
   int64_t excluded_detections = 0;  // left out because verified tracks use them
+  std::vector<SkippedFrame> skipped;  // unreadable frames (BadFramePolicy::kSkip)
 };
 
 RunActions::RunActions(QMainWindow* window, Document* document)
@@ -250,6 +253,7 @@ bool RunActions::startDetection(const DetectionOptions& options) {
         if (status != RunStatus::kSuccess) return status;
         result->left = controller.detections()[0];
         result->right = controller.detections()[1];
+        result->skipped = controller.skipped_frames();
         result->detected = true;
         return status;
       });
@@ -294,6 +298,7 @@ bool RunActions::startReconstruction(const ReconstructionRunOptions& options,
                        if (status != RunStatus::kSuccess) return status;
                        result->left = controller.detections()[0];
                        result->right = controller.detections()[1];
+                       result->skipped = controller.skipped_frames();
                        result->detected = true;
                      }
                      const RangeRerunInput input =
@@ -342,8 +347,29 @@ void RunActions::finished(RunStatus status, const QString& error) {
                                             .arg(document_->detections(View::kRight).TotalCount()),
                                         8000);
     }
+    if (!result->skipped.empty()) showSkippedFrames(result->skipped);
   }
   emit runFinished(status);
+}
+
+void RunActions::showSkippedFrames(const std::vector<SkippedFrame>& skipped) {
+  // A video that ends early skips every later frame: list the first few.
+  constexpr size_t kListed = 10;
+  QStringList reasons;
+  for (size_t k = 0; k < std::min(skipped.size(), kListed); ++k) {
+    reasons << QString::fromStdString(skipped[k].reason);
+  }
+  if (skipped.size() > kListed) reasons << QStringLiteral("...");
+  auto* box = new QMessageBox(
+      QMessageBox::Warning, tr("Unreadable frames skipped"),
+      tr("%n frame(s) could not be read and have no detections:", nullptr,
+         static_cast<int>(skipped.size())),
+      QMessageBox::Ok, window_);
+  box->setObjectName("SkippedFramesDialog");
+  box->setInformativeText(reasons.join('\n'));
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setWindowModality(Qt::WindowModal);
+  box->open();
 }
 
 void RunActions::showError(const QString& title, const QString& message) {

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 class QAction;
 class QDockWidget;
@@ -79,6 +80,8 @@ class RunActions : public QObject {
                  std::function<RunStatus(const ProgressCallback&, const StopToken&)> work);
   void finished(RunStatus status, const QString& error);
   void showError(const QString& title, const QString& message);
+  // A non-blocking warning listing the frames a run skipped.
+  void showSkippedFrames(const std::vector<SkippedFrame>& skipped);
   void showPanel(QDockWidget* dock);
   void updateActions();
   // The panels and the Document's parameters (what a project saves) are

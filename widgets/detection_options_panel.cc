@@ -70,6 +70,14 @@ DetectionOptionsPanel::DetectionOptionsPanel(QWidget* parent) : OptionsPanel(par
   f->addInt("last_frame", tr("Last frame"),
             tr("The last frame to detect in, included; -1 = the end of the recording."),
             &options_.last_frame);
+  f->addChoice<BadFramePolicy>(
+      "bad_frames", tr("Unreadable frames"),
+      tr("What a frame that cannot be read (a corrupt image, a video that ends early) does: "
+         "stop the run with an error naming the file and the frame, or skip it (no detections "
+         "in that camera's frame) and list it when the run ends."),
+      &options_.bad_frames,
+      {{tr("stop with an error"), BadFramePolicy::kFail},
+       {tr("skip with a warning"), BadFramePolicy::kSkip}});
 
   f->setValidator([this] { return options_.Validate(); });
   connect(f, &OptionsForm::edited, this, &DetectionOptionsPanel::updateEnabled);

@@ -6,6 +6,7 @@
 // document's detections.
 #include "app/main_window.h"
 #include "app/run_actions.h"
+#include "core/io/video_source.h"
 #include "core/simulation/simulation_folder.h"
 #include "core/simulation/simulator.h"
 #include "tests/gui/gui_fixture.h"
@@ -22,7 +23,10 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QDir>
+#include <QFile>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -31,6 +35,7 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -317,6 +322,56 @@ TEST(RunDetectTest, DetectFillsTheDocumentsDetections) {
     ASSERT_EQ(found.frames.size(), truth.frames.size());
     EXPECT_EQ(found.TotalCount(), truth.TotalCount());
   }
+}
+
+// An image sequence with a corrupt frame: detection fails by default, and
+// with "skip with a warning" it finishes and lists the frame in a warning.
+TEST(RunDetectTest, UnreadableFrameFailsOrIsSkippedWithAWarning) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  const GuiFixture fixture = MakeHelixFixture(6, 12, true);
+  LoadFixture(fixture, window.document());
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  for (const char* side : {"left", "right"}) {
+    const std::vector<cv::Mat>& images =
+        std::string(side) == "left" ? fixture.left_images : fixture.right_images;
+    QDir(dir.path()).mkpath(side);
+    for (size_t k = 0; k < images.size(); ++k) {
+      const QString file = dir.filePath(QStringLiteral("%1/%2.png").arg(side).arg(k));
+      ASSERT_TRUE(cv::imwrite(file.toStdString(), images[k]));
+    }
+  }
+  QFile(dir.filePath("left/5.png")).resize(40);
+  window.document()->setFrameSources(OpenFrameSource(dir.filePath("left").toStdString()),
+                                     OpenFrameSource(dir.filePath("right").toStdString()));
+  RunActions* runs = window.runActions();
+  QSignalSpy finished(runs, &RunActions::runFinished);
+  DetectionOptions options = window.document()->detectionOptions();
+  EXPECT_EQ(options.bad_frames, BadFramePolicy::kFail);
+  ASSERT_TRUE(runs->startDetection(options));
+  ASSERT_TRUE(finished.wait(60000));
+  EXPECT_EQ(finished.takeFirst().front().value<swarmtrack::RunStatus>(), RunStatus::kFailed);
+  QString error;
+  for (QMessageBox* box : window.findChildren<QMessageBox*>("ErrorDialog")) {
+    error += box->text();
+    box->close();
+  }
+  EXPECT_TRUE(error.contains("5.png")) << error.toStdString();
+
+  options.bad_frames = BadFramePolicy::kSkip;
+  ASSERT_TRUE(runs->startDetection(options));
+  ASSERT_TRUE(finished.wait(60000));
+  EXPECT_EQ(finished.takeFirst().front().value<swarmtrack::RunStatus>(), RunStatus::kSuccess);
+  const QList<QMessageBox*> warnings = window.findChildren<QMessageBox*>("SkippedFramesDialog");
+  ASSERT_EQ(warnings.size(), 1);
+  EXPECT_TRUE(warnings.front()->informativeText().contains("frame 5 (image '5.png')"))
+      << warnings.front()->informativeText().toStdString();
+  EXPECT_TRUE(window.document()->detections(View::kLeft).frames[5].empty());
+  EXPECT_FALSE(window.document()->detections(View::kLeft).frames[4].empty());
+  EXPECT_FALSE(window.document()->detections(View::kRight).frames[5].empty());
+  warnings.front()->close();
 }
 
 }  // namespace
