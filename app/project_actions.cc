@@ -251,7 +251,8 @@ bool ProjectActions::saveAs(const QString& path) {
   return true;
 }
 
-Project ProjectActions::currentProject(const QString& path, bool recovery, QString* error) {
+Project ProjectActions::currentProject(const QString& path, bool recovery,
+                                       FileGroupReplacement* files, QString* error) {
   const QFileInfo info(path);
   const QDir folder = info.absoluteDir();
   const QString stem = info.completeBaseName();
@@ -275,6 +276,7 @@ Project ProjectActions::currentProject(const QString& path, bool recovery, QStri
         project.rig = ToPath(QFileInfo(rig_path).absoluteFilePath());
       } else {
         project.rig = beside(".rig.yml");
+        files->Keep(project.rig);
         WriteRig(project.rig, *rig);
       }
     }
@@ -287,6 +289,7 @@ Project ProjectActions::currentProject(const QString& path, bool recovery, QStri
         saved = ToPath(QFileInfo(known).absoluteFilePath());
       } else {
         saved = beside(view == View::kLeft ? ".left-detections.csv" : ".right-detections.csv");
+        files->Keep(saved);
         WriteDetectionsCsv(saved, detections);
       }
     }
@@ -296,11 +299,13 @@ Project ProjectActions::currentProject(const QString& path, bool recovery, QStri
         project.ground_truth = ToPath(QFileInfo(known).absoluteFilePath());
       } else {
         project.ground_truth = beside(".truth.csv");
+        files->Keep(project.ground_truth);
         WriteTracksCsv(project.ground_truth, document_->groundTruth());
       }
     }
     // The tracks are the document's own: always written beside the project.
     project.tracks = beside(".tracks.csv");
+    files->Keep(project.tracks);
     WriteTracksCsv(project.tracks, document_->tracks());
   } catch (const std::exception& e) {
     *error = ErrorMessage(e);
@@ -316,7 +321,9 @@ Project ProjectActions::currentProject(const QString& path, bool recovery, QStri
 }
 
 bool ProjectActions::writeProject(const QString& path, bool recovery, QString* error) {
-  const Project project = currentProject(path, recovery, error);
+  // Until Commit(), a failure puts back the data files already replaced.
+  FileGroupReplacement files;
+  const Project project = currentProject(path, recovery, &files, error);
   if (!error->isEmpty()) return false;
   std::string text;
   try {
@@ -335,6 +342,7 @@ bool ProjectActions::writeProject(const QString& path, bool recovery, QString* e
     *error = tr("%1: writing failed: %2").arg(path, file.errorString());
     return false;
   }
+  files.Commit();
   return true;
 }
 

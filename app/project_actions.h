@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/io/atomic_file.h"
 #include "core/project/project.h"
 #include "core/tracks/track_export.h"
 
@@ -25,6 +26,8 @@ class MainWindow;
 // detections, ground truth or a rig that exist only in memory, as
 // `<name>.left-detections.csv`, ...), then the project file through
 // QSaveFile; the JSON comes from core's ProjectToJsonText, as in WriteProject.
+// A save that fails part-way (disk full, ...) puts back every file it had
+// already replaced (FileGroupReplacement).
 // The project counts as modified while the undo stack is not clean or the
 // run parameters changed since the last save or open.
 class ProjectActions : public QObject {
@@ -105,7 +108,10 @@ class ProjectActions : public QObject {
   // Writes the project and its data files; for a recovery file the window's
   // project path stays and nothing is marked saved.
   bool writeProject(const QString& path, bool recovery, QString* error);
-  Project currentProject(const QString& path, bool recovery, QString* error);
+  // Writes the data files that go beside the project, each kept in `files`
+  // first so that a failed save can put them back.
+  Project currentProject(const QString& path, bool recovery, FileGroupReplacement* files,
+                         QString* error);
   bool applyProject(const Project& project, const QString& file);
   void removeRecoveryFiles();
   void markChanged();

@@ -16,23 +16,29 @@ namespace {
 
 // Unique within the machine: the pid separates processes, the counter the
 // writes of one process (two threads may save different files at once).
-std::string TemporaryPath(const std::string& path) {
+std::string UniqueSibling(const std::string& path, const char* kind) {
   static std::atomic<int> counter{0};
-  return path + ".tmp" + std::to_string(getpid()) + "-" + std::to_string(counter.fetch_add(1));
+  return path + kind + std::to_string(getpid()) + "-" + std::to_string(counter.fetch_add(1));
 }
 
-// A stream buffer on a file descriptor that remembers the first failed
-// write's errno, which std::ofstream does not expose.
+std::string TemporaryPath(const std::string& path) { return UniqueSibling(path, ".tmp"); }
+
+[[noreturn]] void Fail(const std::string& path, const std::string& what, int error_number) {
+  throw Error(ErrorCode::kIo, what + ": " + std::strerror(error_number), {path, 0, ""});
+}
+
+// A stream buffer on a file descriptor that throws Error(kIo) with the
+// system's reason at the first failed write (std::ofstream keeps errno to
+// itself), so a long streamed write stops as soon as the disk is full.
 class DescriptorBuffer : public std::streambuf {
  public:
-  explicit DescriptorBuffer(int fd) : fd_(fd) { setp(buffer_, buffer_ + sizeof(buffer_)); }
-
-  // errno of the first failed write; 0 while all succeeded.
-  int error() const { return error_; }
+  DescriptorBuffer(int fd, const std::string& path) : fd_(fd), path_(path) {
+    setp(buffer_, buffer_ + sizeof(buffer_));
+  }
 
  protected:
   int_type overflow(int_type c) override {
-    if (sync() != 0) return traits_type::eof();
+    sync();
     if (!traits_type::eq_int_type(c, traits_type::eof())) {
       *pptr() = traits_type::to_char_type(c);
       pbump(1);
@@ -41,15 +47,13 @@ class DescriptorBuffer : public std::streambuf {
   }
 
   int sync() override {
-    if (error_ != 0) return -1;
     const char* data = pbase();
     size_t left = static_cast<size_t>(pptr() - pbase());
     while (left > 0) {
       const ssize_t written = ::write(fd_, data, left);
       if (written < 0) {
         if (errno == EINTR) continue;
-        error_ = errno;
-        return -1;
+        Fail(path_, "writing the file failed", errno);
       }
       data += written;
       left -= static_cast<size_t>(written);
@@ -60,13 +64,9 @@ class DescriptorBuffer : public std::streambuf {
 
  private:
   int fd_;
-  int error_ = 0;
+  const std::string& path_;
   char buffer_[1 << 16];
 };
-
-[[noreturn]] void Fail(const std::string& path, const std::string& what, int error_number) {
-  throw Error(ErrorCode::kIo, what + ": " + std::strerror(error_number), {path, 0, ""});
-}
 
 // Makes the rename durable; a folder that cannot be opened (rare) only loses
 // durability, not atomicity, so it is not an error.
@@ -94,19 +94,16 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
   };
   if (replaces) ::fchmod(fd, existing.st_mode & 07777);
 
-  DescriptorBuffer buffer(fd);
+  DescriptorBuffer buffer(fd, path);
   std::ostream out(&buffer);
+  // The buffer's Error comes out of the first failed << instead of a badbit.
+  out.exceptions(std::ios::badbit);
   try {
     write(out);
+    out.flush();
   } catch (...) {
     discard();
     throw;
-  }
-  out.flush();
-  if (buffer.error() != 0 || !out) {
-    const int error_number = buffer.error() != 0 ? buffer.error() : EIO;
-    discard();
-    Fail(path, "writing the file failed", error_number);
   }
   if (::fsync(fd) != 0) {
     const int error_number = errno;
@@ -125,6 +122,44 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
     Fail(path, "cannot replace the file", error_number);
   }
   SyncParentFolder(path);
+}
+
+FileGroupReplacement::~FileGroupReplacement() {
+  if (committed_) return;
+  // Newest first, in case a path was kept twice.
+  for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
+    if (it->copy.empty()) {
+      ::unlink(it->path.c_str());
+    } else {
+      // A path that was not replaced is still the same file as its link,
+      // and rename() between two links of one file succeeds doing nothing.
+      if (::rename(it->copy.c_str(), it->path.c_str()) == 0) ::unlink(it->copy.c_str());
+    }
+  }
+}
+
+void FileGroupReplacement::Keep(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) {
+    kept_.push_back({path, ""});
+    return;
+  }
+  const std::string copy = UniqueSibling(path, ".keep");
+  if (::link(path.c_str(), copy.c_str()) != 0) {
+    std::filesystem::copy_file(path, copy, error);
+    if (error) {
+      throw Error(ErrorCode::kIo, "cannot keep a copy before replacing it: " + error.message(),
+                  {path, 0, ""});
+    }
+  }
+  kept_.push_back({path, copy});
+}
+
+void FileGroupReplacement::Commit() {
+  committed_ = true;
+  for (const Kept& kept : kept_) {
+    if (!kept.copy.empty()) ::unlink(kept.copy.c_str());
+  }
 }
 
 }  // namespace swarmtrack

@@ -3,6 +3,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace swarmtrack {
 
@@ -15,5 +16,32 @@ namespace swarmtrack {
 // `path` and the system's reason. An existing file's permission bits are
 // kept. An exception thrown by `write` is passed on after the same cleanup.
 void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+// Makes the replacement of several files (a project and its data files) all
+// or nothing: Keep(path) before each file is written keeps its current
+// content aside (a hard link, or a copy where links are not possible);
+// Commit() after the last write drops what was kept. Without Commit() (a
+// later write failed), the destructor puts every kept file back and removes
+// the files that did not exist before. A kill between the writes leaves the
+// kept copies as `<path>.keep<pid>-<n>` beside the files.
+class FileGroupReplacement {
+ public:
+  FileGroupReplacement() = default;
+  FileGroupReplacement(const FileGroupReplacement&) = delete;
+  FileGroupReplacement& operator=(const FileGroupReplacement&) = delete;
+  ~FileGroupReplacement();
+
+  // Throws Error(kIo) naming `path` when its content cannot be kept.
+  void Keep(const std::string& path);
+  void Commit();
+
+ private:
+  struct Kept {
+    std::string path;
+    std::string copy;  // empty: `path` did not exist
+  };
+  std::vector<Kept> kept_;
+  bool committed_ = false;
+};
 
 }  // namespace swarmtrack

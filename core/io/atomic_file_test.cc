@@ -169,6 +169,32 @@ TEST_F(AtomicFileTest, FailedWriteHalfWayKeepsTheOldFileByteForByte) {
   EXPECT_EQ(FolderEntries(dir_), std::vector<std::string>{"out.csv"});
 }
 
+TEST_F(AtomicFileTest, FileGroupReplacementPutsBackWhatAFailedSaveReplaced) {
+  WriteText(Path("a.csv"), "old a\n");
+  WriteText(Path("b.csv"), "old b\n");
+  {
+    FileGroupReplacement files;
+    files.Keep(Path("a.csv"));
+    WriteText(Path("a.csv"), "new a\n");
+    files.Keep(Path("new.csv"));
+    WriteText(Path("new.csv"), "created\n");
+    files.Keep(Path("b.csv"));
+    EXPECT_THROW(WriteText(Path("b.csv/x"), "fails\n"), Error);
+  }  // no Commit(): the save failed
+  EXPECT_EQ(ReadAll(Path("a.csv")), "old a\n");
+  EXPECT_EQ(ReadAll(Path("b.csv")), "old b\n");
+  EXPECT_EQ(FolderEntries(dir_), (std::vector<std::string>{"a.csv", "b.csv"}));
+
+  {
+    FileGroupReplacement files;
+    files.Keep(Path("a.csv"));
+    WriteText(Path("a.csv"), "new a\n");
+    files.Commit();
+  }
+  EXPECT_EQ(ReadAll(Path("a.csv")), "new a\n");
+  EXPECT_EQ(FolderEntries(dir_), (std::vector<std::string>{"a.csv", "b.csv"}));
+}
+
 // A writer killed at random moments: the file is always the complete old or
 // new content, never a mix or a truncation. Killed writes leave their
 // temporary files (never read by anything), which the check ignores.

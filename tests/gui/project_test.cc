@@ -15,8 +15,10 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDirIterator>
 #include <QFile>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProcess>
@@ -32,8 +34,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <csignal>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <sys/resource.h>
 
 namespace swarmtrack {
 namespace {
@@ -363,6 +369,90 @@ TEST_F(ProjectGuiTest, AutosaveWritesRecoveryFilesAndSaveRemovesThem) {
   ASSERT_TRUE(actions->saveAs(Path("saved.swarmproj")));
   EXPECT_FALSE(QFileInfo::exists(folder));
   EXPECT_TRUE(actions->recoveryFolder().isEmpty());
+}
+
+// Writing more than the file size limit fails half-way like a full disk
+// (EFBIG instead of ENOSPC), for root too. Set in this process for one step.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) : previous_handler_(std::signal(SIGXFSZ, SIG_IGN)) {
+    getrlimit(RLIMIT_FSIZE, &saved_);
+    rlimit limit = saved_;
+    limit.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, previous_handler_);
+  }
+
+ private:
+  void (*previous_handler_)(int);
+  rlimit saved_{};
+};
+
+// Every file of the folder (not below it) with its bytes.
+std::map<QString, QByteArray> FolderContents(const QString& folder) {
+  std::map<QString, QByteArray> contents;
+  for (const QFileInfo& info : QDir(folder).entryInfoList(QDir::Files)) {
+    QFile file(info.absoluteFilePath());
+    EXPECT_TRUE(file.open(QIODevice::ReadOnly));
+    contents[info.fileName()] = file.readAll();
+  }
+  return contents;
+}
+
+// A save that fails part-way puts back the files it had already replaced,
+// so the previous project is intact byte for byte; so does a failed export.
+TEST_F(ProjectGuiTest, SaveAndExportOnAFullDiskKeepThePreviousFiles) {
+  auto window = NewWindow();
+  Document* document = window->document();
+  LoadFixture(fixture_, document);
+  ProjectActions* actions = window->projectActions();
+  ASSERT_TRUE(actions->saveAs(Path("p.swarmproj")));
+  WriteText(Path("export.json"), "the previous export\n");
+  const auto before = FolderContents(dir_.path());
+
+  // A changed rig (written first, small) and changed tracks (written last, larger).
+  StereoRig rig = *document->rig();
+  rig.left.K(0, 0) += 1;
+  document->setRig(rig, {});
+  TrackSet edited = document->tracks();
+  edited.Find(1)->label = "renamed";
+  document->replaceTracks(edited, "edit");
+  const qint64 fits = std::max({QFileInfo(Path("p.rig.yml")).size(),
+                                QFileInfo(Path("p.left-detections.csv")).size(),
+                                QFileInfo(Path("p.right-detections.csv")).size()}) +
+                      256;
+  ASSERT_GT(QFileInfo(Path("p.tracks.csv")).size(), fits)
+      << "the tracks must be the file that fails";
+  {
+    const FileSizeLimit limit(static_cast<rlim_t>(fits));
+    EXPECT_FALSE(actions->saveAs(Path("p.swarmproj")));
+  }
+  QString text = TakeErrorText(window.get());
+  EXPECT_TRUE(text.contains("p.tracks.csv")) << text.toStdString();
+  EXPECT_TRUE(text.contains("File too large")) << text.toStdString();
+  EXPECT_TRUE(before == FolderContents(dir_.path())) << "a file was replaced or left behind";
+  EXPECT_TRUE(actions->isModified());
+
+  {
+    const FileSizeLimit limit(256);
+    EXPECT_FALSE(actions->exportTracks(Path("export.json"), TracksFormat::kJson, {}));
+  }
+  text = TakeErrorText(window.get());
+  EXPECT_TRUE(text.contains("export.json")) << text.toStdString();
+  EXPECT_TRUE(text.contains("File too large")) << text.toStdString();
+
+  // A folder that is a regular file (ENOTDIR; chmod would not stop root).
+  EXPECT_FALSE(actions->saveAs(Path("export.json") + "/q.swarmproj"));
+  text = TakeErrorText(window.get());
+  EXPECT_TRUE(text.contains("Not a directory")) << text.toStdString();
+  EXPECT_TRUE(before == FolderContents(dir_.path())) << "a file was replaced or left behind";
+
+  // With room again, the same save goes through.
+  ASSERT_TRUE(actions->saveAs(Path("p.swarmproj")));
+  EXPECT_EQ(ReadTracksCsv(ToPath(Path("p.tracks.csv"))), edited);
 }
 
 // The real program: edit, autosave, SIGKILL, restart, restore.
