@@ -112,6 +112,8 @@ CalibrationWizard::CalibrationWizard(QWidget* parent)
   setButtonText(QWizard::FinishButton, tr("&Save Rig"));
   connect(report_page_, &CalibrationReportPage::calibrationFinished, this,
           &CalibrationWizard::calibrationFinished);
+  connect(views_page_, &CalibrationViewsPage::searchFinished, this,
+          &CalibrationWizard::searchFinished);
   for (QWizardPage* page :
        {static_cast<QWizardPage*>(sources_page_), static_cast<QWizardPage*>(views_page_)}) {
     connect(page, &QWizardPage::completeChanged, this, &CalibrationWizard::advanceWhenComplete);
@@ -140,13 +142,14 @@ void CalibrationWizard::setBoard(const BoardSpec& board) {
 
 void CalibrationWizard::setFrameStep(int step) { sources_page_->stepSpin()->setValue(step); }
 
-void CalibrationWizard::setAutoAdvance(bool enabled) {
+void CalibrationWizard::setAutoAdvance(bool enabled, PageId last_page) {
   auto_advance_ = enabled;
+  auto_advance_last_ = last_page;
   advanceWhenComplete();
 }
 
 void CalibrationWizard::advanceWhenComplete() {
-  if (!auto_advance_ || currentPage() == nullptr || currentId() == kReportPage) return;
+  if (!auto_advance_ || currentPage() == nullptr || currentId() >= auto_advance_last_) return;
   if (currentPage()->isComplete()) QTimer::singleShot(0, this, &QWizard::next);
 }
 
@@ -366,6 +369,7 @@ CalibrationViewsPage::CalibrationViewsPage(CalibrationWizardState* state, QWidge
 
   auto* options = new QGroupBox(tr("Calibration options"));
   auto* form = new QFormLayout(options);
+  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
   world_ = new QComboBox;
   world_->addItem(tr("The left camera"));
   world_->addItem(tr("The board in the selected view"));
@@ -404,7 +408,7 @@ CalibrationViewsPage::CalibrationViewsPage(CalibrationWizardState* state, QWidge
   connect(task_, &BackgroundTask::progress, this,
           [this](const QString& stage, qint64 done, qint64 total, const QString& message, double,
                  double) { ShowProgress(progress_, stage, done, total, message); });
-  connect(task_, &BackgroundTask::finished, this, &CalibrationViewsPage::searchFinished);
+  connect(task_, &BackgroundTask::finished, this, &CalibrationViewsPage::searchDone);
   connect(table_, &QTableWidget::currentCellChanged, this,
           [this](int row, int, int, int) { showView(row); });
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
@@ -452,7 +456,7 @@ void CalibrationViewsPage::cleanupPage() {
   task_->wait();
 }
 
-void CalibrationViewsPage::searchFinished(RunStatus status, const QString& error) {
+void CalibrationViewsPage::searchDone(RunStatus status, const QString& error) {
   searched_ = true;
   cancel_->setEnabled(false);
   if (status == RunStatus::kFailed) {
@@ -461,6 +465,7 @@ void CalibrationViewsPage::searchFinished(RunStatus status, const QString& error
     status_->setText(
         tr("<b>The search failed.</b> %1").arg(error.toHtmlEscaped().replace("\n", "<br>")));
     emit completeChanged();
+    emit searchFinished();
     return;
   }
   progress_->hide();
@@ -472,6 +477,7 @@ void CalibrationViewsPage::searchFinished(RunStatus status, const QString& error
                      tr("(Search stopped: only the frames looked at so far are listed.)"));
   }
   emit completeChanged();
+  emit searchFinished();
 }
 
 void CalibrationViewsPage::fillTable() {
@@ -534,8 +540,8 @@ void CalibrationViewsPage::updateStatus() {
     right += view.right.has_value();
   }
   const int usable = usableViewCount();
-  QString text = tr("%n frame(s) looked at; the board was found in %1 left and %2 right; %3 "
-                    "view(s) with both are in use.",
+  QString text = tr("%n frame(s) looked at; the board was found in %1 left and %2 right; in use: "
+                    "%3 with the board in both cameras.",
                     nullptr, static_cast<int>(set.views.size()))
                      .arg(left)
                      .arg(right)

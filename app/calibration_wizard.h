@@ -61,8 +61,8 @@ class CalibrationWizard : public QWizard {
   void setBoard(const BoardSpec& board);
   void setFrameStep(int step);
   // Go to the next page by itself whenever the current one is complete, up
-  // to the report (unattended screenshots and tests).
-  void setAutoAdvance(bool enabled);
+  // to `last_page` (unattended screenshots and tests).
+  void setAutoAdvance(bool enabled, PageId last_page = kReportPage);
 
   const CalibrationWizardState& state() const { return *state_; }
   CalibrationSourcesPage* sourcesPage() const { return sources_page_; }
@@ -72,6 +72,8 @@ class CalibrationWizard : public QWizard {
  signals:
   // The rig was written to `path`; use_in_project: the user asked to load it.
   void rigSaved(const QString& path, bool use_in_project);
+  // The views page has the search's result (or its error).
+  void searchFinished();
   // The report page shows a finished calibration (or its error).
   void calibrationFinished(bool succeeded);
 
@@ -86,6 +88,7 @@ class CalibrationWizard : public QWizard {
   CalibrationViewsPage* views_page_ = nullptr;
   CalibrationReportPage* report_page_ = nullptr;
   bool auto_advance_ = false;
+  PageId auto_advance_last_ = kReportPage;
 };
 
 // Page 1: the two recordings, the board and which frames to look at.
@@ -147,8 +150,11 @@ class CalibrationViewsPage : public QWizardPage {
   // The number of views that are included and show the board in both cameras.
   int usableViewCount() const;
 
+ signals:
+  void searchFinished();
+
  private:
-  void searchFinished(RunStatus status, const QString& error);
+  void searchDone(RunStatus status, const QString& error);
   void fillTable();
   void showView(int row);
   void updateStatus();

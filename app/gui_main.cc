@@ -99,6 +99,10 @@ int RunGui(int argc, char** argv) {
       "the report; with --screenshot, save the wizard once the report shows.",
       "dir");
   parser.addOption(calibration_wizard);
+  QCommandLineOption calibration_views(
+      "calibration-views",
+      "With --calibration-wizard, stop at the views page (and screenshot it).");
+  parser.addOption(calibration_views);
   QCommandLineOption language_option(
       "lang", "Use the interface language <name> for this run: en, de or zh_CN.", "name");
   parser.addOption(language_option);
@@ -181,18 +185,25 @@ int RunGui(int argc, char** argv) {
     BoardSpec board;
     board.square_size = 0.08;
     wizard->setBoard(board);
+    const bool views_only = parser.isSet(calibration_views);
     if (parser.isSet(screenshot)) {
       const QString path = parser.value(screenshot);
-      QObject::connect(wizard, &CalibrationWizard::calibrationFinished, wizard, [wizard, path] {
+      const auto grab = [wizard, path] {
         QTimer::singleShot(500, wizard, [wizard, path] {
           if (!wizard->grab().save(path)) {
             std::cerr << "swarmtrack: cannot write the screenshot " << path.toStdString() << "\n";
           }
           QApplication::exit(0);
         });
-      });
+      };
+      if (views_only) {
+        QObject::connect(wizard, &CalibrationWizard::searchFinished, wizard, grab);
+      } else {
+        QObject::connect(wizard, &CalibrationWizard::calibrationFinished, wizard, grab);
+      }
     }
-    wizard->setAutoAdvance(true);
+    wizard->setAutoAdvance(
+        true, views_only ? CalibrationWizard::kViewsPage : CalibrationWizard::kReportPage);
   } else if (parser.isSet(open_demo) || parser.isSet(reconstruct_demo)) {
     QObject::connect(&window, &MainWindow::demoOpened, &window,
                      [&window, &parser, &hover_track, &reconstruct_demo, reconstruct, &tracks_file,
