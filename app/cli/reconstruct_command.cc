@@ -250,6 +250,20 @@ int RunReconstructCommand(int argc, char** argv) {
   });
   if (progress && terminal) std::cerr << "\n";
   const ReconstructionStats& figures = controller.stats();
+  // Candidate pairings per blob (two per blob pair): about 4 at 200 objects
+  // in the protocol cube (CT 0.83), 16 at 1000 (CT 0.15), 33 at 2000 blobs
+  // per view (CT 0.03); docs/benchmarks.md, "Stress".
+  constexpr double kDensePairingsPerBlob = 10;
+  const double pairings_per_blob =
+      2.0 * static_cast<double>(figures.pairings) / std::max<double>(1.0, figures.blobs);
+  if (pairings_per_blob > kDensePairingsPerBlob) {
+    std::cerr << "swarmtrack reconstruct: warning: " << pairings_per_blob
+              << " candidate pairings per blob (epipolar threshold "
+              << options.epipolar_threshold_px
+              << " px): the views are too dense for reliable matching; expect many identity "
+                 "switches and false tracks (a smaller --epipolar-threshold or fewer objects per "
+                 "view help)\n";
+  }
   std::cout << "reconstructed " << figures.tracks << " tracks from " << figures.frames
             << " frames -> " << out_path << "\n";
   if (stats) {
@@ -263,6 +277,7 @@ int RunReconstructCommand(int argc, char** argv) {
               << "ms_per_frame " << 1000.0 * figures.seconds / frames << "\n"
               << "max_ms_per_frame " << 1000.0 * figures.max_frame_seconds << "\n"
               << "pairings_per_frame " << figures.pairings / frames << "\n"
+              << "pairings_per_blob " << pairings_per_blob << "\n"
               << "slots " << figures.num_slots << "\n"
               << "kinetic_threshold " << figures.kinetic_threshold << "\n"
               << "peak_live_nodes " << figures.peak_live_nodes << "\n"

@@ -178,6 +178,7 @@ void ReconstructionController::RunFrames() {
   const auto solve = [&](FramePairings frame) {
     const Clock::time_point frame_start = Clock::now();
     stats_.pairings += static_cast<int64_t>(frame.pairings.size());
+    stats_.blobs += frame.BlobCount();
     optimizer.AddFrame(std::move(frame));
     ++stats_.frames;
     stats_.max_frame_seconds = std::max(stats_.max_frame_seconds, SecondsSince(frame_start));

@@ -34,6 +34,7 @@ struct ReconstructionStats {
   int num_slots = 0;                 // N at the end (estimated, grown when needed)
   double kinetic_threshold = 0;      // eps_k used (given or automatic)
   int64_t pairings = 0;              // pairings over all frames
+  int64_t blobs = 0;                 // left plus right detections over all frames
   int64_t tracks = 0;                // trajectories emitted
   int64_t peak_live_nodes = 0;       // most configuration nodes alive at once
   int64_t forced_commits = 0;        // frames committed by the delay L, not by agreement

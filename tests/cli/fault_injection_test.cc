@@ -249,6 +249,22 @@ TEST_F(FaultInjectionTest, VideoThatEndsEarly) {
   EXPECT_NE(skipped.err.find("in all)"), std::string::npos) << skipped.err;
 }
 
+// Views so dense that each blob has many candidate partners (here forced by
+// a huge epipolar gate) finish, with a warning that the result is unreliable.
+TEST_F(FaultInjectionTest, DenseViewsAreWarnedAbout) {
+  const std::string out = " --out " + Quote(out_dir_ / "tracks.csv") + " --stats";
+  const Output normal = Run("reconstruct " + Inputs() + out);
+  ASSERT_EQ(normal.exit_code, 0) << normal.err;
+  EXPECT_EQ(normal.err.find("too dense"), std::string::npos) << normal.err;
+  EXPECT_NE(normal.out.find("pairings_per_blob "), std::string::npos);
+  const Output dense = Run("reconstruct " + Inputs() + out + " --epipolar-threshold 2000");
+  ASSERT_EQ(dense.exit_code, 0) << dense.err;
+  EXPECT_NE(dense.err.find("candidate pairings per blob (epipolar threshold 2000 px): the views "
+                           "are too dense for reliable matching"),
+            std::string::npos)
+      << dense.err;
+}
+
 TEST_F(FaultInjectionTest, OutOfRangeParametersNameTheirOption) {
   const std::string out = " --out " + Quote(out_dir_ / "tracks.csv");
   const std::vector<std::pair<std::string, std::string>> reconstruct = {
