@@ -17,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 
 namespace swarmtrack {
 namespace {
@@ -234,6 +235,35 @@ auto WithFileErrors(const std::string& path, Function function) -> decltype(func
   }
 }
 
+// OpenCV 4.6's YAML parser can loop forever on a top-level sequence (found by
+// rig_fuzzer: "%YAML:1.0\n - 0\nx  -\n"). Every calibration format is a map
+// of keys, so a YAML file whose first item after the directive is a sequence
+// entry is refused before OpenCV parses it. `begin`..`end` is the file's start.
+void CheckYamlTopLevelIsMap(const std::string& path, const char* begin, const char* end) {
+  const std::string_view text(begin, static_cast<size_t>(end - begin));
+  if (text.substr(0, 5) != "%YAML") return;
+  size_t start = text.find('\n');
+  for (int line = 2; start != std::string_view::npos; ++line) {
+    const size_t eol = text.find('\n', start + 1);
+    const std::string_view row = text.substr(
+        start + 1, eol == std::string_view::npos ? std::string_view::npos : eol - start - 1);
+    start = eol;
+    const size_t first = row.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || row[first] == '#' || row.substr(first, 3) == "---") {
+      continue;
+    }
+    const bool sequence_entry =
+        row[first] == '-' &&
+        (first + 1 == row.size() ||
+         std::string_view(" \t\r").find(row[first + 1]) != std::string_view::npos);
+    if (sequence_entry) {
+      throw Error(ErrorCode::kParse, "expected a map of keys at the top level, found a sequence",
+                  ErrorLocation{path, line, ""});
+    }
+    return;
+  }
+}
+
 void CheckReadable(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
@@ -252,10 +282,12 @@ void CheckReadable(const std::string& path) {
   // mistake stops within its first bytes).
   int line = 1;
   std::array<char, 1 << 16> chunk;
-  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+  for (bool first_chunk = true; in.read(chunk.data(), chunk.size()) || in.gcount() > 0;
+       first_chunk = false) {
     const char* begin = chunk.data();
     const char* end = begin + in.gcount();
     const char* nul = std::find(begin, end, '\0');
+    if (first_chunk) CheckYamlTopLevelIsMap(path, begin, nul);
     line += static_cast<int>(std::count(begin, nul, '\n'));
     if (nul != end) {
       throw Error(ErrorCode::kParse,

@@ -386,6 +386,8 @@ TEST(RigIo, BadFilesGetMessagesNamingTheProblem) {
       {"empty_key.yml", "", "malformed OpenCV FileStorage file"},
       // Found by rig_fuzzer: OpenCV's XML parser dereferences null on these NUL bytes.
       {"nul_bytes.yml", "", "binary data (a NUL byte)", 1},
+      // Found by rig_fuzzer: OpenCV's YAML parser loops forever on this sequence.
+      {"top_level_sequence.yml", "", "expected a map of keys at the top level", 4},
   };
   std::set<std::string> covered;
   for (const BadCase& bad : cases) {
