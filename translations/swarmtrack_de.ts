@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+597"/>
+        <location filename="../app/calibration_wizard.cc" line="+603"/>
         <source>Report</source>
         <translation>Bericht</translation>
     </message>
@@ -169,7 +169,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-639"/>
+        <location line="-642"/>
         <source>Recordings and board</source>
         <translation>Aufnahmen und Kalibriermuster</translation>
     </message>
@@ -353,7 +353,7 @@
         <translation>Kalibrieroptionen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>The left camera</source>
         <translation>Die linke Kamera</translation>
     </message>
@@ -408,12 +408,12 @@
         <translation>&lt;b&gt;Die Suche ist fehlgeschlagen.&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>(Search stopped: only the frames looked at so far are listed.)</source>
         <translation>(Suche angehalten: Nur die bisher untersuchten Frames sind aufgeführt.)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <location line="+1"/>
         <source>found</source>
         <translation>gefunden</translation>
@@ -426,10 +426,10 @@
     </message>
     <message numerus="yes">
         <location line="+46"/>
-        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</source>
+        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
-            <numerusform>%n Frame untersucht; Kalibriermuster links in %1 und rechts in %2 gefunden; Ansichten mit beiden in Verwendung: %3.</numerusform>
-            <numerusform>%n Frames untersucht; Kalibriermuster links in %1 und rechts in %2 gefunden; Ansichten mit beiden in Verwendung: %3.</numerusform>
+            <numerusform>%n Frame untersucht; Kalibriermuster links in %1 und rechts in %2 gefunden; in Verwendung: %3 mit dem Muster in beiden Kameras.</numerusform>
+            <numerusform>%n Frames untersucht; Kalibriermuster links in %1 und rechts in %2 gefunden; in Verwendung: %3 mit dem Muster in beiden Kameras.</numerusform>
         </translation>
     </message>
     <message>
@@ -451,7 +451,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-509"/>
+        <location line="-515"/>
         <source>used</source>
         <translation>verwendet</translation>
     </message>
@@ -511,7 +511,7 @@
         <translation>Kamera-Rig &amp;speichern</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+50"/>
         <source>Could not save the rig</source>
         <translation>Kamera-Rig konnte nicht gespeichert werden</translation>
     </message>
@@ -3592,7 +3592,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+678"/>
+        <location filename="../app/calibration_wizard.cc" line="+681"/>
         <source>Check Scale</source>
         <translation>Maßstab prüfen</translation>
     </message>

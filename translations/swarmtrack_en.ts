@@ -4,11 +4,11 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message numerus="yes">
-        <location filename="../app/calibration_wizard.cc" line="+537"/>
-        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</source>
+        <location filename="../app/calibration_wizard.cc" line="+543"/>
+        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
-            <numerusform>%n frame looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</numerusform>
-            <numerusform>%n frames looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</numerusform>
+            <numerusform>%n frame looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</numerusform>
+            <numerusform>%n frames looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</numerusform>
         </translation>
     </message>
 </context>

@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+597"/>
+        <location filename="../app/calibration_wizard.cc" line="+603"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
@@ -169,7 +169,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-639"/>
+        <location line="-642"/>
         <source>Recordings and board</source>
         <translation>录像与标定板</translation>
     </message>
@@ -353,7 +353,7 @@
         <translation>标定选项</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>The left camera</source>
         <translation>左相机</translation>
     </message>
@@ -408,12 +408,12 @@
         <translation>&lt;b&gt;搜索失败。&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>(Search stopped: only the frames looked at so far are listed.)</source>
         <translation>（搜索已停止：仅列出目前已查看的帧。）</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <location line="+1"/>
         <source>found</source>
         <translation>已找到</translation>
@@ -426,9 +426,9 @@
     </message>
     <message numerus="yes">
         <location line="+46"/>
-        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; %3 view(s) with both are in use.</source>
+        <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
-            <numerusform>已查看 %n 帧；左侧 %1 帧、右侧 %2 帧中找到标定板；两侧均找到的 %3 个视图正在使用。</numerusform>
+            <numerusform>已查看 %n 帧；左侧 %1 帧、右侧 %2 帧中找到标定板；正在使用 %3 帧（两台相机均找到标定板）。</numerusform>
         </translation>
     </message>
     <message>
@@ -450,7 +450,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-509"/>
+        <location line="-515"/>
         <source>used</source>
         <translation>已使用</translation>
     </message>
@@ -510,7 +510,7 @@
         <translation>保存相机组(&amp;S)</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+50"/>
         <source>Could not save the rig</source>
         <translation>无法保存相机组</translation>
     </message>
@@ -3575,7 +3575,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+678"/>
+        <location filename="../app/calibration_wizard.cc" line="+681"/>
         <source>Check Scale</source>
         <translation>检查尺度</translation>
     </message>
