@@ -644,7 +644,7 @@ CalibrationReportPage::CalibrationReportPage(CalibrationWizardState* state, QWid
   auto* browse = new QPushButton(tr("Browse..."));
   use_in_project_ = new QCheckBox(tr("&Use it in the current project"));
   use_in_project_->setChecked(true);
-  scale_button_ = new QPushButton(tr("Check &Scale..."));
+  scale_button_ = new QPushButton(tr("Chec&k Scale..."));
   scale_button_->setToolTip(
       tr("Click two points a known distance apart in both images and "
          "compare the measured distance with the true one."));

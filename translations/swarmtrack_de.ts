@@ -66,7 +66,7 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Check &amp;Scale...</source>
+        <source>Chec&amp;k Scale...</source>
         <translation>&amp;Maßstab prüfen...</translation>
     </message>
     <message>

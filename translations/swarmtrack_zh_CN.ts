@@ -66,8 +66,8 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Check &amp;Scale...</source>
-        <translation>检查尺度(&amp;S)...</translation>
+        <source>Chec&amp;k Scale...</source>
+        <translation>检查尺度(&amp;K)...</translation>
     </message>
     <message>
         <location line="+2"/>
