@@ -27,3 +27,12 @@ if(SWARMTRACK_BUILD_GUI)
   target_link_libraries(bench_gui_edits PRIVATE swarmtrack_app Qt6::Test benchmark::benchmark)
   vtk_module_autoinit(TARGETS bench_gui_edits MODULES ${VTK_LIBRARIES})
 endif()
+
+# 10,000 tracks in the main window (issue 11); run under xvfb-run, see
+# docs/benchmarks.md "Stress".
+if(SWARMTRACK_BUILD_GUI)
+  add_executable(bench_gui_stress gui/stress_benchmark.cc)
+  swarmtrack_set_compile_options(bench_gui_stress)
+  target_link_libraries(bench_gui_stress PRIVATE swarmtrack_app Qt6::Test benchmark::benchmark)
+  vtk_module_autoinit(TARGETS bench_gui_stress MODULES ${VTK_LIBRARIES})
+endif()
