@@ -156,6 +156,11 @@ std::vector<std::string> ArgParser::NameOptions(
     const std::vector<std::string>& problems,
     const std::function<std::vector<std::string>()>& validate) {
   if (problems.empty()) return {};
+  // Problems `validate` does not report itself are not any option's to name.
+  const std::vector<std::string> baseline = validate();
+  const auto reported = [&baseline](const std::string& problem) {
+    return std::find(baseline.begin(), baseline.end(), problem) != baseline.end();
+  };
   std::vector<std::string> names(problems.size());
   for (Option& option : options_) {
     // Flags cannot be put back to false; required options have no default.
@@ -164,6 +169,7 @@ std::vector<std::string> ArgParser::NameOptions(
     const std::vector<std::string> remaining = validate();
     option.set(given_values_[option.name]);
     for (size_t k = 0; k < problems.size(); ++k) {
+      if (!reported(problems[k])) continue;
       if (std::find(remaining.begin(), remaining.end(), problems[k]) != remaining.end()) continue;
       names[k] += (names[k].empty() ? "" : ", ") + option.name;
     }

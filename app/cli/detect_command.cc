@@ -3,6 +3,7 @@
 #include "app/cli/detection_args.h"
 #include "core/calibration/rig_io.h"
 #include "core/detection/detection_controller.h"
+#include "core/io/atomic_file.h"
 #include "core/io/detections.h"
 #include "core/io/error.h"
 #include "core/io/video_source.h"
@@ -71,9 +72,17 @@ int RunDetectCommand(int argc, char** argv) {
 
   const std::filesystem::path out(out_dir);
   const char* names[] = {"left", "right"};
+  std::string paths[2];
+  // Both files or neither: a failure on right.csv puts the old left.csv back.
+  FileGroupReplacement files;
   for (int camera = 0; camera < 2; ++camera) {
-    const std::string path = (out / (std::string(names[camera]) + ".csv")).string();
-    WriteDetectionsCsv(path, controller.detections()[camera]);
+    paths[camera] = (out / (std::string(names[camera]) + ".csv")).string();
+    files.Keep(paths[camera]);
+    WriteDetectionsCsv(paths[camera], controller.detections()[camera]);
+  }
+  files.Commit();
+  for (int camera = 0; camera < 2; ++camera) {
+    const std::string& path = paths[camera];
     const CameraDetectionSummary& summary = controller.summaries()[camera];
     std::cout << names[camera] << ": " << summary.detection_count << " detections ("
               << summary.merged_count << " merged) in " << controller.frames_done()

@@ -34,7 +34,8 @@ int RunEvaluateCommand(int argc, char** argv) {
 
   const std::vector<std::string> problems = options.Validate();
   if (!problems.empty()) {
-    for (const std::string& problem : problems) {
+    for (const std::string& problem :
+         args.NameOptions(problems, [&] { return options.Validate(); })) {
       std::cerr << "swarmtrack evaluate: " << problem << "\n";
     }
     return kExitUsage;

@@ -33,7 +33,8 @@ int RunSimulateCommand(int argc, char** argv) {
   args.Required("--out", &out_dir, "DIR", "output folder (created if missing)");
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
 
-  std::vector<std::string> problems = options.Validate();
+  std::vector<std::string> problems =
+      args.NameOptions(options.Validate(), [&] { return options.Validate(); });
   if (board_views < 0 || board_views > 1000) {
     problems.push_back("--board-views must be between 0 and 1000");
   }

@@ -144,6 +144,9 @@ void FileGroupReplacement::Keep(const std::string& path) {
     kept_.push_back({path, ""});
     return;
   }
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw Error(ErrorCode::kIo, "cannot replace it: it is not a regular file", {path, 0, ""});
+  }
   const std::string copy = UniqueSibling(path, ".keep");
   if (::link(path.c_str(), copy.c_str()) != 0) {
     std::filesystem::copy_file(path, copy, error);

@@ -193,6 +193,12 @@ TEST_F(AtomicFileTest, FileGroupReplacementPutsBackWhatAFailedSaveReplaced) {
   }
   EXPECT_EQ(ReadAll(Path("a.csv")), "new a\n");
   EXPECT_EQ(FolderEntries(dir_), (std::vector<std::string>{"a.csv", "b.csv"}));
+
+  fs::create_directories(dir_ / "folder.csv");
+  FileGroupReplacement files;
+  const Error error = CatchError([&] { files.Keep(Path("folder.csv")); });
+  EXPECT_EQ(error.code(), ErrorCode::kIo);
+  EXPECT_NE(error.message().find("not a regular file"), std::string::npos) << error.what();
 }
 
 // A writer killed at random moments: the file is always the complete old or

@@ -75,10 +75,10 @@ class FaultInjectionTest : public ::testing::Test {
   }
 
   // `count` synthetic frames as <name>/img_<k>.png.
-  fs::path WriteFrames(const std::string& name, int count, uint64_t seed) {
+  fs::path WriteFrames(const std::string& name, int count, uint64_t seed, int blobs = 12) {
     SyntheticFrameOptions options;
     options.size = {160, 120};
-    options.blob_count = 12;
+    options.blob_count = blobs;
     const auto frames = RenderSyntheticSequence(options, count, seed);
     fs::create_directories(dir_ / name);
     for (int k = 0; k < count; ++k) {
@@ -153,6 +153,38 @@ TEST_F(FaultInjectionTest, DetectOnAFullDiskKeepsThePreviousDetections) {
       << output.err;
   EXPECT_EQ(ReadFile(out_dir_ / "left.csv"), previous);
   EXPECT_EQ(FolderEntries(out_dir_), std::vector<std::string>{"left.csv"});
+}
+
+// The two detection files are replaced together: when right.csv (many
+// blobs) does not fit and left.csv (few blobs) did, left.csv is put back.
+TEST_F(FaultInjectionTest, DetectReplacesBothFilesOrNeither) {
+  const fs::path left = WriteFrames("left", 6, 1, 3);
+  const fs::path right = WriteFrames("right", 6, 2, 40);
+  fs::remove(out_dir_ / "previous.csv");
+  const std::string previous_left = "frame,x,y\n0,1,2\n";
+  const std::string previous_right = "frame,x,y\n0,3,4\n";
+  std::ofstream(out_dir_ / "left.csv") << previous_left;
+  std::ofstream(out_dir_ / "right.csv") << previous_right;
+  const Output output = RunLimited("detect --left " + Quote(left) + " --right " + Quote(right) +
+                                       " --threshold 30 --out " + Quote(out_dir_),
+                                   4096);
+  EXPECT_EQ(output.exit_code, 1) << output.err;
+  EXPECT_NE(output.err.find((out_dir_ / "right.csv").string() +
+                            ": writing the file failed: File too large"),
+            std::string::npos)
+      << output.err;
+  EXPECT_EQ(ReadFile(out_dir_ / "left.csv"), previous_left);
+  EXPECT_EQ(ReadFile(out_dir_ / "right.csv"), previous_right);
+  EXPECT_EQ(FolderEntries(out_dir_), (std::vector<std::string>{"left.csv", "right.csv"}));
+  // Without the limit both are written.
+  ASSERT_EQ(Run("detect --left " + Quote(left) + " --right " + Quote(right) +
+                " --threshold 30 --out " + Quote(out_dir_))
+                .exit_code,
+            0);
+  EXPECT_NE(ReadFile(out_dir_ / "left.csv"), previous_left);
+  EXPECT_GT(fs::file_size(out_dir_ / "right.csv"), 4096u)
+      << "right.csv must be the file that fails";
+  EXPECT_LT(fs::file_size(out_dir_ / "left.csv"), 4096u) << "left.csv must fit";
 }
 
 TEST_F(FaultInjectionTest, CorruptFramesFailByDefaultAndAreSkippedOnRequest) {
@@ -303,6 +335,22 @@ TEST_F(FaultInjectionTest, OutOfRangeParametersNameTheirOption) {
     EXPECT_NE(output.err.find("swarmtrack detect: " + message), std::string::npos)
         << option << ": " << output.err;
   }
+  const std::vector<std::pair<std::string, std::string>> simulate = {
+      {"--objects 0", "--objects: objects must be in [1, "},
+      {"--frames 0", "--frames: frames must be in [1, "},
+      {"--speed 0", "--speed: speed must be in (0, 0.5]"},
+  };
+  for (const auto& [option, message] : simulate) {
+    const Output output = Run("simulate --out " + Quote(dir_ / "sim") + " " + option);
+    EXPECT_EQ(output.exit_code, 2) << option;
+    EXPECT_NE(output.err.find("swarmtrack simulate: " + message), std::string::npos)
+        << option << ": " << output.err;
+  }
+  const Output evaluate = Run("evaluate --truth " + Quote(dir_ / "truth.csv") + " --tracks " +
+                              Quote(dir_ / "truth.csv") + " --kappa 0");
+  EXPECT_EQ(evaluate.exit_code, 2);
+  EXPECT_NE(evaluate.err.find("swarmtrack evaluate: --kappa: kappa must be"), std::string::npos)
+      << evaluate.err;
   ExpectPreviousFileIntact();
 }
 
