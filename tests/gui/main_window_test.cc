@@ -2,6 +2,10 @@
 // cube and the axes are drawn: the picture is neither black nor uniform.
 #include "app/main_window.h"
 
+#include "app/calibration_wizard.h"
+#include "core/calibration/rig_io.h"
+#include "core/geometry/protocol_rig.h"
+#include "widgets/document.h"
 #include "widgets/scene_view.h"
 #include "widgets/vtk_view_widget.h"
 
@@ -72,6 +76,27 @@ TEST(MainWindow, HasTheStandardMenus) {
   EXPECT_EQ(titles, (QStringList{"&File", "&Edit", "&View", "T&racks", "&Tools", "&Help"}));
   EXPECT_TRUE(MainWindow::versionReport().contains("VTK 9."));
   EXPECT_TRUE(MainWindow::versionReport().contains("OpenCV 4."));
+}
+
+TEST(MainWindow, LoadsARigTheCalibrationWizardSaved) {
+  MainWindow window;
+  window.show();
+  QAction* calibrate = window.findChild<QAction*>("CalibrateAction");
+  ASSERT_NE(calibrate, nullptr);
+  EXPECT_EQ(calibrate->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_K));
+  calibrate->trigger();
+  auto* wizard = window.findChild<CalibrationWizard*>("CalibrationWizard");
+  ASSERT_NE(wizard, nullptr);
+  EXPECT_TRUE(wizard->isVisible());
+  // A saved rig the user wants in the project is loaded; one they do not is not.
+  const std::string path = testing::TempDir() + "main_window_wizard_rig.yml";
+  WriteRig(path, MakeProtocolRig());
+  emit wizard->rigSaved(QString::fromStdString(path), false);
+  EXPECT_EQ(window.document()->rig(), nullptr);
+  emit wizard->rigSaved(QString::fromStdString(path), true);
+  ASSERT_NE(window.document()->rig(), nullptr);
+  EXPECT_EQ(window.document()->rigPath(), QString::fromStdString(path));
+  wizard->close();  // deletes itself
 }
 
 TEST(VtkViewWidget, SurvivesFloatingDockAndResize) {
