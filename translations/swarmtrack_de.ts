@@ -1557,7 +1557,7 @@ Es wurde nichts geändert.</translation>
     <message>
         <location line="+1"/>
         <source>JSON with metadata (rig, units, parameters, version)</source>
-        <translation>JSON mit Metadaten (Kamerasystem, Einheiten, Parameter, Version)</translation>
+        <translation>JSON mit Metadaten (Kamera-Rig, Einheiten, Parameter, Version)</translation>
     </message>
     <message>
         <location line="+7"/>
