@@ -29,6 +29,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -497,6 +498,11 @@ void CalibrationViewsPage::fillTable() {
     table_->setItem(row, kRightColumn, new QTableWidgetItem(view.right ? tr("found") : tr("–")));
   }
   table_->resizeColumnsToContents();
+  // Wide enough for every column in any language, beside the previews.
+  int width = 2 * table_->frameWidth() + table_->verticalScrollBar()->sizeHint().width() + 16;
+  for (int column = 0; column < table_->columnCount(); ++column)
+    width += table_->columnWidth(column);
+  table_->setMinimumWidth(width);
   for (int row = 0; row < table_->rowCount(); ++row) {
     if (views[row].left && views[row].right) {
       table_->setCurrentCell(row, kFrameColumn);
