@@ -235,10 +235,12 @@ auto WithFileErrors(const std::string& path, Function function) -> decltype(func
   }
 }
 
-// OpenCV 4.6's YAML parser can loop forever on a top-level sequence (found by
-// rig_fuzzer: "%YAML:1.0\n - 0\nx  -\n"). Every calibration format is a map
-// of keys, so a YAML file whose first item after the directive is a sequence
-// entry is refused before OpenCV parses it. `begin`..`end` is the file's start.
+// OpenCV 4.6's YAML parser can loop forever when the top level is indented
+// or a sequence (found by rig_fuzzer: "%YAML:1.0\n - 0\nx  -\n" and
+// "%YAML:1.0\n t:0\n- --\n"). Every calibration format is a map, and OpenCV
+// writes its keys at the start of the line, so the first line after the
+// directive must be such a key; checked before OpenCV parses the file.
+// `begin`..`end` is the start of the file.
 void CheckYamlTopLevelIsMap(const std::string& path, const char* begin, const char* end) {
   const std::string_view text(begin, static_cast<size_t>(end - begin));
   if (text.substr(0, 5) != "%YAML") return;
@@ -252,12 +254,15 @@ void CheckYamlTopLevelIsMap(const std::string& path, const char* begin, const ch
     if (first == std::string_view::npos || row[first] == '#' || row.substr(first, 3) == "---") {
       continue;
     }
-    const bool sequence_entry =
-        row[first] == '-' &&
+    if (row[first] == '-' &&
         (first + 1 == row.size() ||
-         std::string_view(" \t\r").find(row[first + 1]) != std::string_view::npos);
-    if (sequence_entry) {
+         std::string_view(" \t\r").find(row[first + 1]) != std::string_view::npos)) {
       throw Error(ErrorCode::kParse, "expected a map of keys at the top level, found a sequence",
+                  ErrorLocation{path, line, ""});
+    }
+    if (first > 0) {
+      throw Error(ErrorCode::kParse,
+                  "expected the top-level keys at the start of the line, found an indented one",
                   ErrorLocation{path, line, ""});
     }
     return;

@@ -388,6 +388,7 @@ TEST(RigIo, BadFilesGetMessagesNamingTheProblem) {
       {"nul_bytes.yml", "", "binary data (a NUL byte)", 1},
       // Found by rig_fuzzer: OpenCV's YAML parser loops forever on this sequence.
       {"top_level_sequence.yml", "", "expected a map of keys at the top level", 4},
+      {"indented_top_level.yml", "", "expected the top-level keys at the start of the line", 4},
   };
   std::set<std::string> covered;
   for (const BadCase& bad : cases) {
