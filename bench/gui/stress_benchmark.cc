@@ -5,8 +5,10 @@
 //   BM_OpenTracks   File > Open Tracks on the 10,000-track CSV, up to the first repaint;
 //   BM_StepFrame    one frame forward with every view repainted (the arrow key's path);
 //   BM_SelectTrack  selecting one track (table row, 3D highlight, overlays), repainted.
-// Counters: peak_mib (VmHWM of the process) and rss_mib (VmRSS) after the case;
-// first_open_peak_mib, the peak after the first of the three opens.
+// Counters: process_cpu_ms (CPU of the whole process per iteration, llvmpipe's
+// threads included; "CPU" is the main thread's), peak_mib (VmHWM) and rss_mib
+// (VmRSS) after the case, first_open_peak_mib (the peak after the first open).
+// BM_StepFrame and BM_SelectTrack open the file first when run alone.
 #include "app/main_window.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/tracks/tracks_csv.h"
@@ -18,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -41,6 +44,18 @@ double StatusMiB(const char* key) {
     if (line.rfind(key, 0) == 0) return std::stod(line.substr(std::string(key).size())) / 1024.0;
   }
   return 0;
+}
+
+// CPU time of the whole process, llvmpipe's rendering threads included.
+double ProcessCpuSeconds() {
+  timespec time{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &time);
+  return static_cast<double>(time.tv_sec) + 1e-9 * static_cast<double>(time.tv_nsec);
+}
+
+void ReportProcessCpu(benchmark::State& state, double start) {
+  state.counters["process_cpu_ms"] =
+      1000 * (ProcessCpuSeconds() - start) / static_cast<double>(state.iterations());
 }
 
 void ReportMemory(benchmark::State& state) {
@@ -70,6 +85,7 @@ TrackSet MakeTracks(const StereoRig& rig) {
 
 void BM_OpenTracks(benchmark::State& state) {
   double first_peak = 0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     if (!g_window->openTracks(QString::fromStdString(g_tracks_path))) {
       state.SkipWithError("openTracks failed");
@@ -77,29 +93,41 @@ void BM_OpenTracks(benchmark::State& state) {
     QApplication::processEvents();
     if (first_peak == 0) first_peak = StatusMiB("VmHWM:");
   }
-  // Opening the same file again must not add to the peak.
+  ReportProcessCpu(state, cpu_start);
   state.counters["first_open_peak_mib"] = first_peak;
   state.counters["tracks"] = static_cast<double>(g_window->document()->tracks().size());
   ReportMemory(state);
 }
 
+// The later cases also run alone (--benchmark_filter): open the file first.
+void EnsureTracksLoaded() {
+  if (g_window->document()->tracks().size() == static_cast<size_t>(kTracks)) return;
+  g_window->openTracks(QString::fromStdString(g_tracks_path));
+  QApplication::processEvents();
+}
+
 void BM_StepFrame(benchmark::State& state) {
+  EnsureTracksLoaded();
   Document* document = g_window->document();
   FrameIndex frame = 1000;
   document->setCurrentFrame(frame);
   QApplication::processEvents();
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     document->setCurrentFrame(++frame);
     QApplication::processEvents();
   }
+  ReportProcessCpu(state, cpu_start);
   ReportMemory(state);
 }
 
 void BM_SelectTrack(benchmark::State& state) {
+  EnsureTracksLoaded();
   Document* document = g_window->document();
   document->setCurrentFrame(1000);
   QApplication::processEvents();
   TrackId id = 0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     // Tracks alive at frame 1000, one after another.
     do {
@@ -108,6 +136,7 @@ void BM_SelectTrack(benchmark::State& state) {
     document->setSelection({id});
     QApplication::processEvents();
   }
+  ReportProcessCpu(state, cpu_start);
   ReportMemory(state);
 }
 
