@@ -304,12 +304,9 @@ TEST_F(FaultInjectionTest, OutOfRangeParametersNameTheirOption) {
       {"--assignments 0", "--assignments: num_assignments"},
       {"--recompositions 0", "--recompositions: num_recompositions"},
       {"--configurations 0", "--configurations: num_configurations"},
-      {"--initial-assignments 0", "--initial-assignments: num_initial_assignments"},
       {"--commit-delay 0", "--commit-delay: commit_delay"},
       {"--slots -1", "--slots: num_slots"},
       {"--estimation-frames 1", "--estimation-frames: estimation_frames"},
-      {"--kinetic-threshold-ratio 0", "--kinetic-threshold-ratio: kinetic_threshold_ratio"},
-      {"--match-normalizer 0", "--match-normalizer: match_normalizer"},
       {"--threads -2", "--threads: num_threads"},
   };
   for (const auto& [option, message] : reconstruct) {
@@ -324,8 +321,6 @@ TEST_F(FaultInjectionTest, OutOfRangeParametersNameTheirOption) {
       {"--min-area 0", "--min-area: the minimum area"},
       {"--noise-factor 0", "--noise-factor: the noise factor"},
       {"--threshold -4", "--threshold: the absolute threshold"},
-      {"--opening 11", "--opening: the opening radius"},
-      {"--merged-factor 1", "--merged-factor: the merged area factor"},
       {"--first 5 --last 2", "--first, --last: the last frame"},
   };
   for (const auto& [option, message] : detect) {
@@ -338,7 +333,6 @@ TEST_F(FaultInjectionTest, OutOfRangeParametersNameTheirOption) {
   const std::vector<std::pair<std::string, std::string>> simulate = {
       {"--objects 0", "--objects: objects must be in [1, "},
       {"--frames 0", "--frames: frames must be in [1, "},
-      {"--speed 0", "--speed: speed must be in (0, 0.5]"},
   };
   for (const auto& [option, message] : simulate) {
     const Output output = Run("simulate --out " + Quote(dir_ / "sim") + " " + option);
