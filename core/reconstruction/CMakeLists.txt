@@ -7,5 +7,6 @@ swarmtrack_core_library(reconstruction
 swarmtrack_add_test(reconstruction_controller_test.cc
   LIBS swarmtrack_reconstruction swarmtrack_simulation swarmtrack_evaluation)
 swarmtrack_add_test(cost_terms_test.cc LIBS swarmtrack_reconstruction)
+swarmtrack_add_test(reconstruction_options_test.cc LIBS swarmtrack_reconstruction)
 swarmtrack_add_test(frame_pairings_test.cc LIBS swarmtrack_reconstruction)
 swarmtrack_add_test(local_refiner_test.cc LIBS swarmtrack_reconstruction)
