@@ -469,6 +469,7 @@ TEST_F(ProjectGuiTest, RecoversTheEditsOfAKilledProcess) {
   edited.Remove(2);
   edited.Find(4)->label = "renamed";
   WriteTracksCsv(ToPath(Path("edited.csv")), edited);
+  const auto files_before = FolderContents(dir_.path());
 
   QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
   environment.insert("XDG_DATA_HOME", data_home);
@@ -496,6 +497,11 @@ TEST_F(ProjectGuiTest, RecoversTheEditsOfAKilledProcess) {
   ASSERT_TRUE(first.waitForFinished(10000));
   EXPECT_EQ(first.exitStatus(), QProcess::CrashExit);
   EXPECT_TRUE(QFile::exists(recovery_tracks)) << "the crash left the recovery files";
+  // The project's own files are as they were: autosave writes only the recovery folder.
+  EXPECT_TRUE(files_before == FolderContents(dir_.path()));
+  const Project recovery =
+      ReadProject(ToPath(QFileInfo(recovery_tracks).dir().filePath("recovery.swarmproj")));
+  EXPECT_EQ(recovery.recovery_of, ToPath(QFileInfo(Path("small.swarmproj")).absoluteFilePath()));
 
   QProcess second;
   second.setProcessEnvironment(environment);
