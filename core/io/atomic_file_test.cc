@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -215,9 +216,13 @@ TEST_F(AtomicFileTest, KilledWriterLeavesTheOldOrTheNewFile) {
                             std::chrono::steady_clock::now() - start)
                             .count();
   std::mt19937 random(11);
-  std::uniform_int_distribution<int> delay_us(0, static_cast<int>(3 * write_us) + 1000);
+  int max_delay_us = static_cast<int>(3 * write_us) + 1000;
   int saw[2] = {0, 0};
-  for (int round = 0; round < 20; ++round) {
+  // 20 rounds, then more with a longer window until both contents were seen:
+  // on a loaded machine the child may not finish its first write in time.
+  for (int round = 0; round < 80 && (round < 20 || saw[0] == 0 || saw[1] == 0); ++round) {
+    if (round >= 20) max_delay_us = std::min(2 * max_delay_us, 4000000);
+    std::uniform_int_distribution<int> delay_us(0, max_delay_us);
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
