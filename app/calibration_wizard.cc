@@ -40,6 +40,7 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <functional>
 
 namespace swarmtrack {
 namespace {
@@ -92,6 +93,28 @@ void ShowProgress(QProgressBar* bar, const QString& stage, qint64 done, qint64 t
       CalibrationWizard::tr("%1: %2 of %3").arg(RunStageText(stage)).arg(done).arg(total);
   if (!message.isEmpty()) text += QStringLiteral(" (%1)").arg(message);
   bar->setFormat(text);
+}
+
+// A fresh task per run, its progress on `bar` and its end to `done`.
+// Stopping deletes it (the destructor cancels and waits), which also drops
+// its end still queued for the GUI thread: a stopped run is never taken for
+// the next one.
+BackgroundTask* StartRun(QObject* page, QProgressBar* bar,
+                         std::function<void(RunStatus, const QString&)> done,
+                         BackgroundTask::Work work) {
+  auto* task = new BackgroundTask(page);
+  QObject::connect(
+      task, &BackgroundTask::progress, bar,
+      [bar](const QString& stage, qint64 done_units, qint64 total, const QString& message, double,
+            double) { ShowProgress(bar, stage, done_units, total, message); });
+  QObject::connect(task, &BackgroundTask::finished, page, std::move(done));
+  task->start(std::move(work));
+  return task;
+}
+
+void StopRun(BackgroundTask** task) {
+  delete *task;
+  *task = nullptr;
 }
 
 }  // namespace
@@ -335,7 +358,6 @@ CalibrationViewsPage::CalibrationViewsPage(CalibrationWizardState* state, QWidge
   setSubTitle(
       tr("The frames where the board was found. Uncheck a view to leave it out; select "
          "one to see its corners, numbered from the red one."));
-  task_ = new BackgroundTask(this);
   progress_ = new QProgressBar;
   progress_->setTextVisible(true);
   cancel_ = new QPushButton(tr("Cancel Search"));
@@ -405,11 +427,9 @@ CalibrationViewsPage::CalibrationViewsPage(CalibrationWizardState* state, QWidge
   layout->addWidget(split, 1);
   layout->addWidget(options);
 
-  connect(cancel_, &QPushButton::clicked, task_, &BackgroundTask::cancel);
-  connect(task_, &BackgroundTask::progress, this,
-          [this](const QString& stage, qint64 done, qint64 total, const QString& message, double,
-                 double) { ShowProgress(progress_, stage, done, total, message); });
-  connect(task_, &BackgroundTask::finished, this, &CalibrationViewsPage::searchDone);
+  connect(cancel_, &QPushButton::clicked, this, [this] {
+    if (task_) task_->cancel();
+  });
   connect(table_, &QTableWidget::currentCellChanged, this,
           [this](int row, int, int, int) { showView(row); });
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
@@ -423,9 +443,10 @@ CalibrationViewsPage::CalibrationViewsPage(CalibrationWizardState* state, QWidge
 
 CalibrationViewsPage::~CalibrationViewsPage() { cleanupPage(); }
 
-bool CalibrationViewsPage::isSearching() const { return task_->isRunning(); }
+bool CalibrationViewsPage::isSearching() const { return task_ && task_->isRunning(); }
 
 void CalibrationViewsPage::initializePage() {
+  StopRun(&task_);  // before the state it writes into is reset
   state_->views = {};
   state_->result.reset();
   searched_ = false;
@@ -444,18 +465,18 @@ void CalibrationViewsPage::initializePage() {
   const BoardSpec board = state_->board;
   const CalibrationCollectOptions collect = state_->collect;
   CalibrationViewSet* views = &state_->views;
-  task_->start([=](const ProgressCallback& progress, const StopToken& stop) {
-    RunStatus status = RunStatus::kSuccess;
-    *views = CollectCalibrationViews(*left, *right, board, collect, progress, stop, &status);
-    return status;
-  });
+  task_ = StartRun(
+      this, progress_,
+      [this](RunStatus status, const QString& error) { searchDone(status, error); },
+      [=](const ProgressCallback& progress, const StopToken& stop) {
+        RunStatus status = RunStatus::kSuccess;
+        *views = CollectCalibrationViews(*left, *right, board, collect, progress, stop, &status);
+        return status;
+      });
   emit completeChanged();
 }
 
-void CalibrationViewsPage::cleanupPage() {
-  task_->cancel();
-  task_->wait();
-}
+void CalibrationViewsPage::cleanupPage() { StopRun(&task_); }
 
 void CalibrationViewsPage::searchDone(RunStatus status, const QString& error) {
   searched_ = true;
@@ -513,7 +534,7 @@ void CalibrationViewsPage::fillTable() {
 }
 
 void CalibrationViewsPage::showView(int row) {
-  if (task_->isRunning() || row < 0 || row >= static_cast<int>(state_->views.views.size())) return;
+  if (isSearching() || row < 0 || row >= static_cast<int>(state_->views.views.size())) return;
   const CalibrationView& view = state_->views.views[row];
   for (int camera = 0; camera < 2; ++camera) {
     AnnotatedImageWidget* widget = camera == 0 ? left_ : right_;
@@ -563,7 +584,7 @@ void CalibrationViewsPage::updateStatus() {
 }
 
 bool CalibrationViewsPage::isComplete() const {
-  return searched_ && !task_->isRunning() && error_.isEmpty() &&
+  return searched_ && !isSearching() && error_.isEmpty() &&
          usableViewCount() >= min_views_->value();
 }
 
@@ -611,7 +632,6 @@ CalibrationReportPage::CalibrationReportPage(CalibrationWizardState* state, QWid
       tr("How well the model fits the corners, per camera and per view, and how well "
          "it predicts views it was not fitted to."));
   setCommitPage(false);
-  task_ = new BackgroundTask(this);
   progress_ = new QProgressBar;
   cancel_ = new QPushButton(tr("Cancel"));
   auto* progress_row = new QHBoxLayout;
@@ -667,11 +687,9 @@ CalibrationReportPage::CalibrationReportPage(CalibrationWizardState* state, QWid
   layout->addWidget(middle, 1);
   layout->addLayout(save_row);
 
-  connect(cancel_, &QPushButton::clicked, task_, &BackgroundTask::cancel);
-  connect(task_, &BackgroundTask::progress, this,
-          [this](const QString& stage, qint64 done, qint64 total, const QString& message, double,
-                 double) { ShowProgress(progress_, stage, done, total, message); });
-  connect(task_, &BackgroundTask::finished, this, &CalibrationReportPage::calibrationDone);
+  connect(cancel_, &QPushButton::clicked, this, [this] {
+    if (task_) task_->cancel();
+  });
   connect(path_, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save Rig"), path_->text(),
@@ -686,9 +704,10 @@ CalibrationReportPage::CalibrationReportPage(CalibrationWizardState* state, QWid
 
 CalibrationReportPage::~CalibrationReportPage() { cleanupPage(); }
 
-bool CalibrationReportPage::isCalibrating() const { return task_->isRunning(); }
+bool CalibrationReportPage::isCalibrating() const { return task_ && task_->isRunning(); }
 
 void CalibrationReportPage::initializePage() {
+  StopRun(&task_);  // before the result it writes into is reset
   state_->result.reset();
   pending_.reset();
   error_.clear();
@@ -705,17 +724,17 @@ void CalibrationReportPage::initializePage() {
   const CalibrationViewSet views = state_->views;
   const StereoCalibrationOptions options = state_->options;
   std::optional<StereoCalibrationResult>* pending = &pending_;
-  task_->start([=](const ProgressCallback& progress, const StopToken& stop) {
-    *pending = CalibrateStereo(views, options, progress, stop);
-    return (*pending)->status;
-  });
+  task_ = StartRun(
+      this, progress_,
+      [this](RunStatus status, const QString& error) { calibrationDone(status, error); },
+      [=](const ProgressCallback& progress, const StopToken& stop) {
+        *pending = CalibrateStereo(views, options, progress, stop);
+        return (*pending)->status;
+      });
   emit completeChanged();
 }
 
-void CalibrationReportPage::cleanupPage() {
-  task_->cancel();
-  task_->wait();
-}
+void CalibrationReportPage::cleanupPage() { StopRun(&task_); }
 
 void CalibrationReportPage::calibrationDone(RunStatus status, const QString& error) {
   progress_->hide();

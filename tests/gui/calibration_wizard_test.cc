@@ -158,6 +158,38 @@ TEST_F(CalibrationWizardTest, ChecksTheScaleWithPickedPoints) {
   EXPECT_LT(std::abs(number.toDouble()), 0.5) << result.toStdString();
 }
 
+TEST_F(CalibrationWizardTest, CancelAndBackStopTheWorkAndKeepTheWizardUsable) {
+  CalibrationWizard wizard;
+  wizard.setSources(Folder("left"), Folder("right"));
+  wizard.setBoard(TestBoard());
+  wizard.setFrameStep(1);
+  wizard.show();
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), CalibrationWizard::kViewsPage);
+  wizard.viewsPage()->cancelButton()->click();  // at once: the first of two chunks at most
+  QTRY_VERIFY_WITH_TIMEOUT(!wizard.viewsPage()->isSearching(), 60000);
+  EXPECT_TRUE(wizard.viewsPage()->statusLabel()->text().contains("Search stopped"))
+      << wizard.viewsPage()->statusLabel()->text().toStdString();
+  EXPECT_LT(wizard.viewsPage()->viewTable()->rowCount(), 10);
+
+  // Back and Next search again, in full this time.
+  wizard.back();
+  wizard.next();
+  QTRY_VERIFY_WITH_TIMEOUT(!wizard.viewsPage()->isSearching(), 60000);
+  EXPECT_EQ(wizard.viewsPage()->viewTable()->rowCount(), 10);
+
+  // Back while calibrating stops it; Next calibrates again and finishes.
+  QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), CalibrationWizard::kReportPage);
+  wizard.back();
+  EXPECT_FALSE(wizard.reportPage()->isCalibrating());
+  EXPECT_FALSE(wizard.state().result.has_value());
+  wizard.next();
+  QTRY_VERIFY_WITH_TIMEOUT(wizard.state().result.has_value(), 60000);
+  EXPECT_TRUE(wizard.reportPage()->isComplete());
+}
+
 TEST_F(CalibrationWizardTest, RefusesMissingSourcesAndTooFewViews) {
   CalibrationWizard wizard;
   wizard.setSources(QString::fromStdString((dir_ / "missing").string()), Folder("right"));
