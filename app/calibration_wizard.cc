@@ -189,8 +189,20 @@ void CalibrationWizard::accept() {
                              .arg(ErrorText(error, path)));
     return;
   }
+  saved_ = true;
   emit rigSaved(path, report_page_->useInProjectCheck()->isChecked());
   QWizard::accept();
+}
+
+void CalibrationWizard::reject() {
+  if (state_->result && !saved_) {
+    const auto answer = QMessageBox::question(
+        this, tr("Discard the calibration?"),
+        tr("The calibration has not been saved. Close the wizard and discard it?"),
+        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Discard) return;
+  }
+  QWizard::reject();
 }
 
 // ----- page 1: sources and board --------------------------------------------

@@ -79,6 +79,8 @@ class CalibrationWizard : public QWizard {
 
  public slots:
   void accept() override;
+  // Asks before a calibration that was not saved is thrown away.
+  void reject() override;
 
  private:
   void advanceWhenComplete();
@@ -89,6 +91,7 @@ class CalibrationWizard : public QWizard {
   CalibrationReportPage* report_page_ = nullptr;
   bool auto_advance_ = false;
   PageId auto_advance_last_ = kReportPage;
+  bool saved_ = false;
 };
 
 // Page 1: the two recordings, the board and which frames to look at.

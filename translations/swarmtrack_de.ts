@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+603"/>
+        <location filename="../app/calibration_wizard.cc" line="+642"/>
         <source>Report</source>
         <translation>Bericht</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>Wie gut das Modell die Ecken trifft, je Kamera und je Ansicht, und wie gut es Ansichten vorhersagt, an die es nicht angepasst wurde.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -50,12 +50,12 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+183"/>
+        <location line="+182"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location line="-171"/>
+        <location line="-170"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
@@ -80,7 +80,7 @@
         <translation>Kamera-Rig speichern unter:</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+17"/>
         <source>Save Rig</source>
         <translation>Kamera-Rig speichern</translation>
     </message>
@@ -90,7 +90,7 @@
         <translation>Kamera-Rig (*.yml *.yaml *.xml *.json)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Calibrating...</source>
         <translation>Kalibrierung läuft...</translation>
     </message>
@@ -169,7 +169,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-642"/>
+        <location line="-643"/>
         <source>Recordings and board</source>
         <translation>Aufnahmen und Kalibriermuster</translation>
     </message>
@@ -317,7 +317,7 @@
         <translation>Die Frames, in denen das Kalibriermuster gefunden wurde. Entfernen Sie das Häkchen einer Ansicht, um sie auszulassen; wählen Sie eine aus, um ihre Ecken zu sehen, nummeriert ab der roten.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Cancel Search</source>
         <translation>Suche abbrechen</translation>
     </message>
@@ -398,7 +398,7 @@
         <translation>Dritten radialen Verzeichnungsterm mitschätzen (Weitwinkelobjektive)</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+44"/>
         <source>Looking for the board in both recordings...</source>
         <translation>Kalibriermuster wird in beiden Aufnahmen gesucht...</translation>
     </message>
@@ -425,7 +425,7 @@
         <translation>–</translation>
     </message>
     <message numerus="yes">
-        <location line="+46"/>
+        <location line="+51"/>
         <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
             <numerusform>%n Frame untersucht; Kalibriermuster links in %1 und rechts in %2 gefunden; in Verwendung: %3 mit dem Muster in beiden Kameras.</numerusform>
@@ -451,7 +451,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-515"/>
+        <location line="-552"/>
         <source>used</source>
         <translation>verwendet</translation>
     </message>
@@ -501,7 +501,7 @@
         <translation>%1: %2 von %3</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+34"/>
         <source>Calibrate Cameras</source>
         <translation>Kameras kalibrieren</translation>
     </message>
@@ -523,6 +523,16 @@
         <translation>Das Kamera-Rig konnte nicht geschrieben werden; die Kalibrierung bleibt erhalten, Sie können also eine andere Datei wählen.
 
 %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Discard the calibration?</source>
+        <translation>Kalibrierung verwerfen?</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The calibration has not been saved. Close the wizard and discard it?</source>
+        <translation>Die Kalibrierung wurde nicht gespeichert. Den Assistenten schließen und sie verwerfen?</translation>
     </message>
 </context>
 <context>
@@ -3592,7 +3602,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+681"/>
+        <location filename="../app/calibration_wizard.cc" line="+680"/>
         <source>Check Scale</source>
         <translation>Maßstab prüfen</translation>
     </message>

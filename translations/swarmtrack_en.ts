@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message numerus="yes">
-        <location filename="../app/calibration_wizard.cc" line="+543"/>
+        <location filename="../app/calibration_wizard.cc" line="+582"/>
         <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
             <numerusform>%n frame looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</numerusform>

@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+603"/>
+        <location filename="../app/calibration_wizard.cc" line="+642"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>模型对角点的拟合程度（按相机和视图），以及它对未参与拟合的视图的预测效果。</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -50,12 +50,12 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+183"/>
+        <location line="+182"/>
         <source>View</source>
         <translation>视图</translation>
     </message>
     <message>
-        <location line="-171"/>
+        <location line="-170"/>
         <source>Browse...</source>
         <translation>浏览...</translation>
     </message>
@@ -80,7 +80,7 @@
         <translation>相机组保存为：</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+17"/>
         <source>Save Rig</source>
         <translation>保存相机组</translation>
     </message>
@@ -90,7 +90,7 @@
         <translation>相机组文件 (*.yml *.yaml *.xml *.json)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Calibrating...</source>
         <translation>正在标定...</translation>
     </message>
@@ -169,7 +169,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-642"/>
+        <location line="-643"/>
         <source>Recordings and board</source>
         <translation>录像与标定板</translation>
     </message>
@@ -317,7 +317,7 @@
         <translation>找到标定板的帧。取消勾选某个视图即可将其排除；选中一个视图可查看其角点，从红色角点开始编号。</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Cancel Search</source>
         <translation>取消搜索</translation>
     </message>
@@ -398,7 +398,7 @@
         <translation>拟合第三个径向畸变项（广角镜头）</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+44"/>
         <source>Looking for the board in both recordings...</source>
         <translation>正在两段录像中查找标定板...</translation>
     </message>
@@ -425,7 +425,7 @@
         <translation>–</translation>
     </message>
     <message numerus="yes">
-        <location line="+46"/>
+        <location line="+51"/>
         <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
             <numerusform>已查看 %n 帧；左侧 %1 帧、右侧 %2 帧中找到标定板；正在使用 %3 帧（两台相机均找到标定板）。</numerusform>
@@ -450,7 +450,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-515"/>
+        <location line="-552"/>
         <source>used</source>
         <translation>已使用</translation>
     </message>
@@ -500,7 +500,7 @@
         <translation>%1：%2/%3</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+34"/>
         <source>Calibrate Cameras</source>
         <translation>标定相机</translation>
     </message>
@@ -522,6 +522,16 @@
         <translation>无法写入相机组；标定结果已保留，您可以选择其他文件。
 
 %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Discard the calibration?</source>
+        <translation>放弃标定结果？</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The calibration has not been saved. Close the wizard and discard it?</source>
+        <translation>标定结果尚未保存。关闭向导并放弃它吗？</translation>
     </message>
 </context>
 <context>
@@ -3575,7 +3585,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+681"/>
+        <location filename="../app/calibration_wizard.cc" line="+680"/>
         <source>Check Scale</source>
         <translation>检查尺度</translation>
     </message>

@@ -112,6 +112,11 @@ TEST_F(CalibrationWizardTest, CalibratesShowsTheReportAndSavesTheRig) {
   EXPECT_EQ(report->chartBarCount(), 3 * 10);  // left, right and stereo bars per view
   EXPECT_TRUE(report->scaleCheckButton()->isEnabled());
 
+  // Closing with an unsaved calibration asks first; Cancel keeps the wizard open.
+  CloseNextDialog();
+  wizard.reject();
+  EXPECT_TRUE(wizard.isVisible());
+
   const QString rig_path = QString::fromStdString((dir_ / "out" / "rig.yml").string());
   fs::create_directories(dir_ / "out");
   report->pathEdit()->setText(rig_path);
