@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -22,6 +23,41 @@ std::string UniqueSibling(const std::string& path, const char* kind) {
 }
 
 std::string TemporaryPath(const std::string& path) { return UniqueSibling(path, ".tmp"); }
+
+// The pid in "<name><kind><pid>-<n>", or -1 when `entry` is not such a sibling.
+long SiblingPid(const std::string& entry, const std::string& name, const std::string& kind) {
+  const std::string prefix = name + kind;
+  if (entry.compare(0, prefix.size(), prefix) != 0) return -1;
+  const size_t dash = entry.find('-', prefix.size());
+  if (dash == std::string::npos || dash == prefix.size() || dash + 1 == entry.size()) return -1;
+  const std::string pid = entry.substr(prefix.size(), dash - prefix.size());
+  const std::string count = entry.substr(dash + 1);
+  const auto digits = [](const std::string& text) {
+    return text.size() <= 9 && text.find_first_not_of("0123456789") == std::string::npos;
+  };
+  return digits(pid) && digits(count) ? std::stol(pid) : -1;
+}
+
+// A process killed in the middle of a save leaves its temporary file (and a
+// group save its kept copies) beside the file; the next save of the same
+// file removes those of processes that no longer exist.
+void RemoveStaleSiblings(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path file(path);
+  const std::string name = file.filename().string();
+  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string entry = it->path().filename().string();
+    for (const char* kind : {".tmp", ".keep"}) {
+      const long pid = SiblingPid(entry, name, kind);
+      if (pid <= 0 || pid == getpid()) continue;
+      if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+        ::unlink(it->path().c_str());
+      }
+    }
+  }
+}
 
 [[noreturn]] void Fail(const std::string& path, const std::string& what, int error_number) {
   throw Error(ErrorCode::kIo, what + ": " + std::strerror(error_number), {path, 0, ""});
@@ -82,6 +118,7 @@ void SyncParentFolder(const std::string& path) {
 }  // namespace
 
 void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  RemoveStaleSiblings(path);
   const std::string temporary = TemporaryPath(path);
   struct stat existing {};
   const bool replaces = ::stat(path.c_str(), &existing) == 0;

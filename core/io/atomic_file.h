@@ -15,6 +15,8 @@ namespace swarmtrack {
 // temporary file is removed, `path` is left as it was, and Error(kIo) names
 // `path` and the system's reason. An existing file's permission bits are
 // kept. An exception thrown by `write` is passed on after the same cleanup.
+// Temporary files and kept copies left beside `path` by processes that were
+// killed while saving it are removed first.
 void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 // Makes the replacement of several files (a project and its data files) all

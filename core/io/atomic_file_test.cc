@@ -205,6 +205,28 @@ TEST_F(AtomicFileTest, FileGroupReplacementPutsBackWhatAFailedSaveReplaced) {
 // A writer killed at random moments: the file is always the complete old or
 // new content, never a mix or a truncation. Killed writes leave their
 // temporary files (never read by anything), which the check ignores.
+TEST_F(AtomicFileTest, RemovesWhatKilledSavesLeftBehind) {
+  const std::string path = Path("tracks.csv");
+  WriteText(path, "old");
+  // The pid of a process that has ended.
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(0);
+  ASSERT_EQ(waitpid(child, nullptr, 0), child);
+  const std::string dead = std::to_string(child);
+  const std::string alive = std::to_string(getppid());  // the test runner's parent lives
+  const std::vector<std::string> stale = {path + ".tmp" + dead + "-0",
+                                          path + ".keep" + dead + "-3"};
+  const std::vector<std::string> kept = {path + ".tmp" + alive + "-1", path + ".tmp" + dead,
+                                         path + ".tmpx-1", Path("other.csv.tmp" + dead + "-0")};
+  for (const std::string& file : stale) WriteText(file, "half");
+  for (const std::string& file : kept) WriteText(file, "half");
+  WriteFileAtomically(path, [](std::ostream& out) { out << "new"; });
+  EXPECT_EQ(ReadAll(path), "new");
+  for (const std::string& file : stale) EXPECT_FALSE(std::filesystem::exists(file)) << file;
+  for (const std::string& file : kept) EXPECT_TRUE(std::filesystem::exists(file)) << file;
+}
+
 TEST_F(AtomicFileTest, KilledWriterLeavesTheOldOrTheNewFile) {
   const std::string path = Path("big.csv");
   const size_t size = 4 << 20;
