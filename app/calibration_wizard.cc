@@ -7,6 +7,7 @@
 #include "widgets/background_task.h"
 #include "widgets/error_text.h"
 #include "widgets/gray_image.h"
+#include "widgets/local_path.h"
 
 #include <QBarSeries>
 #include <QBarSet>
@@ -44,8 +45,6 @@
 
 namespace swarmtrack {
 namespace {
-
-std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
 
 QVector<QPointF> ToQPoints(const std::vector<cv::Point2f>& points) {
   QVector<QPointF> result;
@@ -181,7 +180,7 @@ void CalibrationWizard::accept() {
   if (!state_->result) return;
   const QString path = report_page_->pathEdit()->text().trimmed();
   try {
-    WriteRig(ToPath(path), state_->result->rig);
+    WriteRig(LocalPath(path), state_->result->rig);
   } catch (const std::exception& error) {
     QMessageBox::warning(this, tr("Could not save the rig"),
                          tr("The rig could not be written; the calibration is kept, so you can "
@@ -324,9 +323,7 @@ bool CalibrationSourcesPage::validatePage() {
   collect.first_frame = first_->value();
   collect.last_frame = last_->value();
   std::vector<std::string> problems = board.Validate();
-  if (collect.frame_step > 0) {
-    for (const std::string& problem : collect.Validate()) problems.push_back(problem);
-  }
+  for (const std::string& problem : collect.Validate()) problems.push_back(problem);
   if (!problems.empty()) {
     QStringList lines;
     for (const std::string& problem : problems) lines << QString::fromStdString(problem);
@@ -338,16 +335,12 @@ bool CalibrationSourcesPage::validatePage() {
   std::shared_ptr<FrameSource> left, right;
   QString opening = left_path;
   try {
-    left = OpenFrameSource(ToPath(left_path));
+    left = OpenFrameSource(LocalPath(left_path));
     opening = right_path;
-    right = OpenFrameSource(ToPath(right_path));
+    right = OpenFrameSource(LocalPath(right_path));
   } catch (const std::exception& error) {
     QMessageBox::warning(this, tr("Could not open the recording"), ErrorText(error, opening));
     return false;
-  }
-  if (collect.frame_step == 0) {
-    const int frames = std::min(left->FrameCount(), right->FrameCount());
-    collect.frame_step = std::max(1, frames / 60);
   }
   state_->left = std::move(left);
   state_->right = std::move(right);

@@ -17,6 +17,7 @@
 #include "widgets/background_task.h"
 #include "widgets/document.h"
 #include "widgets/error_text.h"
+#include "widgets/local_path.h"
 #include "widgets/review_actions.h"
 #include "widgets/rig_display.h"
 #include "widgets/scene_view.h"
@@ -62,7 +63,6 @@ constexpr const char* kRecentKey = "mainWindow/recentFiles";
 constexpr int kMaxRecentFiles = 10;
 
 QString ToQString(const std::string& text) { return QString::fromStdString(text); }
-std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
 
 }  // namespace
 
@@ -210,7 +210,7 @@ void MainWindow::createMenus() {
         QFileDialog::getSaveFileName(this, tr("Save Tracks"), {}, tr("Tracks CSV (*.csv)"));
     if (path.isEmpty()) return;
     tryLoad(tr("save the tracks"), path, [&] {
-      WriteTracksCsv(ToPath(path), document_->tracks());
+      WriteTracksCsv(LocalPath(path), document_->tracks());
       document_->undoStack()->setClean();
     });
   });
@@ -425,7 +425,7 @@ CalibrationWizard* MainWindow::showCalibrationWizard() {
 
 bool MainWindow::openCalibration(const QString& path) {
   const bool ok = tryLoad(tr("open the calibration"), path, [&] {
-    StereoRig rig = ReadRig(ToPath(path));
+    StereoRig rig = ReadRig(LocalPath(path));
     document_->setRig(std::move(rig), path);
     scene_view_->setUnits(ToQString(document_->rig()->units));
   });
@@ -435,7 +435,7 @@ bool MainWindow::openCalibration(const QString& path) {
 
 bool MainWindow::openTracks(const QString& path) {
   const bool ok = tryLoad(tr("open the tracks"), path,
-                          [&] { document_->loadTracks(ReadTracksCsv(ToPath(path))); });
+                          [&] { document_->loadTracks(ReadTracksCsv(LocalPath(path))); });
   if (ok) {
     addRecentFile("tracks", path);
     project_name_ = QFileInfo(path).fileName();
@@ -446,15 +446,16 @@ bool MainWindow::openTracks(const QString& path) {
 }
 
 bool MainWindow::openGroundTruth(const QString& path) {
-  const bool ok = tryLoad(tr("open the ground truth"), path,
-                          [&] { document_->loadGroundTruth(ReadTracksCsv(ToPath(path)), path); });
+  const bool ok = tryLoad(tr("open the ground truth"), path, [&] {
+    document_->loadGroundTruth(ReadTracksCsv(LocalPath(path)), path);
+  });
   if (ok) addRecentFile("truth", path);
   return ok;
 }
 
 bool MainWindow::openDetections(View view, const QString& path) {
   const bool ok = tryLoad(tr("open the detections"), path, [&] {
-    document_->loadDetections(view, ReadDetectionsCsv(ToPath(path)), path);
+    document_->loadDetections(view, ReadDetectionsCsv(LocalPath(path)), path);
   });
   if (ok) addRecentFile(view == View::kLeft ? "left-detections" : "right-detections", path);
   return ok;
@@ -466,15 +467,15 @@ bool MainWindow::openProject(const QString& left_source, const QString& right_so
   StereoRig rig;
   std::shared_ptr<FrameSource> left, right;
   if (!tryLoad(tr("open the calibration"), calibration,
-               [&] { rig = ReadRig(ToPath(calibration)); })) {
+               [&] { rig = ReadRig(LocalPath(calibration)); })) {
     return false;
   }
   if (!tryLoad(tr("open the left images"), left_source,
-               [&] { left = OpenFrameSource(ToPath(left_source)); })) {
+               [&] { left = OpenFrameSource(LocalPath(left_source)); })) {
     return false;
   }
   if (!tryLoad(tr("open the right images"), right_source,
-               [&] { right = OpenFrameSource(ToPath(right_source)); })) {
+               [&] { right = OpenFrameSource(LocalPath(right_source)); })) {
     return false;
   }
   for (View view : {View::kLeft, View::kRight}) {
@@ -512,14 +513,14 @@ bool MainWindow::openSimulationFolder(const QString& dir) {
   TrackSet truth;
   // Everything is read before anything is replaced.
   const bool ok = tryLoad(tr("open the simulation folder"), dir, [&] {
-    rig = ReadRig(ToPath(folder.filePath("rig.yml")));
+    rig = ReadRig(LocalPath(folder.filePath("rig.yml")));
     if (folder.exists("left")) {
-      left = OpenFrameSource(ToPath(folder.filePath("left")));
-      right = OpenFrameSource(ToPath(folder.filePath("right")));
+      left = OpenFrameSource(LocalPath(folder.filePath("left")));
+      right = OpenFrameSource(LocalPath(folder.filePath("right")));
     }
-    left_detections = ReadDetectionsCsv(ToPath(folder.filePath("left.csv")));
-    right_detections = ReadDetectionsCsv(ToPath(folder.filePath("right.csv")));
-    truth = ReadTracksCsv(ToPath(folder.filePath("truth.csv")));
+    left_detections = ReadDetectionsCsv(LocalPath(folder.filePath("left.csv")));
+    right_detections = ReadDetectionsCsv(LocalPath(folder.filePath("right.csv")));
+    truth = ReadTracksCsv(LocalPath(folder.filePath("truth.csv")));
   });
   if (!ok) return false;
   document_->setRig(std::move(rig), folder.filePath("rig.yml"));
@@ -568,10 +569,11 @@ void MainWindow::openDemo() {
             dialog->setLabelText(text);
           });
   statusBar()->showMessage(tr("Preparing the demo in %1...").arg(dir));
-  demo_task_->start([path = ToPath(dir)](const ProgressCallback& progress, const StopToken& stop) {
-    DemoDataset dataset;
-    return EnsureDemoDataset(path, DemoDatasetOptions(), &dataset, progress, stop);
-  });
+  demo_task_->start(
+      [path = LocalPath(dir)](const ProgressCallback& progress, const StopToken& stop) {
+        DemoDataset dataset;
+        return EnsureDemoDataset(path, DemoDatasetOptions(), &dataset, progress, stop);
+      });
 }
 
 void MainWindow::demoFinished(RunStatus status, const QString& error) {

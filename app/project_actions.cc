@@ -10,6 +10,7 @@
 #include "core/tracks/tracks_csv.h"
 #include "widgets/document.h"
 #include "widgets/error_text.h"
+#include "widgets/local_path.h"
 #include "widgets/scene_view.h"
 
 #include <QAction>
@@ -40,7 +41,6 @@ constexpr int kDefaultAutosaveMs = 60 * 1000;
 constexpr const char* kRecoveryProject = "recovery.swarmproj";
 constexpr const char* kLockName = "session.lock";
 
-std::string ToPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
 QString FromPath(const std::string& path) { return QFile::decodeName(path.c_str()); }
 
 // The translated problem, its location and the core's detail (ErrorText).
@@ -155,7 +155,7 @@ void ProjectActions::openDialog() {
 bool ProjectActions::openProjectFile(const QString& path) {
   Project project;
   try {
-    project = ReadProject(ToPath(path));
+    project = ReadProject(LocalPath(path));
   } catch (const std::exception& error) {
     showError(tr("Could not open the project"),
               tr("Could not open the project %1:\n\n%2\n\nNothing was changed.")
@@ -256,7 +256,7 @@ Project ProjectActions::currentProject(const QString& path, bool recovery,
   const QFileInfo info(path);
   const QDir folder = info.absoluteDir();
   const QString stem = info.completeBaseName();
-  auto beside = [&](const QString& suffix) { return ToPath(folder.filePath(stem + suffix)); };
+  auto beside = [&](const QString& suffix) { return LocalPath(folder.filePath(stem + suffix)); };
 
   Project project;
   project.software_version = kSwarmTrackVersion;
@@ -273,7 +273,7 @@ Project ProjectActions::currentProject(const QString& path, bool recovery,
     if (const StereoRig* rig = document_->rig()) {
       const QString rig_path = document_->rigPath();
       if (!rig_path.isEmpty() && QFileInfo::exists(rig_path)) {
-        project.rig = ToPath(QFileInfo(rig_path).absoluteFilePath());
+        project.rig = LocalPath(QFileInfo(rig_path).absoluteFilePath());
       } else {
         project.rig = beside(".rig.yml");
         files->Keep(project.rig);
@@ -286,7 +286,7 @@ Project ProjectActions::currentProject(const QString& path, bool recovery,
       std::string& saved = view == View::kLeft ? project.left_detections : project.right_detections;
       const QString known = document_->detectionsPath(view);
       if (!known.isEmpty() && QFileInfo::exists(known)) {
-        saved = ToPath(QFileInfo(known).absoluteFilePath());
+        saved = LocalPath(QFileInfo(known).absoluteFilePath());
       } else {
         saved = beside(view == View::kLeft ? ".left-detections.csv" : ".right-detections.csv");
         files->Keep(saved);
@@ -296,7 +296,7 @@ Project ProjectActions::currentProject(const QString& path, bool recovery,
     if (!document_->groundTruth().empty()) {
       const QString known = document_->groundTruthPath();
       if (!known.isEmpty() && QFileInfo::exists(known)) {
-        project.ground_truth = ToPath(QFileInfo(known).absoluteFilePath());
+        project.ground_truth = LocalPath(QFileInfo(known).absoluteFilePath());
       } else {
         project.ground_truth = beside(".truth.csv");
         files->Keep(project.ground_truth);
@@ -316,7 +316,7 @@ Project ProjectActions::currentProject(const QString& path, bool recovery,
   project.current_frame = document_->currentFrame();
   project.selection.assign(document_->selection().begin(), document_->selection().end());
   std::sort(project.selection.begin(), project.selection.end());
-  if (recovery) project.recovery_of = ToPath(project_path_);
+  if (recovery) project.recovery_of = LocalPath(project_path_);
   return project;
 }
 
@@ -327,7 +327,7 @@ bool ProjectActions::writeProject(const QString& path, bool recovery, QString* e
   if (!error->isEmpty()) return false;
   std::string text;
   try {
-    text = ProjectToJsonText(project, ToPath(path));
+    text = ProjectToJsonText(project, LocalPath(path));
   } catch (const std::exception& e) {
     *error = ErrorMessage(e);
     return false;
@@ -396,7 +396,7 @@ bool ProjectActions::exportTracks(const QString& path, TracksFormat format,
        nlohmann::json::parse(
            ReconstructionRunOptionsTable().ToJson(document_->reconstructionOptions()).dump())}};
   try {
-    ExportTracks(ToPath(path), format, document_->tracks(), selection, metadata);
+    ExportTracks(LocalPath(path), format, document_->tracks(), selection, metadata);
   } catch (const std::exception& error) {
     showError(tr("Could not export the tracks"),
               tr("Could not export the tracks to %1:\n\n%2").arg(path, ErrorMessage(error)));
@@ -408,7 +408,7 @@ bool ProjectActions::exportTracks(const QString& path, TracksFormat format,
 }
 
 std::optional<TracksFormat> ProjectActions::DetectTracksFormat(const QString& path) {
-  std::ifstream in(ToPath(path), std::ios::binary);
+  std::ifstream in(LocalPath(path), std::ios::binary);
   std::string line;
   if (!in || !std::getline(in, line)) return std::nullopt;
   if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte order mark
@@ -439,7 +439,7 @@ void ProjectActions::importDialog() {
 bool ProjectActions::importTracks(const QString& path, TracksFormat format) {
   TrackSet tracks;
   try {
-    tracks = ImportTracks(ToPath(path), format, document_->rig());
+    tracks = ImportTracks(LocalPath(path), format, document_->rig());
   } catch (const std::exception& error) {
     showError(tr("Could not import the tracks"),
               tr("Could not import the tracks from %1:\n\n%2\n\nNothing was changed.")
@@ -534,7 +534,7 @@ bool ProjectActions::offerRecovery(RecoveryChoice choice) {
   const QString file = QDir(orphans.front().folder).filePath(kRecoveryProject);
   Project project;
   try {
-    project = ReadProject(ToPath(file));
+    project = ReadProject(LocalPath(file));
   } catch (const std::exception& error) {
     showError(tr("Could not restore the unsaved work"),
               tr("The recovery file %1 cannot be read:\n\n%2").arg(file, ErrorMessage(error)));

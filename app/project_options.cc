@@ -4,6 +4,7 @@
 #include "app/project_actions.h"
 #include "core/tracks/tracks_csv.h"
 #include "widgets/document.h"
+#include "widgets/local_path.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -74,7 +75,7 @@ bool ApplyProjectOptions(const QCommandLineParser& parser, MainWindow* window) {
     }
     if (!dump_file.isEmpty()) {
       try {
-        WriteTracksCsv(QFile::encodeName(dump_file).toStdString(), window->document()->tracks());
+        WriteTracksCsv(LocalPath(dump_file), window->document()->tracks());
       } catch (const std::exception& error) {
         std::cerr << "swarmtrack: --dump-tracks: " << error.what() << "\n";
         QApplication::exit(1);

@@ -4,6 +4,7 @@
 #include "widgets/background_recompute.h"
 #include "widgets/document.h"
 #include "widgets/error_text.h"
+#include "widgets/local_path.h"
 
 #include <QCheckBox>
 #include <QColor>
@@ -459,7 +460,7 @@ void EvaluationPanel::showEvent(QShowEvent* event) {
 bool EvaluationPanel::loadGroundTruth(const QString& path) {
   TrackSet truth;
   try {
-    truth = ReadTracksForEvaluation(QFile::encodeName(path).toStdString());
+    truth = ReadTracksForEvaluation(LocalPath(path));
   } catch (const std::exception& error) {
     const QString problem = ErrorText(error, path);
     status_label_->setText(tr("Could not load the ground truth: %1").arg(problem));

@@ -15,9 +15,6 @@
 namespace swarmtrack::cli {
 namespace {
 
-// About this many views when --step is 0: enough for a good fit, and quick.
-constexpr int kAutomaticViewCount = 60;
-
 int PrintProblems(const std::vector<std::string>& problems) {
   for (const std::string& problem : problems) {
     std::cerr << "swarmtrack calibrate: " << problem << "\n";
@@ -34,7 +31,6 @@ int RunCalibrateCommand(int argc, char** argv) {
   std::string world = "left";
   StereoCalibrationOptions options;
   CalibrationCollectOptions collect;
-  collect.frame_step = 0;
   bool board_axes = false;
   bool fit_k3 = false;
 
@@ -51,7 +47,8 @@ int RunCalibrateCommand(int argc, char** argv) {
                  "board pattern: chessboard, symmetric or asymmetric circle grid");
   args.Required("--out", &out_path, "FILE", "rig file to write (.yml, .xml or .json)");
   args.Add("--step", &collect.frame_step, "K",
-           "use every K-th frame; 0 = about 60 frames spread over the recording");
+           "use every K-th frame; 0 = about " + std::to_string(kAutomaticViewCount) +
+               " frames spread over the range");
   args.Add("--first", &collect.first_frame, "N", "first frame looked at");
   args.Add("--last", &collect.last_frame, "N", "last frame looked at; -1 = the end");
   args.Add("--min-views", &options.min_views, "N", "fewest usable views per camera and pair");
@@ -87,8 +84,6 @@ int RunCalibrateCommand(int argc, char** argv) {
 
   std::unique_ptr<FrameSource> left = OpenFrameSource(left_path);
   std::unique_ptr<FrameSource> right = OpenFrameSource(right_path);
-  const int frames = std::min(left->FrameCount(), right->FrameCount());
-  if (collect.frame_step == 0) collect.frame_step = std::max(1, frames / kAutomaticViewCount);
   std::vector<std::string> problems = options.Validate();
   for (const std::string& problem : collect.Validate()) problems.push_back(problem);
   if (!problems.empty()) return PrintProblems(problems);

@@ -21,7 +21,7 @@ namespace swarmtrack {
 
 std::vector<std::string> CalibrationCollectOptions::Validate() const {
   std::vector<std::string> problems = detection.Validate();
-  if (frame_step < 1) problems.push_back("frame_step must be at least 1");
+  if (frame_step < 0) problems.push_back("frame_step must be 0 (automatic) or at least 1");
   if (first_frame < 0) problems.push_back("first_frame must not be negative");
   if (last_frame != -1 && last_frame < first_frame) {
     problems.push_back("last_frame must be -1 (the end) or not before first_frame");
@@ -61,7 +61,10 @@ CalibrationViewSet CollectCalibrationViews(FrameSource& left, FrameSource& right
                     std::to_string(frame_count - 1) + " of the shorter source");
   }
   std::vector<int> frames;
-  for (int frame = options.first_frame; frame <= last; frame += options.frame_step) {
+  const int step = options.frame_step > 0
+                       ? options.frame_step
+                       : std::max(1, (last - options.first_frame + 1) / kAutomaticViewCount);
+  for (int frame = options.first_frame; frame <= last; frame += step) {
     frames.push_back(frame);
   }
 

@@ -29,10 +29,13 @@ struct CalibrationViewSet {
   std::vector<CalibrationView> views;
 };
 
+// Frames looked at when the frame step is automatic: enough for a good fit, and quick.
+constexpr int kAutomaticViewCount = 60;
+
 struct CalibrationCollectOptions {
-  int frame_step = 10;              // look at every k-th frame
-  int first_frame = 0;              // first synchronized frame looked at
-  int last_frame = -1;              // last one, inclusive; -1 = the end of the shorter source
+  int frame_step = 0;   // look at every k-th frame; 0 = about kAutomaticViewCount frames
+  int first_frame = 0;  // first synchronized frame looked at
+  int last_frame = -1;  // last one, inclusive; -1 = the end of the shorter source
   BoardDetectionOptions detection;  // corner finding and refinement
 
   std::vector<std::string> Validate() const;

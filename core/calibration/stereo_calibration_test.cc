@@ -376,6 +376,22 @@ TEST(StereoCalibrationTest, RefusesAnImageSequenceWhoseSizeChanges) {
   EXPECT_NE(std::string(e.what()).find("frame_0001.png"), std::string::npos) << e.what();
 }
 
+TEST(StereoCalibrationTest, AutomaticStepLooksAtAboutSixtyFramesOfTheRange) {
+  std::vector<cv::Mat> frames(300, cv::Mat(48, 64, CV_8U, cv::Scalar(0)));
+  MemoryFrameSource left("left", frames), right("right", frames);
+  CalibrationCollectOptions collect;  // frame_step 0: automatic
+  collect.first_frame = 10;
+  collect.last_frame = 249;  // 240 frames: every 4th
+  const CalibrationViewSet set = CollectCalibrationViews(left, right, TestBoard(), collect);
+  ASSERT_EQ(set.views.size(), 60u);
+  EXPECT_EQ(set.views[1].frame, 14);
+  collect.frame_step = -1;
+  EXPECT_NE(ExpectError([&] { CollectCalibrationViews(left, right, TestBoard(), collect); })
+                .message()
+                .find("frame_step"),
+            std::string::npos);
+}
+
 TEST(StereoCalibrationTest, StopsWhenAsked) {
   const StereoRig truth = MakeTestRig();
   const BoardSpec board = TestBoard();
