@@ -381,6 +381,13 @@ bool LocalRefiner::SlotMoves(int64_t frame, int s) {
     for (const auto& [distance, q] : near) {
       if (TryChanges({{frame, s, q}})) return true;
     }
+    if (!has_prediction && ExtendBirth(frame, s)) {
+      // The birth moved to `frame`: keep going back while it pays.
+      for (int64_t f = frame - 1; f >= next_emit_ && At(f) != nullptr; --f) {
+        if (!ExtendBirth(f, s)) break;
+      }
+      return true;
+    }
     return false;
   }
   // Dropping a point pays two visibility switches inside a track: only its
@@ -419,6 +426,117 @@ bool LocalRefiner::SlotMoves(int64_t frame, int s) {
         if (TryChanges({{frame, s, q}, {frame, s2, swapped}})) return true;
       }
     }
+  }
+  return false;
+}
+
+// Slot s is absent at `frame` and present at frame + 1: takes the pairing
+// nearest to its backward prediction that lowers the total with the
+// shortening of the tracks ending at `frame` on its blobs.
+bool LocalRefiner::ExtendBirth(int64_t frame, int s) {
+  const FrameState* state = At(frame);
+  const FrameState* next = At(frame + 1);
+  if (state == nullptr || next == nullptr || state->slots[s] != kDummy ||
+      next->slots[s] == kDummy) {
+    return false;
+  }
+  if (At(frame - 1) != nullptr && At(frame - 1)->slots[s] != kDummy) return false;
+  // Backward smooth motion from frame + 1 and frame + 2, else the next position.
+  KineticPosition center = next->index->position(next->slots[s]);
+  const FrameState* after = At(frame + 2);
+  if (KineticHistory(parameters_.model) == 2 && after != nullptr && after->slots[s] != kDummy) {
+    center = 2.0 * center - after->index->position(after->slots[s]);
+  }
+  std::vector<std::pair<double, int>> near;
+  state->index->VisitNear(center, parameters_.kinetic_threshold,
+                          [&](int q, double distance) { near.emplace_back(distance, q); });
+  std::sort(near.begin(), near.end());
+  if (near.size() > kMaxFillCandidates) near.resize(kMaxFillCandidates);
+  for (const auto& [distance, q] : near) {
+    if (TryExtendBirth(frame, s, q)) return true;
+  }
+  return false;
+}
+
+// One birth extension (see the class comment), accepted only when the total
+// over the frames it touches falls.
+bool LocalRefiner::TryExtendBirth(int64_t frame, int s, int32_t q) {
+  FrameState* state = At(frame);
+  const FrameState* next = At(frame + 1);
+  const Pairing& own = state->frame->pairings[q];
+  std::vector<Change> changes = {{frame, s, q}};
+  std::vector<std::pair<int, bool>> freed;  // the evicted tracks' other blobs
+  bool shortened = false;
+  for (int u = 0; u < num_slots_; ++u) {
+    const int32_t held = state->slots[u];
+    if (u == s || held == kDummy) continue;
+    const Pairing& h = state->frame->pairings[held];
+    const bool same_left = h.left == own.left, same_right = h.right == own.right;
+    if (!same_left && !same_right) continue;
+    // Only track ends are shortened; a track going on keeps its blob.
+    if (next->slots[u] != kDummy) return false;
+    changes.push_back({frame, u, kDummy});
+    shortened = true;
+    if (!same_left) freed.emplace_back(h.left, false);
+    if (!same_right) freed.emplace_back(h.right, true);
+  }
+  // Without a shortening this is the plain fill, already tried.
+  if (!shortened) return false;
+  const double before = RangeTotal(frame, frame + 2);
+  std::vector<int32_t> old(changes.size());
+  for (size_t i = 0; i < changes.size(); ++i) {
+    old[i] = state->slots[changes[i].slot];
+    SetSlot(state, changes[i].slot, changes[i].pairing);
+  }
+  bool ok = SharingOk(*state, q);
+  for (const Change& change : changes) {
+    for (int64_t f = frame; f <= frame + 2; ++f) ok = RefreshKinetic(f, change.slot) && ok;
+  }
+  if (ok) {
+    const double shortened_total = RangeTotal(frame, frame + 2);
+    const size_t mark = journal_.size();
+    const bool was_journaling = journaling_;
+    journaling_ = true;
+    for (const auto& [blob, right] : freed) FillFreedBlob(frame, blob, right);
+    journaling_ = was_journaling;
+    const double after = RangeTotal(frame, frame + 2);
+    if (after < before - kMinGain) {
+      // The fills counted their own gains.
+      ++accepted_moves_;
+      cost_reduction_ += before - shortened_total;
+      if (!journaling_) {
+        journal_.clear();
+        journal_gain_.clear();
+      }
+      return true;
+    }
+    Rollback(mark);
+  }
+  Revert(changes.data(), changes.size(), old);
+  return false;
+}
+
+// A blob freed by a birth extension at `frame`: a birth at frame + 1 next to
+// one of its pairings takes that pairing.
+bool LocalRefiner::FillFreedBlob(int64_t frame, int blob, bool right) {
+  FrameState* state = At(frame);
+  const FrameState* next = At(frame + 1);
+  const int begin = right ? state->right_begin[blob] : state->left_begin[blob];
+  const int end = right ? state->right_begin[blob + 1] : state->left_begin[blob + 1];
+  for (int i = begin; i < end; ++i) {
+    const int32_t r = right ? state->right_pairings[i] : i;
+    if (state->use[r] > 0) continue;
+    bool filled = false;
+    next->index->VisitNear(state->index->position(r), parameters_.kinetic_threshold,
+                           [&](int p, double) {
+                             const int x = next->user_slot[p];
+                             if (filled || x < 0 || state->slots[x] != kDummy) return;
+                             if (At(frame - 1) != nullptr && At(frame - 1)->slots[x] != kDummy) {
+                               return;
+                             }
+                             filled = TryChanges({{frame, x, r}});
+                           });
+    if (filled) return true;
   }
   return false;
 }

@@ -33,7 +33,13 @@ struct RefinerSettings {
 //     pairing near its kinetic neighbour);
 //   - blob exchange: two objects exchange their blobs in one view;
 //   - tail swap: two slots exchange everything from a frame on (an identity
-//     switch undone, or a track end linked to a birth next to it).
+//     switch undone, or a track end linked to a birth next to it);
+//   - birth extension: a track is extended one frame back to the pairing its
+//     motion predicts there, the tracks ending there that hold that
+//     pairing's blobs are shortened, and births next to the blobs this frees
+//     are extended onto them; repeated back to the oldest frame held (the
+//     first frames' epipolar-only ambiguities, two ghosts holding two
+//     objects' crossed blobs until the true tracks are born).
 // Later frames keep arriving in the optimizer's slot numbering; a slot
 // permutation carries the tail swaps over to them. Frames are emitted in
 // order, each once no move can change it any more, so memory stays bounded
@@ -91,6 +97,9 @@ class LocalRefiner {
   double RangeTotal(int64_t first, int64_t last) const;
   bool SlotMoves(int64_t frame, int slot);
   bool TryDeleteTrack(int64_t frame, int slot);
+  bool ExtendBirth(int64_t frame, int slot);
+  bool TryExtendBirth(int64_t frame, int slot, int32_t pairing);
+  bool FillFreedBlob(int64_t frame, int blob, bool right);
   void SwapTails(int64_t frame, int a, int b);
   bool TryTailSwap(int64_t frame, int a, int b);
   void RefineFrame(int64_t frame, bool swaps, bool points);

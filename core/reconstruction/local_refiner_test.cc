@@ -189,6 +189,33 @@ TEST(LocalRefinerTest, LinksATrackEndToTheBirthNextToIt) {
   }
 }
 
+TEST(LocalRefinerTest, ExtendsBirthsBackOverCrossedGhosts) {
+  // A (blob 0 in both views) and B (blob 1) are far apart in 3D, but their
+  // crossed pairings (0, 1) and (1, 0) also pass the epipolar gate. The input
+  // starts with the two crossed ghosts, which zig-zag, and lets A and B be
+  // born only at frame 4, when the ghosts end.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 14; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.5, 0)};
+    spec.pairs = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
+    const double zig = 0.04 * (t % 2);
+    spec.pair_points = {spec.points[0], spec.points[1], Eigen::Vector3d(0.05 * t, 0.25 + zig, 0.3),
+                        Eigen::Vector3d(0.05 * t, 0.25 - zig, -0.3)};
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t < 4 ? SlotPairings{kDummy, kDummy, 2, 3}
+                          : SlotPairings{0, 1, kDummy, kDummy});
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(run.emitted[t], (SlotPairings{0, 1, kDummy, kDummy})) << "frame " << t;
+  }
+  const double before = TotalCost(TestParameters(), frames, input);
+  EXPECT_NEAR(run.reduction, before - TotalCost(TestParameters(), frames, run.emitted), 1e-9);
+}
+
 TEST(LocalRefinerTest, AccountsExactlyAndNeverRaisesTheCost) {
   // Random swarms with ghost pairings and a perturbed truth as input: the
   // cost removed must equal the cost difference computed by cost_terms.
