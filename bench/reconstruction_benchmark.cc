@@ -3,7 +3,8 @@
 // it once per iteration and reports CT, CP, PR, frames/s and peak nodes.
 //
 // Options can be overridden for tuning without rebuilding:
-//   SWARMTRACK_RECON_OPTIONS="Kt=20,L=10,rk=1.2,eta=1.5,depth=3,hold=8" bench_reconstruction
+//   SWARMTRACK_RECON_OPTIONS="Kt=20,L=10,rk=1.2,eta=1.5,depth=3,hold=8,gap=2,bgate=1"
+//   bench_reconstruction
 #include "core/evaluation/evaluation.h"
 #include "core/reconstruction/reconstruction_controller.h"
 #include "core/simulation/simulator.h"
@@ -22,18 +23,25 @@ ReconstructionOptions BenchmarkOptions() {
   ReconstructionOptions options;
   const char* text = std::getenv("SWARMTRACK_RECON_OPTIONS");
   if (text == nullptr) return options;
-  std::map<std::string, double*> doubles = {
-      {"eps_e", &options.epipolar_threshold_px},  {"eps_k", &options.kinetic_threshold},
-      {"rk", &options.kinetic_threshold_ratio},   {"eta", &options.switch_penalty_ratio},
-      {"alpha", &options.epipolar_weight},        {"beta1", &options.missing_match_weight},
-      {"beta2", &options.duplicate_match_weight}, {"gamma", &options.kinetic_weight},
-      {"phi_c", &options.match_normalizer},       {"price", &options.sharing_price}};
+  std::map<std::string, double*> doubles = {{"eps_e", &options.epipolar_threshold_px},
+                                            {"eps_k", &options.kinetic_threshold},
+                                            {"rk", &options.kinetic_threshold_ratio},
+                                            {"eta", &options.switch_penalty_ratio},
+                                            {"alpha", &options.epipolar_weight},
+                                            {"beta1", &options.missing_match_weight},
+                                            {"beta2", &options.duplicate_match_weight},
+                                            {"gamma", &options.kinetic_weight},
+                                            {"phi_c", &options.match_normalizer},
+                                            {"price", &options.sharing_price},
+                                            {"bgate", &options.bridge_gate_ratio},
+                                            {"merged_margin", &options.merged_epipolar_margin_px}};
   std::map<std::string, int*> ints = {
       {"K", &options.num_assignments},     {"Kp", &options.num_recompositions},
       {"Kt", &options.num_configurations}, {"K0", &options.num_initial_assignments},
       {"L", &options.commit_delay},        {"threads", &options.num_threads},
       {"N", &options.num_slots},           {"rounds", &options.pricing_rounds},
-      {"depth", &options.refine_depth},    {"hold", &options.refine_hold}};
+      {"depth", &options.refine_depth},    {"hold", &options.refine_hold},
+      {"gap", &options.bridge_max_gap},    {"bmin", &options.bridge_min_length}};
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
@@ -43,6 +51,7 @@ ReconstructionOptions BenchmarkOptions() {
     if (doubles.count(key)) *doubles[key] = std::stod(value);
     if (ints.count(key)) *ints[key] = std::stoi(value);
     if (key == "kinetic") options.kinetic_model = ParseKineticModel(value).value();
+    if (key == "smooth") options.smooth_positions = value != "0";
     if (key == "sharing") options.blob_sharing = ParseBlobSharing(value).value();
   }
   return options;
@@ -79,6 +88,7 @@ void BM_ReconstructProtocol(benchmark::State& state) {
   state.counters["IDF1"] = evaluation.idf1;
   state.counters["IDSW"] = static_cast<double>(evaluation.id_switches);
   state.counters["refine_moves"] = static_cast<double>(stats.refine_moves);
+  state.counters["bridges"] = static_cast<double>(stats.bridges);
   state.counters["fps_wall"] = stats.frames / stats.seconds;
   // The machine is shared: CPU time is the fair single-core figure.
   state.counters["fps_cpu"] = stats.frames / stats.cpu_seconds;

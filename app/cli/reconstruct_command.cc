@@ -127,6 +127,9 @@ int RunReconstructCommand(int argc, char** argv) {
   args.AddChoice("--blob-sharing", &sharing, {"any", "merged", "none"},
                  "blobs that may serve two objects: any (paper), merged (marked by the "
                  "detector), none");
+  args.Add("--merged-epipolar-margin", &options.merged_epipolar_margin_px, "PX",
+           "a blob marked merged may lie this far from its objects: its pairings are "
+           "scored with rho x eps_e / (eps_e + PX)");
   args.Add("--sharing-price", &options.sharing_price, "X",
            "blob price of the proposals, relative to gamma eta; 0 = plain assignment");
   args.Add("--pricing-rounds", &options.pricing_rounds, "N", "re-solves raising blob prices");
@@ -134,6 +137,16 @@ int RunReconstructCommand(int argc, char** argv) {
            "frames revisited by the cost-lowering local moves per new frame; 0 = off");
   args.Add("--refine-hold", &options.refine_hold, "N",
            "frames held after refinement so short ghost tracks can be removed whole");
+  args.Add("--bridge-max-gap", &options.bridge_max_gap, "G",
+           "join trajectories interrupted for at most G frames, interpolating the gap; "
+           "-1 = never");
+  args.Add("--bridge-gate-ratio", &options.bridge_gate_ratio, "R",
+           "largest extrapolation error of a join per gap frame + 1, relative to eps_k");
+  args.Add("--bridge-min-length", &options.bridge_min_length, "N",
+           "fewest points a trajectory needs to be continued by a join");
+  bool no_smoothing = false;
+  args.AddFlag("--no-smoothing", &no_smoothing,
+               "keep each point's own triangulation (no (1,2,1)/4 smoothing over frames)");
   args.Add("--threads", &options.num_threads, "N", "worker threads, 0 = all cores");
   args.AddFlag("--progress", &progress, "show progress on the terminal (stderr)");
   args.AddFlag("--stats", &stats, "print time per frame and peak memory");
@@ -175,6 +188,7 @@ int RunReconstructCommand(int argc, char** argv) {
   const auto validate = [&] {
     options.kinetic_model = *ParseKineticModel(kinetic);
     options.blob_sharing = *ParseBlobSharing(sharing);
+    options.smooth_positions = !no_smoothing;
     return options.Validate();
   };
   const std::vector<std::string> problems = validate();
@@ -284,6 +298,8 @@ int RunReconstructCommand(int argc, char** argv) {
               << "forced_commits " << figures.forced_commits << "\n"
               << "peak_open_track_points " << figures.peak_open_points << "\n"
               << "refine_moves " << figures.refine_moves << "\n"
+              << "bridges " << figures.bridges << "\n"
+              << "interpolated_points " << figures.interpolated_points << "\n"
               << "peak_memory_mib " << PeakMemoryMiB() << "\n";
   }
   return kExitSuccess;

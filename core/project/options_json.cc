@@ -53,6 +53,10 @@ const OptionsTable<ReconstructionOptions>& ReconstructionOptionsTable() {
           .Integer("num_initial_assignments", &O::num_initial_assignments)
           .Integer("commit_delay", &O::commit_delay)
           .Integer("refine_depth", &O::refine_depth)
+          .Integer("bridge_max_gap", &O::bridge_max_gap)
+          .Number("bridge_gate_ratio", &O::bridge_gate_ratio)
+          .Integer("bridge_min_length", &O::bridge_min_length)
+          .Boolean("smooth_positions", &O::smooth_positions)
           .Choice("blob_sharing", &O::blob_sharing,
                   {BlobSharing::kAny, BlobSharing::kMerged, BlobSharing::kNone}, &BlobSharingName)
           .Number("sharing_price", &O::sharing_price)

@@ -130,7 +130,8 @@ bool LinearPoint(const StereoRig& rig, const Eigen::Vector2d& left, const Eigen:
 }  // namespace
 
 FramePairings FindPairings(const StereoRig& rig, int64_t frame, std::vector<Detection> left,
-                           std::vector<Detection> right, double epipolar_threshold_px) {
+                           std::vector<Detection> right, double epipolar_threshold_px,
+                           double merged_margin_px) {
   FramePairings result;
   result.frame = frame;
   result.left = std::move(left);
@@ -139,7 +140,7 @@ FramePairings FindPairings(const StereoRig& rig, int64_t frame, std::vector<Dete
   result.left_ideal = Undistort(rig.left, result.left, metric && rig.left.HasDistortion());
   result.right_ideal = Undistort(rig.right, result.right, metric && rig.right.HasDistortion());
 
-  const double band = 2.0 * epipolar_threshold_px;
+  const double band = 2.0 * (epipolar_threshold_px + merged_margin_px);
   const BlobGrid grid(result.right_ideal, band);
   const Eigen::Matrix3d left_from_ideal =
       metric ? Eigen::Matrix3d(rig.left.K.inverse()) : Eigen::Matrix3d::Identity();
@@ -156,7 +157,10 @@ FramePairings FindPairings(const StereoRig& rig, int64_t frame, std::vector<Dete
     grid.VisitNearLine(line, band, [&](int r) { near.push_back(r); });
     std::sort(near.begin(), near.end());
     for (int r : near) {
-      const double cost = PairingCostIdeal(rig.F, xl, result.right_ideal[r]);
+      double cost = PairingCostIdeal(rig.F, xl, result.right_ideal[r]);
+      if (result.left[l].merged || result.right[r].merged) {
+        cost *= epipolar_threshold_px / (epipolar_threshold_px + merged_margin_px);
+      }
       if (!(cost < epipolar_threshold_px)) continue;
       Pairing pairing;
       pairing.left = l;

@@ -36,7 +36,13 @@ struct FramePairings {
 // visited (rho < eps_e implies L2 < 2 eps_e), so the work grows with the
 // number of pairings rather than with S1 x S2. Pairings whose 3D point lies
 // behind a camera are dropped (metric rigs only).
+//
+// A blob marked merged stands for objects whose centres lie up to
+// `merged_margin_px` from it, so the gate of a pairing with a merged blob is
+// widened to eps_e + merged_margin_px, and its cost is rho scaled to that gate:
+// rho eps_e / (eps_e + merged_margin_px), below eps_e like every other.
 FramePairings FindPairings(const StereoRig& rig, int64_t frame, std::vector<Detection> left,
-                           std::vector<Detection> right, double epipolar_threshold_px);
+                           std::vector<Detection> right, double epipolar_threshold_px,
+                           double merged_margin_px = 0.0);
 
 }  // namespace swarmtrack

@@ -76,6 +76,31 @@ TEST(FramePairingsTest, ProjectedPointsPairAndTriangulate) {
   EXPECT_LT((frame.pairings[0].point - point).norm(), 1e-6);
 }
 
+TEST(FramePairingsTest, MergedBlobsGetAWiderGateAndAScaledCost) {
+  const StereoRig rig = MakeProtocolRig();
+  const Eigen::Vector3d point(0.4, 0.6, 0.3);
+  const Eigen::Vector2d l = rig.left.Project(point), r = rig.right.Project(point);
+  Detection left, right;
+  left.x = l.x();
+  left.y = l.y();
+  right.x = r.x();
+  right.y = r.y();
+  // Off the epipolar line by 6 px: rho is 6 px (the shift changes L1 by 6 px
+  // and L2 by about as much, see the first test's pixel scale).
+  const Eigen::Vector3d line = rig.F * Eigen::Vector3d(l.x(), l.y(), 1.0);
+  const Eigen::Vector2d normal = line.head<2>().normalized();
+  right.x += 6.0 * normal.x();
+  right.y += 6.0 * normal.y();
+  const double rho = FindPairings(rig, 0, {left}, {right}, 100.0).pairings.at(0).cost;
+  EXPECT_GT(rho, 5.0);
+  EXPECT_TRUE(FindPairings(rig, 0, {left}, {right}, 5.0, 2.5).pairings.empty());  // not merged
+  right.merged = true;
+  const FramePairings merged = FindPairings(rig, 0, {left}, {right}, 5.0, 2.5);
+  ASSERT_EQ(merged.pairings.size(), 1u);
+  EXPECT_NEAR(merged.pairings[0].cost, rho * 5.0 / 7.5, 1e-9);
+  EXPECT_TRUE(FindPairings(rig, 0, {left}, {right}, 5.0, 0.0).pairings.empty());
+}
+
 TEST(FramePairingsTest, WeakRigPairsWithoutPoints) {
   StereoRig rig = MakeProtocolRig();
   rig.weak = true;

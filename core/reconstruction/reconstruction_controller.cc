@@ -5,6 +5,7 @@
 #include "core/reconstruction/cost_terms.h"
 #include "core/reconstruction/joint_optimizer.h"
 #include "core/reconstruction/local_refiner.h"
+#include "core/reconstruction/track_smoothing.h"
 
 #include <tbb/task_arena.h>
 
@@ -101,6 +102,7 @@ RunStatus ReconstructionController::Run() {
   stats_ = ReconstructionStats();
   open_tracks_.clear();
   open_points_ = 0;
+  bridger_.reset();
   next_track_id_ = 0;
   error_message_.clear();
   try {
@@ -120,6 +122,8 @@ RunStatus ReconstructionController::Run() {
         options_.num_threads > 0 ? options_.num_threads : tbb::task_arena::automatic;
     tbb::task_arena arena(threads);
     arena.execute([this] { RunFrames(); });
+    // Trajectories that ended before the stop are finished: hand them over.
+    if (status_ == RunStatus::kCancelled && bridger_) bridger_->Finish();
   } catch (const Error& error) {
     status_ = RunStatus::kFailed;
     error_message_ = error.what();
@@ -148,8 +152,8 @@ void ReconstructionController::RunFrames() {
       return;
     }
     if (!source_->Next(&input)) break;
-    window.push_back(
-        FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right), eps_e));
+    window.push_back(FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right),
+                                  eps_e, options_.merged_epipolar_margin_px));
   }
   double kinetic_threshold = options_.kinetic_threshold;
   if (!(kinetic_threshold > 0)) {
@@ -161,6 +165,13 @@ void ReconstructionController::RunFrames() {
   stats_.kinetic_threshold = kinetic_threshold;
 
   const CostParameters cost_parameters = CostParameters::FromOptions(options_, kinetic_threshold);
+  BridgeSettings bridge;
+  bridge.max_gap = options_.bridge_max_gap;
+  bridge.gate = options_.bridge_gate_ratio * kinetic_threshold;
+  bridge.min_length = options_.bridge_min_length;
+  bridge.metric = IsMetricModel(options_.kinetic_model);
+  bridger_ = std::make_unique<TrackBridger>(
+      bridge, [this](std::vector<TrackPoint>&& points) { EmitTrack(std::move(points)); });
   LocalRefiner refiner(
       cost_parameters, RefinerSettings::FromOptions(options_),
       [this](const FramePairings& frame, const SlotPairings& slots) { EmitFrame(frame, slots); });
@@ -201,11 +212,15 @@ void ReconstructionController::RunFrames() {
       return;
     }
     if (!source_->Next(&input)) break;
-    solve(FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right), eps_e));
+    solve(FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right), eps_e,
+                       options_.merged_epipolar_margin_px));
   }
   optimizer.Finish();
   refiner.Finish();
   CloseAllTracks();
+  bridger_->Finish();
+  stats_.bridges = bridger_->Bridges();
+  stats_.interpolated_points = bridger_->FilledFrames();
   stats_.refine_moves = refiner.AcceptedMoves();
   stats_.refine_cost_reduction = refiner.CostReduction();
   stats_.num_slots = optimizer.NumSlots();
@@ -237,16 +252,30 @@ void ReconstructionController::EmitFrame(const FramePairings& frame, const SlotP
     }
     open_tracks_[s].push_back(point);
     ++open_points_;
+    if (open_tracks_[s].size() == 2) {
+      const size_t before = open_tracks_[s].size();
+      if (bridger_->Continue(&open_tracks_[s])) {
+        open_points_ += static_cast<int64_t>(open_tracks_[s].size() - before);
+      }
+    }
   }
-  stats_.peak_open_points = std::max(stats_.peak_open_points, open_points_);
+  bridger_->Advance(frame.frame);
+  stats_.peak_open_points =
+      std::max(stats_.peak_open_points, open_points_ + bridger_->WaitingPoints());
 }
 
 void ReconstructionController::CloseTrack(size_t slot) {
+  open_points_ -= static_cast<int64_t>(open_tracks_[slot].size());
+  std::vector<TrackPoint> points = std::move(open_tracks_[slot]);
+  open_tracks_[slot].clear();
+  bridger_->Ended(std::move(points));
+}
+
+void ReconstructionController::EmitTrack(std::vector<TrackPoint>&& points) {
   Track track;
   track.id = next_track_id_++;
-  open_points_ -= static_cast<int64_t>(open_tracks_[slot].size());
-  track.points = std::move(open_tracks_[slot]);
-  open_tracks_[slot].clear();
+  track.points = std::move(points);
+  if (options_.smooth_positions) SmoothTrackPositions(&track.points);
   ++stats_.tracks;
   if (on_track_) {
     on_track_(std::move(track));

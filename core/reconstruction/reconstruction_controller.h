@@ -6,10 +6,12 @@
 #include "core/reconstruction/frame_pairings.h"
 #include "core/reconstruction/reconstruction_options.h"
 #include "core/reconstruction/stereo_detection_source.h"
+#include "core/reconstruction/track_bridger.h"
 #include "core/tracks/track_set.h"
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +42,8 @@ struct ReconstructionStats {
   int64_t forced_commits = 0;        // frames committed by the delay L, not by agreement
   int64_t peak_open_points = 0;      // most points held at once in unfinished tracks
   int64_t refine_moves = 0;          // moves the local refinement accepted
+  int64_t bridges = 0;               // interrupted trajectories joined (TrackBridger)
+  int64_t interpolated_points = 0;   // frames those joins filled
   double refine_cost_reduction = 0;  // total cost E those moves removed
   double seconds = 0;                // wall time of Run()
   double cpu_seconds = 0;            // process CPU time of Run() (all threads)
@@ -80,6 +84,7 @@ class ReconstructionController {
   void EmitFrame(const FramePairings& frame, const std::vector<int32_t>& slots);
   void CloseTrack(size_t slot);
   void CloseAllTracks();
+  void EmitTrack(std::vector<TrackPoint>&& points);
 
   StereoRig rig_;
   ReconstructionOptions options_;
@@ -94,6 +99,7 @@ class ReconstructionController {
   ReconstructionStats stats_;
   std::vector<std::vector<TrackPoint>> open_tracks_;  // per slot, the trajectory in progress
   int64_t open_points_ = 0;                           // points in open_tracks_
+  std::unique_ptr<TrackBridger> bridger_;             // ended trajectories waiting for a join
   TrackId next_track_id_ = 0;
 };
 

@@ -114,6 +114,10 @@ std::vector<std::string> ReconstructionOptions::Validate() const {
   RequireRange(commit_delay, 1, 100000, "commit_delay", &problems);
   RequireRange(refine_depth, 0, 1000, "refine_depth", &problems);
   RequireRange(refine_hold, 0, 1000, "refine_hold", &problems);
+  RequireRange(bridge_max_gap, -1, 1000, "bridge_max_gap", &problems);
+  RequirePositive(bridge_gate_ratio, "bridge_gate_ratio", &problems);
+  RequireRange(bridge_min_length, 2, 1000000, "bridge_min_length", &problems);
+  RequireNonNegative(merged_epipolar_margin_px, "merged_epipolar_margin_px", &problems);
   RequireNonNegative(sharing_price, "sharing_price", &problems);
   RequireRange(pricing_rounds, 0, 100, "pricing_rounds", &problems);
   RequireRange(num_threads, 0, 1024, "num_threads", &problems);

@@ -84,8 +84,30 @@ struct ReconstructionOptions {
   // short ghost track can still be removed whole (memory grows with it).
   int refine_hold = 8;
 
+  // Trajectories interrupted for at most this many frames are joined when
+  // both pieces' constant-velocity extrapolations over the gap agree; the
+  // missing frames are interpolated (flag `interpolated`). -1 = never join
+  // (default: joins raise CP and IDF1 but lower CT and PR on the protocol,
+  // since a join with a piece holding a ghost frame makes both pieces wrong).
+  int bridge_max_gap = -1;
+  // Largest mean extrapolation error of a join per frame of the gap + 1,
+  // relative to eps_k.
+  double bridge_gate_ratio = 1.0;
+  // Fewest points a trajectory must have to be continued by a join (short
+  // pieces are mostly ghosts, and their velocity is unreliable).
+  int bridge_min_length = 8;
+  // Smooth each emitted trajectory's 3D positions with the (1, 2, 1) / 4
+  // kernel over neighbouring frames (SmoothTrackPositions: less
+  // triangulation noise); image positions stay the blobs'.
+  bool smooth_positions = true;
+
   // Which blobs may serve more than one object.
   BlobSharing blob_sharing = BlobSharing::kAny;
+  // A blob marked merged lies up to this far (pixels) from the centres of the
+  // objects it stands for: its pairings pass rho < eps_e + this and cost
+  // rho eps_e / (eps_e + this). 0 = as any blob. Default: the mean offset
+  // under the protocol's merge rule (centres < 5 px apart merge at their mean).
+  double merged_epipolar_margin_px = 1.5;
   // Proposal step: price added per round to a blob that two objects share
   // (unless marked merged), relative to gamma eta; 0 = the paper's plain
   // assignment. Steers the K best proposals towards one object per blob.
