@@ -146,7 +146,7 @@ int RunReconstructCommand(int argc, char** argv) {
            "fewest points a trajectory needs to be continued by a join");
   bool no_smoothing = false;
   args.AddFlag("--no-smoothing", &no_smoothing,
-               "keep each point's own triangulation (no (1,2,1)/4 smoothing over frames)");
+               "keep each point's own triangulation (no smoothing of 3D positions over frames)");
   args.Add("--threads", &options.num_threads, "N", "worker threads, 0 = all cores");
   args.AddFlag("--progress", &progress, "show progress on the terminal (stderr)");
   args.AddFlag("--stats", &stats, "print time per frame and peak memory");

@@ -96,8 +96,8 @@ struct ReconstructionOptions {
   // Fewest points a trajectory must have to be continued by a join (short
   // pieces are mostly ghosts, and their velocity is unreliable).
   int bridge_min_length = 8;
-  // Smooth each emitted trajectory's 3D positions with the (1, 2, 1) / 4
-  // kernel over neighbouring frames (SmoothTrackPositions: less
+  // Smooth each emitted trajectory's 3D positions over neighbouring frames
+  // with the weight its own noise calls for (SmoothTrackPositions: less
   // triangulation noise); image positions stay the blobs'.
   bool smooth_positions = true;
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace swarmtrack {
@@ -16,44 +17,66 @@ TrackPoint Point(int frame, const Eigen::Vector3d& position) {
   return point;
 }
 
-TEST(TrackSmoothingTest, AveragesInnerPointsOverTheirNeighbours) {
-  // x = t^2 with alternating noise +-0.1: inner points become the (1, 2, 1) / 4
-  // mean of the original positions, in which this noise cancels.
+// A straight line at 0.02 per frame with Gaussian noise of `sigma` per axis.
+std::vector<TrackPoint> NoisyLine(int frames, double sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
   std::vector<TrackPoint> track;
-  for (int t = 0; t < 5; ++t) {
-    track.push_back(Point(t, Eigen::Vector3d(t * t + (t % 2 ? 0.1 : -0.1), 0, 0)));
+  for (int t = 0; t < frames; ++t) {
+    track.push_back(Point(t, Eigen::Vector3d(0.02 * t + noise(rng), noise(rng), noise(rng))));
   }
+  return track;
+}
+
+double MeanError(const std::vector<TrackPoint>& track) {
+  double sum = 0;
+  for (const TrackPoint& point : track) {
+    sum += (point.position - Eigen::Vector3d(0.02 * point.frame, 0, 0)).norm();
+  }
+  return sum / track.size();
+}
+
+TEST(TrackSmoothingTest, WeightFollowsNoiseAgainstMotion) {
+  // Pure noise: -C1 / C0 = 4/6; the estimate is near it (clamped to 2/3).
+  EXPECT_NEAR(SmoothingWeight(NoisyLine(400, 0.003, 1)), 2.0 / 3.0, 0.07);
+  // Exact points on a parabola: second differences are all equal, C1 = C0 > 0: w = 0.
+  std::vector<TrackPoint> parabola;
+  for (int t = 0; t < 30; ++t) parabola.push_back(Point(t, Eigen::Vector3d(0.001 * t * t, 0, 0)));
+  EXPECT_EQ(SmoothingWeight(parabola), 0.0);
+  // Too few pairs of second differences.
+  EXPECT_EQ(SmoothingWeight(NoisyLine(9, 0.003, 2)), 0.0);
+  EXPECT_GT(SmoothingWeight(NoisyLine(9, 0.003, 2), 6), 0.0);
+}
+
+TEST(TrackSmoothingTest, SmoothingLowersTheErrorOfANoisyTrack) {
+  std::vector<TrackPoint> track = NoisyLine(200, 0.003, 3);
   const std::vector<TrackPoint> original = track;
+  const double w = SmoothingWeight(track);
   SmoothTrackPositions(&track);
-  EXPECT_EQ(track[0].position, original[0].position);
-  EXPECT_EQ(track[4].position, original[4].position);
-  for (int t = 1; t < 4; ++t) {
-    const double expected = 0.25 * (original[t - 1].position.x() + 2 * original[t].position.x() +
-                                    original[t + 1].position.x());
-    EXPECT_DOUBLE_EQ(track[t].position.x(), expected) << t;
-    // What is left is the bias: a quarter of the parabola's acceleration 2.
-    EXPECT_NEAR(track[t].position.x(), t * t + 0.5, 1e-12) << t;
-    EXPECT_EQ(track[t].left, original[t].left);  // image positions stay
+  EXPECT_LT(MeanError(track), 0.85 * MeanError(original));
+  EXPECT_EQ(track.front().position, original.front().position);  // ends keep theirs
+  EXPECT_EQ(track.back().position, original.back().position);
+  for (size_t i = 1; i + 1 < track.size(); ++i) {
+    const Eigen::Vector3d d =
+        original[i - 1].position - 2.0 * original[i].position + original[i + 1].position;
+    EXPECT_LT((track[i].position - (original[i].position + 0.5 * w * d)).norm(), 1e-15);
+    EXPECT_EQ(track[i].left, original[i].left);  // image positions stay
   }
 }
 
 TEST(TrackSmoothingTest, KeepsPointsNextToGapsInterpolationsAndUnknowns) {
-  std::vector<TrackPoint> track;
-  for (int t : {0, 1, 2, 4, 5, 6, 7, 8}) track.push_back(Point(t, Eigen::Vector3d(0, t % 2, 0)));
-  track[5].flags = kFlagInterpolated;                  // frame 6
-  track[7].position = Eigen::Vector3d::Constant(NAN);  // frame 8 unknown
+  std::vector<TrackPoint> track = NoisyLine(40, 0.003, 4);
+  track.erase(track.begin() + 20);                      // a gap between frames 19 and 21
+  track[30].flags = kFlagInterpolated;                  // frame 31
+  track[35].position = Eigen::Vector3d::Constant(NAN);  // frame 36 unknown
   const std::vector<TrackPoint> original = track;
+  ASSERT_GT(SmoothingWeight(track), 0.0);
   SmoothTrackPositions(&track);
-  EXPECT_DOUBLE_EQ(track[1].position.y(), 0.5);        // frame 1, neighbours 0 and 2
-  EXPECT_EQ(track[2].position, original[2].position);  // frame 2: gap after it
-  EXPECT_EQ(track[3].position, original[3].position);  // frame 4: gap before it
-  EXPECT_EQ(track[4].position, original[4].position);  // frame 5: interpolated neighbour
-  EXPECT_EQ(track[5].position, original[5].position);  // frame 6: interpolated
-  EXPECT_EQ(track[6].position, original[6].position);  // frame 7: unknown neighbour
-  std::vector<TrackPoint> two = {Point(0, Eigen::Vector3d::Zero()),
-                                 Point(1, Eigen::Vector3d::Ones())};
-  SmoothTrackPositions(&two);
-  EXPECT_EQ(two[1].position, Eigen::Vector3d::Ones());
+  EXPECT_NE(track[10].position, original[10].position);  // an inner point moves
+  for (int i : {19, 20, 29, 30, 31, 34, 36}) {
+    EXPECT_EQ(track[i].position, original[i].position) << "frame " << track[i].frame;
+  }
+  EXPECT_TRUE(track[35].position.hasNaN());
 }
 
 }  // namespace
