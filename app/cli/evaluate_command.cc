@@ -30,6 +30,10 @@ int RunEvaluateCommand(int argc, char** argv) {
                  "distance: 3D, or the larger of the two image distances; auto = world when "
                  "every point has a 3D position");
   args.Add("--json", &json_path, "FILE", "also write every figure and per-track diagnosis");
+  bool diagnose = false;
+  args.AddFlag("--diagnose", &diagnose,
+               "also print the ground-truth tracks by outcome (complete, switch, ghost frames, "
+               "fragmented, partial, missed) with their missing frames");
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
 
   const std::vector<std::string> problems = options.Validate();
@@ -49,6 +53,7 @@ int RunEvaluateCommand(int argc, char** argv) {
   }
   const EvaluationResult result = Evaluate(truth, tracks, options);
   std::cout << FormatEvaluationSummary(result) << "\n\n" << FormatEvaluationTable(result);
+  if (diagnose) std::cout << "\n" << FormatTruthDiagnosisTable(result);
   if (json_path) {
     const nlohmann::json json = EvaluationToJson(result);
     WriteFileAtomically(*json_path, [&](std::ostream& out) { out << json.dump(2) << "\n"; });

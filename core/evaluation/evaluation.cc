@@ -244,6 +244,60 @@ void ScorePaperMetrics(const TrackSet& truth, const TrackSet& tracks,
   result->ct = Ratio(result->correct_length, result->truth_length);
   result->cp = Ratio(result->complete_tracks, result->truth_tracks);
   result->pr = Ratio(result->correct_length, result->track_length);
+
+  // Per truth: the tracks that follow it and the frames no correct track holds.
+  result->truth_diagnoses.assign(truth_tracks.size(), TruthDiagnosis());
+  std::vector<char> switched(truth_tracks.size(), 0), ghost(truth_tracks.size(), 0);
+  std::vector<char> complete(truth_tracks.size(), 0);
+  std::unordered_map<TrackId, int> truth_index;
+  for (size_t g = 0; g < truth_tracks.size(); ++g) truth_index[truth_tracks[g].id] = g;
+  for (int r = 0; r < num_tracks; ++r) {
+    const TrackDiagnosis& diagnosis = result->diagnoses[r];
+    if (!diagnosis.truth_id) continue;
+    const int g = truth_index.at(*diagnosis.truth_id);
+    TruthDiagnosis& truth_diagnosis = result->truth_diagnoses[g];
+    switch (diagnosis.verdict) {
+      case TrackVerdict::kComplete:
+        complete[g] = 1;
+        [[fallthrough]];
+      case TrackVerdict::kCorrect:
+        ++truth_diagnosis.pieces;
+        break;
+      case TrackVerdict::kDuplicate:
+        ++truth_diagnosis.wrong_tracks;
+        break;
+      case TrackVerdict::kFalse:
+        // Close to two truths: it switched; else its other frames are ghosts.
+        ++truth_diagnosis.wrong_tracks;
+        (stats[r].size() > 1 ? switched : ghost)[g] = 1;
+        break;
+    }
+  }
+  for (size_t g = 0; g < truth_tracks.size(); ++g) {
+    TruthDiagnosis& d = result->truth_diagnoses[g];
+    d.truth_id = truth_tracks[g].id;
+    d.length = static_cast<int64_t>(truth_tracks[g].size());
+    const std::vector<char>& done = credited[g];
+    const auto first = std::find(done.begin(), done.end(), 1);
+    if (first == done.end()) {
+      d.missing_start = d.length;
+    } else {
+      const auto last = std::find(done.rbegin(), done.rend(), 1).base() - 1;
+      d.missing_start = first - done.begin();
+      d.missing_end = done.end() - 1 - last;
+      for (auto it = first; it != last; ++it) {
+        if (*it) continue;
+        ++d.missing_middle;
+        if (*(it - 1)) ++d.middle_runs;
+      }
+    }
+    d.outcome = complete[g]     ? TruthOutcome::kComplete
+                : switched[g]   ? TruthOutcome::kSwitch
+                : ghost[g]      ? TruthOutcome::kGhostFrames
+                : d.pieces > 1  ? TruthOutcome::kFragmented
+                : d.pieces == 1 ? TruthOutcome::kPartial
+                                : TruthOutcome::kMissed;
+  }
 }
 
 void ScoreClearMot(const std::vector<std::vector<FramePoint>>& truth_at,
@@ -402,6 +456,61 @@ std::string Fixed(double value, int digits) {
 
 const char* EvaluationSpaceName(EvaluationSpace space) {
   return space == EvaluationSpace::kWorld ? "world" : "image";
+}
+
+const char* TruthOutcomeName(TruthOutcome outcome) {
+  switch (outcome) {
+    case TruthOutcome::kComplete:
+      return "complete";
+    case TruthOutcome::kSwitch:
+      return "switch";
+    case TruthOutcome::kGhostFrames:
+      return "ghost frames";
+    case TruthOutcome::kFragmented:
+      return "fragmented";
+    case TruthOutcome::kPartial:
+      return "partial";
+    case TruthOutcome::kMissed:
+      return "missed";
+  }
+  return "?";
+}
+
+std::string FormatTruthDiagnosisTable(const EvaluationResult& r) {
+  constexpr int kOutcomes = 6;
+  int64_t count[kOutcomes] = {}, start[kOutcomes] = {}, middle[kOutcomes] = {}, end[kOutcomes] = {},
+          runs[kOutcomes] = {};
+  for (const TruthDiagnosis& d : r.truth_diagnoses) {
+    const int o = static_cast<int>(d.outcome);
+    ++count[o];
+    start[o] += d.missing_start;
+    middle[o] += d.missing_middle;
+    end[o] += d.missing_end;
+    runs[o] += d.middle_runs;
+  }
+  std::ostringstream out;
+  out << "truth outcome   tracks  missing frames: start  middle (runs)  end\n";
+  int64_t total[5] = {};
+  for (int o = 0; o < kOutcomes; ++o) {
+    char line[128];
+    std::snprintf(line, sizeof(line), "  %-13s %6lld  %21lld  %6lld (%4lld)  %3lld\n",
+                  TruthOutcomeName(static_cast<TruthOutcome>(o)), static_cast<long long>(count[o]),
+                  static_cast<long long>(start[o]), static_cast<long long>(middle[o]),
+                  static_cast<long long>(runs[o]), static_cast<long long>(end[o]));
+    out << line;
+    total[0] += count[o];
+    total[1] += start[o];
+    total[2] += middle[o];
+    total[3] += runs[o];
+    total[4] += end[o];
+  }
+  char line[128];
+  std::snprintf(line, sizeof(line), "  %-13s %6lld  %21lld  %6lld (%4lld)  %3lld\n", "all",
+                static_cast<long long>(total[0]), static_cast<long long>(total[1]),
+                static_cast<long long>(total[2]), static_cast<long long>(total[3]),
+                static_cast<long long>(total[4]));
+  out << line;
+  return out.str();
 }
 
 const char* TrackVerdictName(TrackVerdict verdict) {

@@ -60,6 +60,35 @@ struct TrackDiagnosis {
   double mean_distance = 0;  // over matched_frames, 0 when none
 };
 
+// What happened to one ground-truth track, the worst first.
+enum class TruthOutcome {
+  kComplete,     // one correct track has exactly its frames
+  kSwitch,       // a wrong track follows it and, on other frames, another truth
+  kGhostFrames,  // a wrong track follows it with frames beyond kappa of every truth
+  kFragmented,   // only correct tracks follow it, several of them
+  kPartial,      // one correct track follows it, frames are missing
+  kMissed,       // no track follows it
+};
+
+const char* TruthOutcomeName(TruthOutcome outcome);
+
+// Per ground-truth track: why it is not complete. A track "follows" a truth
+// when that truth is its TrackDiagnosis::truth_id.
+struct TruthDiagnosis {
+  TrackId truth_id = 0;
+  TruthOutcome outcome = TruthOutcome::kMissed;
+  int64_t length = 0;    // frames of the truth track
+  int pieces = 0;        // correct (credited) tracks following it
+  int wrong_tracks = 0;  // false or duplicate tracks following it
+  // Frames credited to no correct track, by where their run lies: before the
+  // first credited frame, between two, after the last (a truth without any
+  // credited frame counts all as start).
+  int64_t missing_start = 0;
+  int64_t missing_middle = 0;
+  int64_t missing_end = 0;
+  int64_t middle_runs = 0;  // interruptions between credited frames
+};
+
 // Every figure of one evaluation. A ratio whose denominator is 0 is 1 (there
 // was nothing to get wrong); MOTA divides by max(truth_points, 1).
 struct EvaluationResult {
@@ -98,7 +127,8 @@ struct EvaluationResult {
   double idp = 1;    // IDTP / L_r
   double idr = 1;    // IDTP / L_g
 
-  std::vector<TrackDiagnosis> diagnoses;  // one per reconstructed track, by id
+  std::vector<TrackDiagnosis> diagnoses;        // one per reconstructed track, by id
+  std::vector<TruthDiagnosis> truth_diagnoses;  // one per ground-truth track, by id
 };
 
 // Scores `tracks` against `truth`.
@@ -134,6 +164,9 @@ std::string FormatEvaluationSummary(const EvaluationResult& result);
 std::string FormatEvaluationTable(const EvaluationResult& result);
 // Every figure, count and diagnosis.
 nlohmann::json EvaluationToJson(const EvaluationResult& result);
+// The ground-truth tracks counted by outcome, with the missing frames by
+// where they lie (start / middle / end): where completeness is lost.
+std::string FormatTruthDiagnosisTable(const EvaluationResult& result);
 
 // Reads a tracks CSV for scoring. Stricter than ReadTracksCsv: any column
 // that formats.md does not define is rejected (a typo such as "fame" would

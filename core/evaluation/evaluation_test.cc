@@ -49,6 +49,42 @@ const TrackDiagnosis& DiagnosisOf(const EvaluationResult& result, TrackId id) {
   return result.diagnoses.front();
 }
 
+TEST(EvaluationTest, TruthDiagnosesSayWhyATruthIsNotComplete) {
+  // Six truths far apart in y (0, 100, ..., 500), frames 0-9 each:
+  //   1 complete; 2 fragmented at frame 5 (two correct pieces, one frame
+  //   missing); 3 partial (frames 0-2 missing); 4 a track with a ghost frame
+  //   at 6; 5 a track that switches to truth 6 at frame 5; 6 missed otherwise.
+  const TrackSet truth = Set({Line(1, 0, 9, 0), Line(2, 0, 9, 100), Line(3, 0, 9, 200),
+                              Line(4, 0, 9, 300), Line(5, 0, 9, 400), Line(6, 0, 9, 500)});
+  Track ghost = Line(14, 0, 9, 300);
+  ghost.points[6].position.y() += 5.0;
+  Track switched = Line(15, 0, 4, 400);
+  for (const TrackPoint& p : Line(0, 5, 9, 500).points) switched.points.push_back(p);
+  const TrackSet tracks = Set({Line(11, 0, 9, 0), Line(12, 0, 4, 100), Line(13, 6, 9, 100),
+                               Line(16, 3, 9, 200), ghost, switched});
+  const EvaluationResult r = Evaluate(truth, tracks, UnitKappa());
+  ASSERT_EQ(r.truth_diagnoses.size(), 6u);
+  const auto& d = r.truth_diagnoses;
+  EXPECT_EQ(d[0].outcome, TruthOutcome::kComplete);
+  EXPECT_EQ(d[0].missing_start + d[0].missing_middle + d[0].missing_end, 0);
+  EXPECT_EQ(d[1].outcome, TruthOutcome::kFragmented);
+  EXPECT_EQ(d[1].pieces, 2);
+  EXPECT_EQ(d[1].missing_middle, 1);
+  EXPECT_EQ(d[1].middle_runs, 1);
+  EXPECT_EQ(d[2].outcome, TruthOutcome::kPartial);
+  EXPECT_EQ(d[2].missing_start, 3);
+  EXPECT_EQ(d[3].outcome, TruthOutcome::kGhostFrames);
+  EXPECT_EQ(d[3].wrong_tracks, 1);
+  EXPECT_EQ(d[3].missing_start, 10);  // nothing credited
+  EXPECT_EQ(d[4].outcome, TruthOutcome::kSwitch);
+  // The switching track is as close to truths 5 and 6 (five frames each);
+  // the tie goes to the lower id, so it follows truth 5 and truth 6 is missed.
+  EXPECT_EQ(d[5].outcome, TruthOutcome::kMissed);
+  const std::string table = FormatTruthDiagnosisTable(r);
+  EXPECT_NE(table.find("fragmented"), std::string::npos);
+  EXPECT_NE(table.find("all"), std::string::npos);
+}
+
 TEST(EvaluationTest, PerfectReconstructionScoresOne) {
   const TrackSet truth = Set({Line(1, 0, 9, 0), Line(2, 3, 7, 100)});
   const EvaluationResult r = Evaluate(truth, truth, UnitKappa());
