@@ -250,6 +250,9 @@ void ReconstructionController::EmitFrame(const FramePairings& frame, const SlotP
       const Triangulation triangulation = Triangulate(rig_, point.left, point.right);
       point.position = triangulation.ok ? triangulation.point : pairing.point;
     }
+    if (options_.smooth_positions && (left.merged || right.merged)) {
+      ++merged_points_[{frame.frame, pairing.left, pairing.right}];
+    }
     open_tracks_[s].push_back(point);
     ++open_points_;
     if (open_tracks_[s].size() == 2) {
@@ -275,7 +278,17 @@ void ReconstructionController::EmitTrack(std::vector<TrackPoint>&& points) {
   Track track;
   track.id = next_track_id_++;
   track.points = std::move(points);
-  if (options_.smooth_positions) SmoothTrackPositions(&track.points);
+  if (options_.smooth_positions) {
+    std::vector<bool> merged(track.points.size(), false);
+    for (size_t i = 0; i < track.points.size(); ++i) {
+      const TrackPoint& point = track.points[i];
+      const auto it = merged_points_.find({point.frame, point.left_index, point.right_index});
+      if (it == merged_points_.end()) continue;
+      merged[i] = true;
+      if (--it->second == 0) merged_points_.erase(it);
+    }
+    SmoothTrackPositions(&track.points, merged);
+  }
   ++stats_.tracks;
   if (on_track_) {
     on_track_(std::move(track));

@@ -11,9 +11,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace swarmtrack {
@@ -99,7 +101,11 @@ class ReconstructionController {
   ReconstructionStats stats_;
   std::vector<std::vector<TrackPoint>> open_tracks_;  // per slot, the trajectory in progress
   int64_t open_points_ = 0;                           // points in open_tracks_
-  std::unique_ptr<TrackBridger> bridger_;             // ended trajectories waiting for a join
+  // Points made from a merged blob (frame, left index, right index -> how many
+  // open tracks hold it), kept only while smoothing is on and the point is not
+  // yet emitted: SmoothTrackPositions treats them as outliers.
+  std::map<std::tuple<int64_t, int, int>, int> merged_points_;
+  std::unique_ptr<TrackBridger> bridger_;  // ended trajectories waiting for a join
   TrackId next_track_id_ = 0;
 };
 
