@@ -16,8 +16,6 @@
 namespace swarmtrack {
 namespace {
 
-// Line points below this are cheap enough to draw in full.
-constexpr vtkIdType kMinDecimatedPoints = 10000;
 
 // The polyline-only input of a plain polydata mapper, or nullptr.
 vtkPolyData* LineInput(vtkActor* actor) {
@@ -33,7 +31,7 @@ vtkPolyData* LineInput(vtkActor* actor) {
       data->GetNumberOfStrips() != 0 || data->GetNumberOfVerts() != 0) {
     return nullptr;
   }
-  return data->GetNumberOfPoints() >= kMinDecimatedPoints ? data : nullptr;
+  return data->GetNumberOfPoints() >= InteractiveLod::kMinimumDecimatedPoints ? data : nullptr;
 }
 
 }  // namespace
@@ -65,7 +63,7 @@ void DecimateLines(vtkPolyData* source, int stride, vtkPolyData* target) {
 }
 
 InteractiveLod::InteractiveLod(vtkRenderer* renderer, vtkIdType point_budget)
-    : renderer_(renderer), point_budget_(point_budget) {}
+    : renderer_(renderer), point_budget_(std::max<vtkIdType>(point_budget, 1)) {}
 
 InteractiveLod::~InteractiveLod() { End(); }
 

@@ -3,6 +3,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <algorithm>
 #include <map>
 
 class vtkActor;
@@ -20,7 +21,9 @@ namespace swarmtrack {
 class InteractiveLod {
  public:
   // Line points drawn per moving frame, over all decimated actors.
-  static constexpr vtkIdType kDefaultPointBudget = 100000;
+  static constexpr vtkIdType kDefaultPointBudget = 50000;
+  // Actors with fewer line points than this are always drawn in full.
+  static constexpr vtkIdType kMinimumDecimatedPoints = 10000;
 
   explicit InteractiveLod(vtkRenderer* renderer, vtkIdType point_budget = kDefaultPointBudget);
   ~InteractiveLod();
@@ -31,6 +34,9 @@ class InteractiveLod {
   // Gives the actors their own mappers back.
   void End();
   bool active() const { return active_; }
+  // Takes effect at the next Begin().
+  void setPointBudget(vtkIdType budget) { point_budget_ = std::max<vtkIdType>(budget, 1); }
+  vtkIdType pointBudget() const { return point_budget_; }
   // Every k-th point is kept while active (1 = no decimation).
   int stride() const { return stride_; }
 

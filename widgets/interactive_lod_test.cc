@@ -124,6 +124,15 @@ TEST(InteractiveLod, DecimatesBigLineActorsWhileActiveAndRestoresThem) {
   EXPECT_EQ(shown->GetNumberOfPoints(), 20 * 251);  // 0, 8, ..., 1992 and 1999
   lod.End();
   EXPECT_EQ(big->GetMapper(), big_mapper);
+
+  // A new budget applies from the next interaction on.
+  lod.setPointBudget(20000);
+  EXPECT_EQ(lod.stride(), 8);
+  lod.Begin();
+  EXPECT_EQ(lod.stride(), 2);
+  shown = vtkPolyData::SafeDownCast(big->GetMapper()->GetInput());
+  EXPECT_EQ(shown->GetNumberOfPoints(), 20 * 1001);  // 0, 2, ..., 1998 and 1999
+  lod.End();
 }
 
 TEST(InteractiveLod, LeavesScenesWithinTheBudgetAlone) {

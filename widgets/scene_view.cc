@@ -56,9 +56,7 @@ SceneView::SceneView(QWidget* parent) : VtkViewWidget(parent) {
   cube_axes_->SetFlyModeToOuterEdges();
   cube_axes_->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
   cube_axes_->DrawXGridlinesOff();
-  cube_axes_->SetScreenSize(9.0);
-  cube_axes_->SetLabelOffset(12.0);
-  cube_axes_->SetTitleOffset(18.0);
+  renderScaleChanged(1.0);
   for (int axis = 0; axis < 3; ++axis) {
     cube_axes_->GetTitleTextProperty(axis)->SetColor(0.9, 0.9, 0.9);
     cube_axes_->GetLabelTextProperty(axis)->SetColor(0.75, 0.75, 0.75);
@@ -71,8 +69,32 @@ SceneView::SceneView(QWidget* parent) : VtkViewWidget(parent) {
 
   setUnits(QString());
   setVolume(0, 0, 0, 1, 1, 1);
-  connect(this, &VtkViewWidget::interactionStarted, this, [this] { lod_.Begin(); });
+  connect(this, &VtkViewWidget::interactionStarted, this, [this] {
+    adaptLodBudget();
+    lod_.Begin();
+  });
   connect(this, &VtkViewWidget::interactionFinished, this, [this] { lod_.End(); });
+}
+
+void SceneView::renderScaleChanged(double scale) {
+  // The axes' text is sized in render pixels.
+  cube_axes_->SetScreenSize(9.0 * scale);
+  cube_axes_->SetLabelOffset(12.0 * scale);
+  cube_axes_->SetTitleOffset(18.0 * scale);
+}
+
+void SceneView::adaptLodBudget() {
+  const double seconds = lastInteractiveFrameSeconds();
+  if (seconds <= 0 || interactiveFrameSeconds() <= 0) return;
+  // The resolution adapts within a drag; the lines' detail adapts between
+  // drags, once the resolution alone could not reach the frame time or had
+  // time to spare at full resolution.
+  const double budget = interactivePaintBudgetSeconds();
+  if (seconds > budget && interactionRenderScale() <= kMinimumInteractionRenderScale) {
+    lod_.setPointBudget(std::max(lod_.pointBudget() / 2, kMinimumLodPointBudget));
+  } else if (seconds < 0.5 * budget && interactionRenderScale() >= 1.0) {
+    lod_.setPointBudget(std::min<vtkIdType>(2 * lod_.pointBudget(), kMaximumLodPointBudget));
+  }
 }
 
 void SceneView::setUnits(const QString& units) {

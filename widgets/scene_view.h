@@ -45,6 +45,8 @@ class SceneView : public VtkViewWidget {
                 const Eigen::Vector3d& up, double view_angle_degrees);
   // Keeps the direction of view and fits the box into the picture.
   void frameBounds(const std::array<double, 6>& bounds);
+  // The lines' level of detail while the camera moves.
+  const InteractiveLod& interactiveLod() const { return lod_; }
 
  protected:
   // Until the user moves the camera, a resize fits the framed box again, so
@@ -52,9 +54,17 @@ class SceneView : public VtkViewWidget {
   void resizeEvent(QResizeEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void renderScaleChanged(double scale) override;
 
  private:
   void lookAlong(const Eigen::Vector3d& direction, const Eigen::Vector3d& up);
+  // Adjusts the moving picture's line detail to the last interaction's frame time.
+  void adaptLodBudget();
+
+  // The range of line points the moving picture adapts within: fewer would
+  // spoil it, more are drawn only when the machine has time to spare.
+  static constexpr vtkIdType kMinimumLodPointBudget = 10000;
+  static constexpr vtkIdType kMaximumLodPointBudget = 1600000;
 
   std::array<double, 6> volume_{0, 1, 0, 1, 0, 1};
   std::array<double, 6> framed_bounds_{0, 1, 0, 1, 0, 1};

@@ -3,6 +3,7 @@
 #include "widgets/vtk_gl_bridge.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -14,6 +15,9 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace swarmtrack {
 namespace {
@@ -151,9 +155,56 @@ void VtkViewWidget::requestRender() {
   update();
 }
 
+void VtkViewWidget::setInteractiveFrameSeconds(double seconds) {
+  interactive_frame_seconds_ = std::max(0.0, seconds);
+  if (interacting_) applyRenderSize();
+}
+
+double VtkViewWidget::interactivePaintBudgetSeconds() const {
+  return 0.7 * interactive_frame_seconds_;
+}
+
+double VtkViewWidget::renderScale() const {
+  const bool reduced = interacting_ && interactive_frame_seconds_ > 0;
+  return devicePixelRatioF() * (reduced ? interaction_render_scale_ : 1.0);
+}
+
+void VtkViewWidget::adaptInteractionRenderScale(double seconds) {
+  last_interactive_frame_seconds_ = seconds;
+  if (interactive_frame_seconds_ <= 0 || seconds <= 0) return;
+  // The cost is mostly per pixel, that is, with the square of the scale.
+  const double wanted =
+      interaction_render_scale_ * std::sqrt(interactivePaintBudgetSeconds() / seconds);
+  const double scale = std::clamp(wanted, kMinimumInteractionRenderScale, 1.0);
+  // Small changes are not worth a new framebuffer size.
+  if (std::abs(scale - interaction_render_scale_) > 0.1 * interaction_render_scale_ ||
+      scale == 1.0 || scale == kMinimumInteractionRenderScale) {
+    interaction_render_scale_ = scale;
+  }
+}
+
+void VtkViewWidget::applyRenderSize() {
+  const double scale = renderScale();
+  const int render_width = std::max(1, static_cast<int>(std::lround(width() * scale)));
+  const int render_height = std::max(1, static_cast<int>(std::lround(height() * scale)));
+  const int* size = render_window_->GetSize();
+  if (size[0] == render_width && size[1] == render_height) return;
+  interactor_->UpdateSize(render_width, render_height);
+  render_window_->SetSize(render_width, render_height);
+  // Text is sized in points: scaling the DPI keeps labels the same size on screen.
+  render_window_->SetDPI(std::max(1, static_cast<int>(std::lround(72 * scale))));
+  renderScaleChanged(scale / devicePixelRatioF());
+  // Restate the last pointer position in the new pixels, so the next move
+  // turns the camera by the pointer's motion only.
+  setEventPosition(last_event_position_, QApplication::keyboardModifiers());
+  interactor_->SetLastEventPosition(interactor_->GetEventPosition());
+  needs_render_ = true;
+}
+
 void VtkViewWidget::setInteracting(bool interacting) {
   if (interacting == interacting_) return;
   interacting_ = interacting;
+  applyRenderSize();
   if (interacting) {
     emit interactionStarted();
   } else {
@@ -211,12 +262,8 @@ void VtkViewWidget::cleanupGL() {
   render_window_->SetReadyForRendering(false);
 }
 
-void VtkViewWidget::resizeGL(int w, int h) {
-  const qreal dpr = devicePixelRatioF();
-  const int width = static_cast<int>(w * dpr);
-  const int height = static_cast<int>(h * dpr);
-  interactor_->UpdateSize(width, height);
-  render_window_->SetSize(width, height);
+void VtkViewWidget::resizeGL(int, int) {
+  applyRenderSize();
   needs_render_ = true;
 }
 
@@ -224,6 +271,9 @@ void VtkViewWidget::paintGL() {
   if (!render_window_->GetReadyForRendering()) return;
   in_paint_ = true;
   vtk_gl::BeginPaint(render_window_);
+  QElapsedTimer paint_timer;
+  paint_timer.start();
+  const bool moving_frame = needs_render_ && interacting_;
   if (needs_render_) {
     render_window_->Render();
     needs_render_ = false;
@@ -232,22 +282,34 @@ void VtkViewWidget::paintGL() {
   const qreal dpr = devicePixelRatioF();
   vtk_gl::BlitToFramebuffer(render_window_, defaultFramebufferObject(),
                             static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  if (moving_frame) {
+    // Software OpenGL draws in other threads: wait for them to time the frame.
+    // Qt's composition would wait for the same work a moment later.
+    render_window_->WaitForCompletion();
+    adaptInteractionRenderScale(paint_timer.nsecsElapsed() * 1e-9);
+  }
   vtk_gl::EndPaint(render_window_);
   in_paint_ = false;
 }
 
 void VtkViewWidget::setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers,
                                      int repeat) {
-  const qreal dpr = devicePixelRatioF();
+  last_event_position_ = position;
+  const double scale = renderScale();
   // VTK's y axis points up.
-  const int x = static_cast<int>(position.x() * dpr);
-  const int y = static_cast<int>((height() - position.y()) * dpr - 1);
+  const int x = static_cast<int>(position.x() * scale);
+  const int y = static_cast<int>((height() - position.y()) * scale - 1);
   interactor_->SetEventInformation(x, y, (modifiers & Qt::ControlModifier) ? 1 : 0,
                                    (modifiers & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
   interactor_->SetAltKey((modifiers & Qt::AltModifier) ? 1 : 0);
 }
 
 void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
+  // A press ends a wheel interaction first, so a click picks at full resolution.
+  if (event->buttons() == event->button()) {
+    wheel_timer_.stop();
+    setInteracting(false);
+  }
   setEventPosition(event->position(), event->modifiers());
   switch (event->button()) {
     case Qt::LeftButton:
@@ -267,11 +329,11 @@ void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
 }
 
 void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
-  setEventPosition(event->position(), event->modifiers());
   if (event->buttons() == Qt::NoButton) {
     wheel_timer_.stop();
     setInteracting(false);
   }
+  setEventPosition(event->position(), event->modifiers());
   switch (event->button()) {
     case Qt::LeftButton: {
       interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, event);
@@ -300,6 +362,7 @@ void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
   }
   // Before VTK moves the camera, so the moving frame is already the light one.
   if (event->buttons() != Qt::NoButton) setInteracting(true);
+  if (interacting_) applyRenderSize();  // the scale adapted to the last frame
   setEventPosition(event->position(), event->modifiers());
   interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, event);
 }
@@ -313,6 +376,7 @@ void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event) {
 
 void VtkViewWidget::wheelEvent(QWheelEvent* event) {
   setInteracting(true);
+  applyRenderSize();  // the scale adapted to the last frame
   wheel_timer_.start();
   setEventPosition(event->position(), event->modifiers());
   if (event->angleDelta().y() > 0) {

@@ -37,6 +37,21 @@ class VtkViewWidget : public QOpenGLWidget {
   // True while the user moves the camera: a drag, or wheel steps in quick
   // succession.
   bool isInteracting() const { return interacting_; }
+  // The frame time aimed at while the camera moves (0 = always draw at full
+  // resolution). Software OpenGL pays per pixel, so the moving picture's
+  // resolution adapts to reach it; stills are always drawn at full resolution.
+  void setInteractiveFrameSeconds(double seconds);
+  double interactiveFrameSeconds() const { return interactive_frame_seconds_; }
+  // Resolution of the moving picture relative to the widget, in
+  // [kMinimumInteractionRenderScale, 1]; kept from one interaction to the next.
+  double interactionRenderScale() const { return interaction_render_scale_; }
+  // How long the last moving frame took to draw (VTK render and blit), in s.
+  double lastInteractiveFrameSeconds() const { return last_interactive_frame_seconds_; }
+  // The part of the frame time the widget's own drawing may take; the rest
+  // is left to Qt's composition of the window.
+  double interactivePaintBudgetSeconds() const;
+
+  static constexpr double kMinimumInteractionRenderScale = 0.25;
 
  signals:
   // A left click without a drag, in VTK display coordinates (pixels, y up,
@@ -52,6 +67,10 @@ class VtkViewWidget : public QOpenGLWidget {
   void resizeGL(int w, int h) override;
   void paintGL() override;
 
+  // The render window now has `scale` pixels per widget pixel (< 1 while the
+  // camera moves): props sized in pixels rescale here to look the same.
+  virtual void renderScaleChanged(double /*scale*/) {}
+
   void mousePressEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
@@ -65,6 +84,12 @@ class VtkViewWidget : public QOpenGLWidget {
  private:
   void cleanupGL();
   void setInteracting(bool interacting);
+  double renderScale() const;
+  // Sizes the render window (and the interactor) for the current render scale.
+  void applyRenderSize();
+  // Moves the interaction render scale towards the paint budget, after a
+  // moving frame that took `seconds`.
+  void adaptInteractionRenderScale(double seconds);
   void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
   static void OnRenderWindowEvent(vtkObject* caller, unsigned long event_id, void* client_data,
                                   void* call_data);
@@ -83,6 +108,10 @@ class VtkViewWidget : public QOpenGLWidget {
   bool interacting_ = false;
   QTimer wheel_timer_;  // ends a wheel interaction after a pause
   QPoint press_position_;
+  QPointF last_event_position_;
+  double interactive_frame_seconds_ = 1.0 / 30.0;
+  double interaction_render_scale_ = 0.5;
+  double last_interactive_frame_seconds_ = 0.0;
 };
 
 }  // namespace swarmtrack

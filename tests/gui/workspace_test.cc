@@ -15,7 +15,9 @@
 #include "widgets/track_table_panel.h"
 #include "widgets/vtk_view_widget.h"
 
+#include <Eigen/Core>
 #include <QApplication>
+#include <QMouseEvent>
 #include <QDir>
 #include <QItemSelectionModel>
 #include <QLineEdit>
@@ -29,7 +31,9 @@
 #include <QTest>
 #include <QUndoStack>
 #include <gtest/gtest.h>
+#include <vtkCamera.h>
 #include <vtkCoordinate.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
@@ -200,6 +204,63 @@ TEST_F(Workspace, ClickOnASphereIn3DSelectsItsTrack) {
   const QModelIndexList rows = table()->selectionModel()->selectedRows();
   ASSERT_EQ(rows.size(), 1);
   EXPECT_EQ(rows[0].data(TrackTableModel::kTrackIdRole).toLongLong(), best);
+}
+
+// Drags the 3D view by `pixels` to the right in steps, as a user does, and
+// returns the angle the camera turned by, in degrees.
+double DragAndMeasureTurn(SceneView* scene, int pixels) {
+  vtkCamera* camera = scene->renderer()->GetActiveCamera();
+  Eigen::Vector3d before;
+  camera->GetDirectionOfProjection(before.data());
+  const QPoint start(scene->width() / 3, scene->height() / 2);
+  QTest::mousePress(scene, Qt::LeftButton, Qt::NoModifier, start);
+  constexpr int kSteps = 8;
+  for (int step = 1; step <= kSteps; ++step) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(start + QPoint(pixels * step / kSteps, 0)),
+                     scene->mapToGlobal(QPointF(start + QPoint(pixels * step / kSteps, 0))),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(scene, &move);
+    scene->grabFramebuffer();  // draws the moving frame, which adapts the resolution
+  }
+  Eigen::Vector3d after;
+  camera->GetDirectionOfProjection(after.data());
+  EXPECT_TRUE(scene->isInteracting());
+  QTest::mouseRelease(scene, Qt::LeftButton, Qt::NoModifier, start + QPoint(pixels, 0));
+  return std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0)) * 180 /
+         M_PI;
+}
+
+TEST_F(Workspace, MovingPictureIsDrawnCoarserTurnsTheSameAndTheStillIsFull) {
+  SceneView* scene = window_->sceneView();
+  const double dpr = scene->devicePixelRatioF();
+  const auto full_size = [&] {
+    return std::make_pair(static_cast<int>(std::lround(scene->width() * dpr)),
+                          static_cast<int>(std::lround(scene->height() * dpr)));
+  };
+  const auto render_size = [&] {
+    const int* size = scene->renderWindow()->GetSize();
+    return std::make_pair(size[0], size[1]);
+  };
+  EXPECT_EQ(render_size(), full_size());
+
+  // Full resolution while moving.
+  scene->setInteractiveFrameSeconds(0);
+  const double full_turn = DragAndMeasureTurn(scene, 120);
+  EXPECT_GT(full_turn, 5.0);
+
+  // A frame time no machine reaches: the moving picture drops to the coarsest
+  // resolution, yet the same pointer motion turns the camera as much.
+  scene->setInteractiveFrameSeconds(1e-6);
+  const double coarse_turn = DragAndMeasureTurn(scene, 120);
+  EXPECT_DOUBLE_EQ(scene->interactionRenderScale(), VtkViewWidget::kMinimumInteractionRenderScale);
+  EXPECT_NEAR(coarse_turn, full_turn, 0.1 * full_turn);
+  EXPECT_GT(scene->lastInteractiveFrameSeconds(), 0.0);
+
+  // Released: the still picture and picking are at full resolution again.
+  EXPECT_FALSE(scene->isInteracting());
+  EXPECT_EQ(render_size(), full_size());
+  const QImage still = scene->grabFramebuffer();
+  EXPECT_EQ(still.width(), full_size().first);
 }
 
 TEST_F(Workspace, FrameSteppingUpdatesAllViews) {
