@@ -36,6 +36,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -119,11 +120,29 @@ class PaintCounter : public QObject {
   void Watch(QWidget* widget) {
     widget->installEventFilter(this);
     counts_[widget] = 0;
+    reset_counts_[widget] = 0;
+    paint_nanoseconds_[widget] = 0;
   }
 
   bool eventFilter(QObject* watched, QEvent* event) override {
     if (event->type() == QEvent::Paint) ++counts_[watched];
     return false;
+  }
+  // Called by TimingApplication with the time a paint event took to deliver
+  // (the widget's own drawing, not Qt's composition of the window).
+  void AddPaintTime(QObject* widget, qint64 nanoseconds) {
+    auto it = paint_nanoseconds_.find(widget);
+    if (it != paint_nanoseconds_.end()) it->second += nanoseconds;
+  }
+
+  // Mean milliseconds per paint of `widget` since the last Reset().
+  double MeanPaintMilliseconds(QWidget* widget) const {
+    const int paints = counts_.at(widget) - reset_counts_.at(widget);
+    return paints == 0 ? 0.0 : paint_nanoseconds_.at(widget) * 1e-6 / paints;
+  }
+  void ResetPaintTimes() {
+    reset_counts_ = counts_;
+    for (auto& [widget, nanoseconds] : paint_nanoseconds_) nanoseconds = 0;
   }
 
   // Runs the event loop (sleeping while idle) until every watched widget has
@@ -147,7 +166,40 @@ class PaintCounter : public QObject {
 
  private:
   std::map<QObject*, int> counts_;
+  std::map<QObject*, int> reset_counts_;
+  std::map<QObject*, qint64> paint_nanoseconds_;
 };
+
+// Times the delivery of paint events (filters included, which is where a
+// QGraphicsView's viewport is drawn) for the PaintCounter in use.
+class TimingApplication : public QApplication {
+ public:
+  using QApplication::QApplication;
+  PaintCounter* counter = nullptr;
+
+  // Window repaints (paint of every dirty widget, composition and swap).
+  int update_requests = 0;
+  qint64 update_request_nanoseconds = 0;
+
+  bool notify(QObject* receiver, QEvent* event) override {
+    const bool paint = event->type() == QEvent::Paint;
+    const bool window_update = event->type() == QEvent::UpdateRequest && receiver->isWidgetType() &&
+                               static_cast<QWidget*>(receiver)->isWindow();
+    if (!counter || !(paint || window_update)) return QApplication::notify(receiver, event);
+    QElapsedTimer timer;
+    timer.start();
+    const bool handled = QApplication::notify(receiver, event);
+    if (paint) {
+      counter->AddPaintTime(receiver, timer.nsecsElapsed());
+    } else {
+      ++update_requests;
+      update_request_nanoseconds += timer.nsecsElapsed();
+    }
+    return handled;
+  }
+};
+
+TimingApplication* App() { return static_cast<TimingApplication*>(qApp); }
 
 // --- rotating the 3D view ------------------------------------------------------------
 
@@ -218,6 +270,18 @@ void BM_Rotate3D(benchmark::State& state) {
                  std::to_string(scene.tracks->sphereCount()) + " spheres");
   PaintCounter paints;
   paints.Watch(&scene.view);
+  // A user drags again and again: the view adapts its moving picture
+  // (resolution within a drag, line detail between drags) to reach its frame
+  // time. Measure the adapted state.
+  for (int warm_up_drag = 0; warm_up_drag < 3; ++warm_up_drag) {
+    scene.Press();
+    for (int move = 0; move < 15; ++move) {
+      scene.Drag();
+      paints.WaitForFrame();
+    }
+    scene.Release();
+    paints.WaitForFrame();
+  }
   scene.Press();
   FrameClock clock;
   for (auto _ : state) {
@@ -225,8 +289,21 @@ void BM_Rotate3D(benchmark::State& state) {
     if (!paints.WaitForFrame()) state.SkipWithError("the 3D view was not repainted");
   }
   clock.Report(state);
+  state.counters["render_scale"] = scene.view.interactionRenderScale();
+  state.counters["lod_points"] = static_cast<double>(scene.view.interactiveLod().pointBudget());
+  state.counters["lod_stride"] = scene.view.interactiveLod().stride();
+  // SWARMTRACK_BENCH_PICTURES=DIR saves the last moving picture and the
+  // still one after the release, to see what the adaptation costs.
+  const char* pictures = std::getenv("SWARMTRACK_BENCH_PICTURES");
+  const std::string size = std::to_string(state.range(0)) + "x" + std::to_string(state.range(1));
+  if (pictures)
+    scene.view.grabFramebuffer().save(
+        QString::fromStdString(std::string(pictures) + "/rotate-moving-" + size + ".png"));
   scene.Release();
   paints.WaitForFrame();
+  if (pictures)
+    scene.view.grabFramebuffer().save(
+        QString::fromStdString(std::string(pictures) + "/rotate-still-" + size + ".png"));
 }
 BENCHMARK(BM_Rotate3D)
     ->Args({800, 600})
@@ -383,13 +460,35 @@ void StepFrames(benchmark::State& state, bool png_sources) {
   paints.Watch(scene.images->imageView(View::kRight)->viewport());
   paints.Watch(scene.scene);
   FrameIndex frame = 0;
+  paints.ResetPaintTimes();
+  App()->counter = &paints;
+  App()->update_requests = 0;
+  App()->update_request_nanoseconds = 0;
   FrameClock clock;
+  qint64 set_frame_nanoseconds = 0;
   for (auto _ : state) {
     frame = (frame + 1) % kStepFrames;
+    QElapsedTimer set_frame_timer;
+    set_frame_timer.start();
     scene.document.setCurrentFrame(frame);
+    set_frame_nanoseconds += set_frame_timer.nsecsElapsed();
     if (!paints.WaitForFrame()) state.SkipWithError("a view was not repainted");
   }
   clock.Report(state);
+  App()->counter = nullptr;
+  // The views' updates to the new frame (images, overlays, 3D data), before painting.
+  state.counters["set_frame_ms"] =
+      set_frame_nanoseconds * 1e-6 / static_cast<double>(state.iterations());
+  // Where a frame's time goes: each view's own drawing, wall-clock ms.
+  state.counters["left_paint_ms"] =
+      paints.MeanPaintMilliseconds(scene.images->imageView(View::kLeft)->viewport());
+  state.counters["right_paint_ms"] =
+      paints.MeanPaintMilliseconds(scene.images->imageView(View::kRight)->viewport());
+  state.counters["scene_paint_ms"] = paints.MeanPaintMilliseconds(scene.scene);
+  // The window's repaints: all paints, Qt's composition and the swap.
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["window_repaints"] = App()->update_requests / frames;
+  state.counters["window_repaint_ms"] = App()->update_request_nanoseconds * 1e-6 / frames;
   scene.Label(state);
 }
 
@@ -411,7 +510,7 @@ BENCHMARK(BM_StepFramesPngFolders)
 
 int main(int argc, char** argv) {
   swarmtrack::VtkViewWidget::SetUpDefaultSurfaceFormat();
-  QApplication app(argc, argv);
+  swarmtrack::TimingApplication app(argc, argv);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

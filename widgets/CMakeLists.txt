@@ -19,6 +19,7 @@ add_library(swarmtrack_widgets STATIC
   rig_display.cc
   background_task.cc
   annotated_image_widget.cc
+  frame_prefetcher.cc
   gray_image.cc
   options_form.cc
   detection_options_panel.cc
@@ -42,5 +43,6 @@ vtk_module_autoinit(TARGETS swarmtrack_widgets MODULES ${VTK_LIBRARIES})
 
 swarmtrack_add_test(error_text_test.cc QT LIBS swarmtrack_widgets)
 
+swarmtrack_add_test(frame_prefetcher_test.cc LIBS swarmtrack_widgets)
 swarmtrack_add_test(interactive_lod_test.cc LIBS swarmtrack_widgets)
 vtk_module_autoinit(TARGETS widgets_interactive_lod_test MODULES ${VTK_LIBRARIES})

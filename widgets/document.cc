@@ -31,6 +31,7 @@ void Document::setFrameSources(std::shared_ptr<FrameSource> left,
 QImage Document::frameImage(View view, FrameIndex frame) const {
   FrameSource* source = frameSource(view);
   if (!source || frame < 0 || frame >= source->FrameCount()) return {};
+  prefetcher_.WaitFor(ViewIndex(view), source, frame);
   cv::Mat mat;
   try {
     mat = source->Frame(frame);
@@ -131,10 +132,15 @@ void Document::setCurrentFrame(FrameIndex frame) {
   frame = std::clamp(frame, 0, frame_count_ - 1);
   if (frame == current_frame_ || changing_frame_) return;
   QScopedValueRollback<bool> guard(changing_frame_, true);
+  const FrameIndex step = frame < current_frame_ ? -1 : 1;
   current_frame_ = frame;
   // Detection indices are per frame, so a hovered detection means nothing now.
   if (hover_.kind == HoverTarget::Kind::kDetection) setHover({});
   emit currentFrameChanged(frame);
+  // The views have read this frame; the next one decodes while they draw.
+  for (View view : {View::kLeft, View::kRight}) {
+    prefetcher_.Prefetch(ViewIndex(view), sources_[ViewIndex(view)], frame + step);
+  }
 }
 
 void Document::setSelection(const QSet<TrackId>& ids) {

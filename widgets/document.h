@@ -7,6 +7,7 @@
 #include "core/io/video_source.h"
 #include "core/tracks/track_edits.h"
 #include "core/tracks/track_set.h"
+#include "widgets/frame_prefetcher.h"
 
 #include <QImage>
 #include <QObject>
@@ -160,6 +161,7 @@ class Document : public QObject {
   std::shared_ptr<const StereoRig> rig_;
   QString rig_path_;
   std::array<std::shared_ptr<FrameSource>, 2> sources_;
+  mutable FramePrefetcher prefetcher_;  // the next frame in the stepping direction
   mutable QString frame_error_;
   TrackSet tracks_;
   TrackSet ground_truth_;

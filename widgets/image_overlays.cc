@@ -4,6 +4,8 @@
 #include "widgets/document.h"
 #include "widgets/track_style.h"
 
+#include <QGraphicsScene>
+#include <QGraphicsView>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
@@ -45,9 +47,44 @@ std::optional<QPointF> PointPixel(const Document& document, View view, const Tra
   return std::nullopt;
 }
 
+void RingSprites::Draw(QPainter* painter, const QPointF& center, const QColor& color, double radius,
+                       double width) {
+  const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
+  const auto quantized = [](double value, double steps) {
+    return static_cast<quint64>(std::clamp(std::lround(value * steps), 0L, 255L));
+  };
+  const quint64 key = (static_cast<quint64>(color.rgba()) << 32) | (quantized(radius, 8) << 24) |
+                      (quantized(width, 16) << 16) | (quantized(dpr, 32) << 8);
+  auto it = sprites_.find(key);
+  if (it == sprites_.end()) {
+    // Colours are few in practice; a bound keeps a pathological session small.
+    if (sprites_.size() > 4096) sprites_.clear();
+    const double side = std::ceil(2 * radius + width + 2);
+    QPixmap sprite(static_cast<int>(std::ceil(side * dpr)),
+                   static_cast<int>(std::ceil(side * dpr)));
+    sprite.setDevicePixelRatio(dpr);
+    sprite.fill(Qt::transparent);
+    QPainter sprite_painter(&sprite);
+    sprite_painter.setRenderHint(QPainter::Antialiasing, true);
+    sprite_painter.setPen(QPen(color, width));
+    sprite_painter.setBrush(Qt::NoBrush);
+    sprite_painter.drawEllipse(QPointF(side / 2, side / 2), radius, radius);
+    sprite_painter.end();
+    it = sprites_.insert(key, sprite);
+  }
+  const double half = it->width() / dpr / 2;
+  painter->drawPixmap(QPointF(std::round(center.x() - half), std::round(center.y() - half)), *it);
+}
+
 OverlayLayer::OverlayLayer(Document* document, View view) : document_(document), view_(view) {
   setFlag(QGraphicsItem::ItemUsesExtendedStyleOption);
   setAcceptedMouseButtons(Qt::NoButton);
+}
+
+void OverlayLayer::repaintViews() {
+  if (QGraphicsScene* owner = scene()) {
+    for (QGraphicsView* view : owner->views()) view->viewport()->update();
+  }
 }
 
 void OverlayLayer::setImageRect(const QRectF& rect) {
@@ -69,7 +106,7 @@ void DetectionLayer::rebuild() {
     merged_.push_back(detections[i].merged);
     grid_.Insert(positions_.back(), static_cast<int>(i));
   }
-  update();
+  repaintViews();
 }
 
 int DetectionLayer::detectionAt(const QPointF& point, double radius) const {
@@ -84,12 +121,12 @@ void DetectionLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
   painter->resetTransform();
   painter->setRenderHint(QPainter::Antialiasing, true);
   painter->setBrush(Qt::NoBrush);
-  const QPen normal(QColor(90, 255, 120, 210), 1.2);
-  const QPen merged(QColor(255, 150, 40, 230), 1.2);
+  const QColor normal(90, 255, 120, 210);
+  const QColor merged(255, 150, 40, 230);
   for (size_t i = 0; i < positions_.size(); ++i) {
     if (!exposed.contains(positions_[i])) continue;
-    painter->setPen(merged_[i] ? merged : normal);
-    painter->drawEllipse(transform.map(positions_[i]), kDetectionRadius, kDetectionRadius);
+    rings_.Draw(painter, transform.map(positions_[i]), merged_[i] ? merged : normal,
+                kDetectionRadius, 1.2);
   }
   const HoverTarget& hover = document_->hover();
   if (hover.kind == HoverTarget::Kind::kDetection && hover.view == view_ &&
@@ -120,12 +157,12 @@ void MarkerLayer::rebuild() {
       labels_.insert(track.id, label);
     }
   }
-  update();
+  repaintViews();
 }
 
 void MarkerLayer::setShowLabels(bool show) {
   show_labels_ = show;
-  update();
+  repaintViews();
 }
 
 TrackId MarkerLayer::trackAt(const QPointF& point, double radius) const {
@@ -153,14 +190,11 @@ void MarkerLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
   const QPen selected_pen(SelectionColor(), 2.5);
   const QPen hover_pen(HoverColor(), 2);
   const QPen label_shadow(QColor(0, 0, 0, 200));
-  QPen pen(Qt::white, 2);
   for (const Marker& marker : markers_) {
     if (!exposed.contains(marker.pixel)) continue;
     const QPointF center = transform.map(marker.pixel);
     const bool selected = document_->isSelected(marker.id);
-    pen.setColor(marker.color);
-    painter->setPen(pen);
-    painter->drawEllipse(center, kMarkerRadius, kMarkerRadius);
+    rings_.Draw(painter, center, marker.color, kMarkerRadius, 2);
     if (selected) {
       painter->setPen(selected_pen);
       painter->drawEllipse(center, kMarkerRadius + 3, kMarkerRadius + 3);
@@ -205,7 +239,7 @@ void TrailLayer::rebuild() {
     }
     if (points.size() >= 2) trails_.push_back({track.id, std::move(points), TrackColor(track.id)});
   }
-  update();
+  repaintViews();
 }
 
 void TrailLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
@@ -221,7 +255,8 @@ void TrailLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* option
       if (!exposed.intersects(trail.points.boundingRect())) continue;
       QColor color = selected ? SelectionColor() : trail.color;
       if (!selected) color.setAlpha(190);
-      painter->setPen(CosmeticPen(color, selected ? 2.5 : 1.3));
+      // 1 px takes the raster engine's fast path for antialiased lines.
+      painter->setPen(CosmeticPen(color, selected ? 2.5 : 1.0));
       painter->drawPolyline(trail.points);
     }
   }
@@ -256,7 +291,7 @@ void EpipolarLayer::rebuild() {
     }
     band_ = upper + lower;
   }
-  update();
+  repaintViews();
 }
 
 void EpipolarLayer::pin(View source, const QPointF& pixel) {

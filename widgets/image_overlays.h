@@ -7,6 +7,7 @@
 #include <QColor>
 #include <QGraphicsItem>
 #include <QHash>
+#include <QPixmap>
 #include <QPolygonF>
 #include <QStaticText>
 
@@ -22,6 +23,19 @@ class Document;
 // else the projection of its 3D position through the rig; nullopt if neither.
 std::optional<QPointF> PointPixel(const Document& document, View view, const TrackPoint& point);
 
+// Antialiased rings, drawn once per colour and size and then copied: stroking
+// every circle of every frame was a large part of a frame step.
+class RingSprites {
+ public:
+  // A ring of `radius` drawn with a pen `width` wide, centred at `center`;
+  // sizes and position in the painter's untransformed (device) coordinates.
+  void Draw(QPainter* painter, const QPointF& center, const QColor& color, double radius,
+            double width);
+
+ private:
+  QHash<quint64, QPixmap> sprites_;
+};
+
 // Base of the image views' overlay layers. Each layer is ONE item that draws
 // all of its marks, so the scene holds a handful of items, not thousands.
 // Marks keep a fixed size on screen: painting happens in device coordinates.
@@ -35,6 +49,11 @@ class OverlayLayer : public QGraphicsItem {
   virtual void rebuild() = 0;
 
  protected:
+  // Repaints the views of the layer's scene. Not QGraphicsItem::update(): the
+  // scene collects that in a queued call that then repaints the window on its
+  // own, so a frame step would compose the window once per view.
+  void repaintViews();
+
   Document* document_;
   View view_;
   QRectF image_rect_;
@@ -55,6 +74,7 @@ class DetectionLayer : public OverlayLayer {
   std::vector<QPointF> positions_;
   std::vector<bool> merged_;
   PointGrid grid_;
+  RingSprites rings_;
 };
 
 // The current frame's tracks as coloured markers with their ids.
@@ -80,6 +100,7 @@ class MarkerLayer : public OverlayLayer {
   std::vector<Marker> markers_;
   QHash<TrackId, QStaticText> labels_;
   PointGrid grid_;
+  RingSprites rings_;
   bool show_labels_ = true;
 };
 

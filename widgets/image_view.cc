@@ -4,7 +4,6 @@
 #include "widgets/image_overlays.h"
 
 #include <QApplication>
-#include <QGraphicsPixmapItem>
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
 #include <QMouseEvent>
@@ -42,10 +41,6 @@ ImageView::ImageView(Document* document, View view, QWidget* parent)
   setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
 
-  image_item_ = scene->addPixmap(QPixmap());
-  image_item_->setTransformationMode(Qt::FastTransformation);
-  // Pixel centres at integer coordinates, as in OpenCV and formats.md.
-  image_item_->setOffset(-0.5, -0.5);
   placeholder_ = scene->addSimpleText(tr("No images"));
   placeholder_->setBrush(QColor(140, 140, 140));
   placeholder_->setFlag(QGraphicsItem::ItemIgnoresTransformations);
@@ -122,9 +117,9 @@ void ImageView::updateImage() {
   const QImage image = document_->frameImage(view_, document_->currentFrame());
   if (image.isNull()) {
     // A dark frame of the right size keeps the overlays in place.
-    QPixmap empty(image_size_);
-    empty.fill(QColor(40, 42, 46));
-    image_item_->setPixmap(empty);
+    frame_ = QPixmap(image_size_);
+    frame_.fill(QColor(40, 42, 46));
+    viewport()->update();
     placeholder_->setVisible(true);
     placeholder_->setText(document_->frameSource(view_)
                               ? tr("Frame %1 cannot be read").arg(document_->currentFrame())
@@ -132,7 +127,15 @@ void ImageView::updateImage() {
     return;
   }
   placeholder_->setVisible(false);
-  image_item_->setPixmap(QPixmap::fromImage(image));
+  frame_ = QPixmap::fromImage(image);
+  viewport()->update();
+}
+
+void ImageView::drawBackground(QPainter* painter, const QRectF& rect) {
+  QGraphicsView::drawBackground(painter, rect);
+  if (frame_.isNull()) return;
+  // Pixel centres at integer coordinates, as in OpenCV and formats.md.
+  painter->drawPixmap(QPointF(-0.5, -0.5), frame_);
 }
 
 double ImageView::zoom() const { return transform().m11(); }

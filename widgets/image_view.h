@@ -4,8 +4,8 @@
 #include "core/tracks/track_set.h"
 
 #include <QGraphicsView>
+#include <QPixmap>
 
-class QGraphicsPixmapItem;
 class QGraphicsSimpleTextItem;
 
 namespace swarmtrack {
@@ -62,6 +62,10 @@ class ImageView : public QGraphicsView {
   void leaveEvent(QEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void scrollContentsBy(int dx, int dy) override;
+  // The frame is the view's background, not a scene item: an item's change
+  // goes through the scene's queued processing, which repaints the window
+  // on its own (one more composition of the whole window per view and step).
+  void drawBackground(QPainter* painter, const QRectF& rect) override;
 
  private:
   void updateImage();
@@ -74,7 +78,7 @@ class ImageView : public QGraphicsView {
 
   Document* document_;
   View view_;
-  QGraphicsPixmapItem* image_item_;
+  QPixmap frame_;  // the current frame, drawn with pixel centres at integers
   QGraphicsSimpleTextItem* placeholder_;
   DetectionLayer* detections_;
   MarkerLayer* markers_;
