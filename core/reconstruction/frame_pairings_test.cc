@@ -23,6 +23,18 @@ std::vector<Detection> RandomBlobs(std::mt19937_64* rng, int count) {
   return blobs;
 }
 
+// The detections of a 3D point in both views, at its exact projections.
+std::pair<Detection, Detection> ProjectedDetections(const StereoRig& rig,
+                                                    const Eigen::Vector3d& point) {
+  const Eigen::Vector2d l = rig.left.Project(point), r = rig.right.Project(point);
+  Detection left, right;
+  left.x = l.x();
+  left.y = l.y();
+  right.x = r.x();
+  right.y = r.y();
+  return {left, right};
+}
+
 TEST(FramePairingsTest, GridSearchFindsExactlyTheBruteForcePairings) {
   const StereoRig rig = MakeProtocolRig();
   std::mt19937_64 rng(42);
@@ -63,12 +75,7 @@ TEST(FramePairingsTest, GridSearchFindsExactlyTheBruteForcePairings) {
 TEST(FramePairingsTest, ProjectedPointsPairAndTriangulate) {
   const StereoRig rig = MakeProtocolRig();
   const Eigen::Vector3d point(0.4, 0.6, 0.3);
-  const Eigen::Vector2d l = rig.left.Project(point), r = rig.right.Project(point);
-  Detection left, right;
-  left.x = l.x();
-  left.y = l.y();
-  right.x = r.x();
-  right.y = r.y();
+  auto [left, right] = ProjectedDetections(rig, point);
   const FramePairings frame = FindPairings(rig, 3, {left}, {right}, 1.0);
   ASSERT_EQ(frame.pairings.size(), 1u);
   EXPECT_EQ(frame.frame, 3);
@@ -79,12 +86,8 @@ TEST(FramePairingsTest, ProjectedPointsPairAndTriangulate) {
 TEST(FramePairingsTest, MergedBlobsGetAWiderGateAndAScaledCost) {
   const StereoRig rig = MakeProtocolRig();
   const Eigen::Vector3d point(0.4, 0.6, 0.3);
-  const Eigen::Vector2d l = rig.left.Project(point), r = rig.right.Project(point);
-  Detection left, right;
-  left.x = l.x();
-  left.y = l.y();
-  right.x = r.x();
-  right.y = r.y();
+  const Eigen::Vector2d l = rig.left.Project(point);
+  auto [left, right] = ProjectedDetections(rig, point);
   // Off the epipolar line by 6 px: rho is 6 px (the shift changes L1 by 6 px
   // and L2 by about as much, see the first test's pixel scale).
   const Eigen::Vector3d line = rig.F * Eigen::Vector3d(l.x(), l.y(), 1.0);
@@ -105,12 +108,7 @@ TEST(FramePairingsTest, WeakRigPairsWithoutPoints) {
   StereoRig rig = MakeProtocolRig();
   rig.weak = true;
   const Eigen::Vector3d point(0.5, 0.5, 0.5);
-  const Eigen::Vector2d l = rig.left.Project(point), r = rig.right.Project(point);
-  Detection left, right;
-  left.x = l.x();
-  left.y = l.y();
-  right.x = r.x();
-  right.y = r.y();
+  auto [left, right] = ProjectedDetections(rig, point);
   const FramePairings frame = FindPairings(rig, 0, {left}, {right}, 1.0);
   ASSERT_EQ(frame.pairings.size(), 1u);
   EXPECT_FALSE(frame.pairings[0].point.allFinite());
