@@ -22,6 +22,7 @@ void Document::setRig(StereoRig rig, const QString& path) {
 
 void Document::setFrameSources(std::shared_ptr<FrameSource> left,
                                std::shared_ptr<FrameSource> right) {
+  prefetcher_.Reset();
   sources_ = {std::move(left), std::move(right)};
   frame_error_.clear();
   updateFrameCount();
@@ -132,14 +133,17 @@ void Document::setCurrentFrame(FrameIndex frame) {
   frame = std::clamp(frame, 0, frame_count_ - 1);
   if (frame == current_frame_ || changing_frame_) return;
   QScopedValueRollback<bool> guard(changing_frame_, true);
-  const FrameIndex step = frame < current_frame_ ? -1 : 1;
+  const FrameIndex step = frame - current_frame_;
   current_frame_ = frame;
   // Detection indices are per frame, so a hovered detection means nothing now.
   if (hover_.kind == HoverTarget::Kind::kDetection) setHover({});
   emit currentFrameChanged(frame);
-  // The views have read this frame; the next one decodes while they draw.
-  for (View view : {View::kLeft, View::kRight}) {
-    prefetcher_.Prefetch(ViewIndex(view), sources_[ViewIndex(view)], frame + step);
+  // Stepping or playing: the views have read this frame, and the next one
+  // decodes while they draw. Jumps do not guess.
+  if (step == 1 || step == -1) {
+    for (View view : {View::kLeft, View::kRight}) {
+      prefetcher_.Prefetch(ViewIndex(view), sources_[ViewIndex(view)], frame + step);
+    }
   }
 }
 

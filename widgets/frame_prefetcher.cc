@@ -13,7 +13,9 @@ void FramePrefetcher::Prefetch(int view_index, std::shared_ptr<FrameSource> sour
       read.done.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
     return;
   }
-  if (!source || frame < 0 || frame >= source->FrameCount()) return;
+  if (!source || !source->SupportsConcurrentReads() || frame < 0 || frame >= source->FrameCount()) {
+    return;
+  }
   read.source = source;
   read.frame = frame;
   read.done = std::async(std::launch::async, [source = std::move(source), frame] {
@@ -34,6 +36,11 @@ void FramePrefetcher::WaitForAll() {
   for (Read& read : reads_) {
     if (read.done.valid()) read.done.wait();
   }
+}
+
+void FramePrefetcher::Reset() {
+  WaitForAll();
+  reads_ = {};
 }
 
 }  // namespace swarmtrack

@@ -22,8 +22,10 @@ class FramePrefetcher {
   ~FramePrefetcher();  // waits for the reads in flight
 
   // Starts reading `frame` of `source` for view `view_index`, unless a read
-  // for that view is still in flight. Read errors are left to the reader
-  // that needs the frame, which gets the same error with its context.
+  // for that view is still in flight or the source does not support
+  // concurrent reads (a video decoder: the read would delay the one the view
+  // needs). Read errors are left to the reader that needs the frame, which
+  // gets the same error with its context.
   void Prefetch(int view_index, std::shared_ptr<FrameSource> source, FrameIndex frame);
   // Waits for a read of this frame of this source in flight for the view:
   // waiting is never slower than reading the frame a second time.
@@ -32,6 +34,8 @@ class FramePrefetcher {
   FrameIndex pendingFrame(int view_index) const { return reads_.at(view_index).frame; }
   // Waits for every read in flight.
   void WaitForAll();
+  // Waits for the reads in flight and lets go of their sources.
+  void Reset();
 
  private:
   struct Read {

@@ -120,7 +120,11 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
   wheel_timer_.setSingleShot(true);
   wheel_timer_.setInterval(300);
   connect(&wheel_timer_, &QTimer::timeout, this, [this] {
-    if (QApplication::mouseButtons() == Qt::NoButton) setInteracting(false);
+    // A button held elsewhere (not a drag in this view) does not keep the
+    // wheel's interaction going.
+    if (QApplication::mouseButtons() == Qt::NoButton || QWidget::mouseGrabber() != this) {
+      setInteracting(false);
+    }
   });
 
   setFocusPolicy(Qt::StrongFocus);
@@ -192,8 +196,10 @@ void VtkViewWidget::applyRenderSize() {
   interactor_->UpdateSize(render_width, render_height);
   render_window_->SetSize(render_width, render_height);
   // Text is sized in points: scaling the DPI keeps labels the same size on screen.
-  render_window_->SetDPI(std::max(1, static_cast<int>(std::lround(72 * scale))));
-  renderScaleChanged(scale / devicePixelRatioF());
+  // Relative to the still picture, which keeps VTK's DPI of 72.
+  const double relative_scale = scale / devicePixelRatioF();
+  render_window_->SetDPI(std::max(1, static_cast<int>(std::lround(72 * relative_scale))));
+  renderScaleChanged(relative_scale);
   // Restate the last pointer position in the new pixels, so the next move
   // turns the camera by the pointer's motion only.
   setEventPosition(last_event_position_, QApplication::keyboardModifiers());
@@ -280,8 +286,10 @@ void VtkViewWidget::paintGL() {
   }
   makeCurrent();  // Safe here: VTK is done.
   const qreal dpr = devicePixelRatioF();
+  // Rounded as the render size is, so that a still is copied 1:1.
   vtk_gl::BlitToFramebuffer(render_window_, defaultFramebufferObject(),
-                            static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+                            static_cast<int>(std::lround(width() * dpr)),
+                            static_cast<int>(std::lround(height() * dpr)));
   if (moving_frame) {
     // Software OpenGL draws in other threads: wait for them to time the frame.
     // Qt's composition would wait for the same work a moment later.
@@ -412,6 +420,31 @@ void VtkViewWidget::keyReleaseEvent(QKeyEvent* event) {
                                       event->count(), KeySym(event->key()));
   interactor_->InvokeEvent(vtkCommand::KeyReleaseEvent, event);
   event->ignore();
+}
+
+void VtkViewWidget::endInteractionWithoutRelease() {
+  wheel_timer_.stop();
+  setInteracting(false);
+}
+
+void VtkViewWidget::focusOutEvent(QFocusEvent* event) {
+  // A popup or dialog that takes the pointer mid-drag swallows the release.
+  if (QApplication::mouseButtons() == Qt::NoButton || QWidget::mouseGrabber() != this) {
+    endInteractionWithoutRelease();
+  }
+  QOpenGLWidget::focusOutEvent(event);
+}
+
+void VtkViewWidget::hideEvent(QHideEvent* event) {
+  endInteractionWithoutRelease();
+  QOpenGLWidget::hideEvent(event);
+}
+
+void VtkViewWidget::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::ActivationChange && !isActiveWindow()) {
+    endInteractionWithoutRelease();
+  }
+  QOpenGLWidget::changeEvent(event);
 }
 
 void VtkViewWidget::enterEvent(QEnterEvent* event) {

@@ -78,12 +78,18 @@ class VtkViewWidget : public QOpenGLWidget {
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void keyReleaseEvent(QKeyEvent* event) override;
+  void focusOutEvent(QFocusEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
+  void changeEvent(QEvent* event) override;
   void enterEvent(QEnterEvent* event) override;
   void leaveEvent(QEvent* event) override;
 
  private:
   void cleanupGL();
   void setInteracting(bool interacting);
+  // Back to the still picture when a drag's release will not arrive (focus
+  // or the window lost, the view hidden).
+  void endInteractionWithoutRelease();
   double renderScale() const;
   // Sizes the render window (and the interactor) for the current render scale.
   void applyRenderSize();

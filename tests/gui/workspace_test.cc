@@ -17,11 +17,11 @@
 
 #include <Eigen/Core>
 #include <QApplication>
-#include <QMouseEvent>
 #include <QDir>
 #include <QItemSelectionModel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSortFilterProxyModel>
@@ -30,6 +30,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <gtest/gtest.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
@@ -226,8 +227,7 @@ double DragAndMeasureTurn(SceneView* scene, int pixels) {
   camera->GetDirectionOfProjection(after.data());
   EXPECT_TRUE(scene->isInteracting());
   QTest::mouseRelease(scene, Qt::LeftButton, Qt::NoModifier, start + QPoint(pixels, 0));
-  return std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0)) * 180 /
-         M_PI;
+  return std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0)) * 180 / M_PI;
 }
 
 TEST_F(Workspace, MovingPictureIsDrawnCoarserTurnsTheSameAndTheStillIsFull) {
@@ -261,6 +261,19 @@ TEST_F(Workspace, MovingPictureIsDrawnCoarserTurnsTheSameAndTheStillIsFull) {
   EXPECT_EQ(render_size(), full_size());
   const QImage still = scene->grabFramebuffer();
   EXPECT_EQ(still.width(), full_size().first);
+
+  // A wheel step starts an interaction; losing the focus to a popup ends it
+  // (no release will come), back to the full picture.
+  QWheelEvent wheel(QPointF(scene->width() / 2.0, scene->height() / 2.0),
+                    scene->mapToGlobal(QPointF(scene->width() / 2.0, scene->height() / 2.0)),
+                    QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                    false);
+  QApplication::sendEvent(scene, &wheel);
+  EXPECT_TRUE(scene->isInteracting());
+  QFocusEvent focus_out(QEvent::FocusOut, Qt::PopupFocusReason);
+  QApplication::sendEvent(scene, &focus_out);
+  EXPECT_FALSE(scene->isInteracting());
+  EXPECT_EQ(render_size(), full_size());
 }
 
 TEST_F(Workspace, FrameSteppingUpdatesAllViews) {
