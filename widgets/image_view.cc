@@ -82,14 +82,13 @@ ImageView::ImageView(Document* document, View view, QWidget* parent)
     markers_->rebuild();
   });
   connect(document_, &Document::detectionsChanged, this, [this] { detections_->rebuild(); });
-  connect(document_, &Document::selectionChanged, this, [this] {
-    trails_->update();
-    markers_->update();
-  });
+  // The layers draw the selection and the hover from the document: a repaint
+  // of the viewport is all they need (not an item update, which the scene
+  // would flush as a window repaint of its own).
+  connect(document_, &Document::selectionChanged, this, [this] { viewport()->update(); });
   connect(document_, &Document::hoverChanged, this, [this] {
     epipolar_->rebuild();
-    markers_->update();
-    detections_->update();
+    viewport()->update();
   });
   connect(document_, &Document::epipolarToleranceChanged, this, [this] { epipolar_->rebuild(); });
   connect(document_, &Document::focusRequested, this, &ImageView::focusOn);
