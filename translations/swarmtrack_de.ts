@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+642"/>
+        <location filename="../app/calibration_wizard.cc" line="+635"/>
         <source>Report</source>
         <translation>Bericht</translation>
     </message>
@@ -169,7 +169,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-643"/>
+        <location line="-637"/>
         <source>Recordings and board</source>
         <translation>Aufnahmen und Kalibriermuster</translation>
     </message>
@@ -294,7 +294,7 @@
         <translation>Bildordner...</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+29"/>
         <source>Check the board</source>
         <translation>Kalibriermuster prüfen</translation>
     </message>
@@ -307,7 +307,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message>
-        <location line="+24"/>
+        <location line="+20"/>
         <source>Views</source>
         <translation>Ansichten</translation>
     </message>
@@ -451,7 +451,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-552"/>
+        <location line="-546"/>
         <source>used</source>
         <translation>verwendet</translation>
     </message>
@@ -1272,7 +1272,7 @@ Wo beide einen Punkt haben:</translation>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="+201"/>
+        <location filename="../widgets/evaluation_panel.cc" line="+202"/>
         <source>Load Ground Truth...</source>
         <translation>Ground Truth laden...</translation>
     </message>
@@ -1623,8 +1623,8 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ImageView</name>
     <message>
-        <location filename="../widgets/image_view.cc" line="+49"/>
-        <location line="+82"/>
+        <location filename="../widgets/image_view.cc" line="+44"/>
+        <location line="+81"/>
         <source>No images</source>
         <translation>Keine Bilder</translation>
     </message>
@@ -1681,12 +1681,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+453"/>
+        <location line="+455"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-450"/>
+        <location line="-452"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2015,12 +2015,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+8"/>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>open the calibration</source>
         <translation>Öffnen der Kalibrierung</translation>
     </message>
     <message>
-        <location line="-31"/>
+        <location line="-32"/>
         <source>open the tracks</source>
         <translation>Öffnen der Spuren</translation>
     </message>
@@ -2030,7 +2030,7 @@ Es wurde nichts geändert.</translation>
         <translation>Öffnen der Ground Truth</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>open the detections</source>
         <translation>Öffnen der Detektionen</translation>
     </message>
@@ -2109,7 +2109,7 @@ Es wurde nichts geändert.</translation>
         <translation>Demo wird in %1 vorbereitet...</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Could not generate the demo</source>
         <translation>Demo konnte nicht erzeugt werden</translation>
     </message>
@@ -3012,6 +3012,71 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+4"/>
+        <source>Refinement depth (frames)</source>
+        <translation>Verfeinerungstiefe (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Decided frames revisited for each new frame, to undo local mistakes (swapped blobs, switched identities, ghost tracks). 0 = the paper&apos;s plain search.</source>
+        <translation>Bereits entschiedene Frames, die für jeden neuen Frame erneut geprüft werden, um lokale Fehler rückgängig zu machen (vertauschte Blobs, gewechselte Identitäten, Geisterspuren). 0 = die einfache Suche des Artikels.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Refinement hold (frames)</source>
+        <translation>Verfeinerungspuffer (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames kept after their last revisit before they are written, so that a short ghost track can still be removed whole. Longer uses more memory.</source>
+        <translation>Frames, die nach ihrer letzten Prüfung noch zurückgehalten werden, bevor sie geschrieben werden, damit eine kurze Geisterspur noch ganz entfernt werden kann. Länger braucht mehr Speicher.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Tracks out</source>
+        <translation>Ausgegebene Spuren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smooth 3D positions</source>
+        <translation>3D-Positionen glätten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reduces triangulation noise by smoothing each track&apos;s 3D positions as much as its own noise calls for (accurate tracks are left as they are). Image positions stay the blobs&apos;.</source>
+        <translation>Verringert das Triangulationsrauschen, indem die 3D-Positionen jeder Spur so stark geglättet werden, wie ihr eigenes Rauschen es verlangt (genaue Spuren bleiben unverändert). Die Bildpositionen bleiben die der Blobs.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Join gaps up to (frames)</source>
+        <translation>Lücken verbinden bis (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joins a track that ends with one that starts at most this many frames later when both continue each other&apos;s motion; the missing frames are interpolated and flagged. -1 = never join (joins give more complete tracks, and a wrong join makes both pieces wrong).</source>
+        <translation>Verbindet eine endende Spur mit einer, die höchstens so viele Frames später beginnt, wenn beide die Bewegung der anderen fortsetzen; die fehlenden Frames werden interpoliert und markiert. -1 = nie verbinden (Verbindungen ergeben vollständigere Spuren, und eine falsche Verbindung macht beide Teile falsch).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Join tolerance</source>
+        <translation>Verbindungstoleranz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far the two pieces&apos; extrapolations may disagree per frame of the gap, relative to the motion threshold.</source>
+        <translation>Wie weit die Extrapolationen der beiden Teile pro Frame der Lücke voneinander abweichen dürfen, relativ zur Bewegungsschwelle.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Join only tracks of at least (points)</source>
+        <translation>Nur Spuren verbinden ab (Punkte)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Short pieces are mostly ghosts and their velocity is unreliable.</source>
+        <translation>Kurze Stücke sind meist Geister, und ihre Geschwindigkeit ist unzuverlässig.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Shared blobs</source>
         <translation>Geteilte Blobs</translation>
     </message>
@@ -3042,6 +3107,16 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Merged blob margin (px)</source>
+        <translation>Spielraum verschmolzener Blobs (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob the detector marked merged lies up to this far from the animals it stands for: its pairings get this much more room on the epipolar line. 0 = as any blob.</source>
+        <translation>Ein vom Detektor als verschmolzen markierter Blob liegt bis zu so weit von den Tieren entfernt, für die er steht: seine Paarungen erhalten so viel mehr Spielraum auf der Epipolarlinie. 0 = wie jeder Blob.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Sharing price</source>
         <translation>Teilungspreis</translation>
     </message>
@@ -3602,7 +3677,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+680"/>
+        <location filename="../app/calibration_wizard.cc" line="+674"/>
         <source>Check Scale</source>
         <translation>Maßstab prüfen</translation>
     </message>

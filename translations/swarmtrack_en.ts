@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message numerus="yes">
-        <location filename="../app/calibration_wizard.cc" line="+582"/>
+        <location filename="../app/calibration_wizard.cc" line="+575"/>
         <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
             <numerusform>%n frame looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</numerusform>
@@ -42,7 +42,7 @@
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/evaluation_panel.cc" line="+495"/>
+        <location filename="../widgets/evaluation_panel.cc" line="+496"/>
         <source>Ground truth: %n track(s)</source>
         <translation>
             <numerusform>Ground truth: %n track</numerusform>

@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+642"/>
+        <location filename="../app/calibration_wizard.cc" line="+635"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
@@ -169,7 +169,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-643"/>
+        <location line="-637"/>
         <source>Recordings and board</source>
         <translation>录像与标定板</translation>
     </message>
@@ -294,7 +294,7 @@
         <translation>图像文件夹...</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+29"/>
         <source>Check the board</source>
         <translation>请检查标定板</translation>
     </message>
@@ -307,7 +307,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message>
-        <location line="+24"/>
+        <location line="+20"/>
         <source>Views</source>
         <translation>视图</translation>
     </message>
@@ -450,7 +450,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-552"/>
+        <location line="-546"/>
         <source>used</source>
         <translation>已使用</translation>
     </message>
@@ -1268,7 +1268,7 @@ Where both have a point:</source>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="+201"/>
+        <location filename="../widgets/evaluation_panel.cc" line="+202"/>
         <source>Load Ground Truth...</source>
         <translation>加载真值...</translation>
     </message>
@@ -1616,8 +1616,8 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ImageView</name>
     <message>
-        <location filename="../widgets/image_view.cc" line="+49"/>
-        <location line="+82"/>
+        <location filename="../widgets/image_view.cc" line="+44"/>
+        <location line="+81"/>
         <source>No images</source>
         <translation>无图像</translation>
     </message>
@@ -1674,12 +1674,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+453"/>
+        <location line="+455"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-450"/>
+        <location line="-452"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -2004,12 +2004,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+8"/>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>open the calibration</source>
         <translation>打开标定</translation>
     </message>
     <message>
-        <location line="-31"/>
+        <location line="-32"/>
         <source>open the tracks</source>
         <translation>打开轨迹</translation>
     </message>
@@ -2019,7 +2019,7 @@ Nothing was changed.</source>
         <translation>打开真值</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>open the detections</source>
         <translation>打开检测结果</translation>
     </message>
@@ -2098,7 +2098,7 @@ Nothing was changed.</source>
         <translation>正在 %1 中准备演示...</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Could not generate the demo</source>
         <translation>无法生成演示</translation>
     </message>
@@ -3000,6 +3000,71 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+4"/>
+        <source>Refinement depth (frames)</source>
+        <translation>细化深度（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Decided frames revisited for each new frame, to undo local mistakes (swapped blobs, switched identities, ghost tracks). 0 = the paper&apos;s plain search.</source>
+        <translation>每个新帧都会重新检查的已决定帧数，用于纠正局部错误（斑点互换、身份互换、虚假轨迹）。0 = 论文中的普通搜索。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Refinement hold (frames)</source>
+        <translation>细化保留（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames kept after their last revisit before they are written, so that a short ghost track can still be removed whole. Longer uses more memory.</source>
+        <translation>最后一次检查后、写出前仍保留的帧数，以便仍能整体删除短的虚假轨迹。越长占用内存越多。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Tracks out</source>
+        <translation>输出轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smooth 3D positions</source>
+        <translation>平滑三维位置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reduces triangulation noise by smoothing each track&apos;s 3D positions as much as its own noise calls for (accurate tracks are left as they are). Image positions stay the blobs&apos;.</source>
+        <translation>按每条轨迹自身噪声所需的程度平滑其三维位置，以减少三角测量噪声（精确的轨迹保持不变）。图像位置仍为斑点的位置。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Join gaps up to (frames)</source>
+        <translation>连接间隙上限（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joins a track that ends with one that starts at most this many frames later when both continue each other&apos;s motion; the missing frames are interpolated and flagged. -1 = never join (joins give more complete tracks, and a wrong join makes both pieces wrong).</source>
+        <translation>当一条结束的轨迹与最多在此帧数之后开始的轨迹运动相互衔接时，将二者连接；缺失的帧会被插值并标记。-1 = 从不连接（连接使轨迹更完整，但错误的连接会使两段都出错）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Join tolerance</source>
+        <translation>连接容差</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far the two pieces&apos; extrapolations may disagree per frame of the gap, relative to the motion threshold.</source>
+        <translation>两段轨迹的外推在间隙的每一帧上允许相差多少，相对于运动阈值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Join only tracks of at least (points)</source>
+        <translation>仅连接至少有（点）的轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Short pieces are mostly ghosts and their velocity is unreliable.</source>
+        <translation>短片段大多是虚假轨迹，其速度也不可靠。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Shared blobs</source>
         <translation>共享斑点</translation>
     </message>
@@ -3030,6 +3095,16 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Merged blob margin (px)</source>
+        <translation>合并斑点余量（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob the detector marked merged lies up to this far from the animals it stands for: its pairings get this much more room on the epipolar line. 0 = as any blob.</source>
+        <translation>检测器标记为合并的斑点与其代表的动物之间的距离最多为此值：其配对在极线上获得相应的额外余量。0 = 与普通斑点相同。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Sharing price</source>
         <translation>共享价格</translation>
     </message>
@@ -3585,7 +3660,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+680"/>
+        <location filename="../app/calibration_wizard.cc" line="+674"/>
         <source>Check Scale</source>
         <translation>检查尺度</translation>
     </message>

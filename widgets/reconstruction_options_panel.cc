@@ -123,6 +123,35 @@ ReconstructionOptionsPanel::ReconstructionOptionsPanel(Document* document, QWidg
                "hypotheses agree. Longer delays fix more mistakes and use more memory."),
             &o.commit_delay);
 
+  f->addInt("refine_depth", tr("Refinement depth (frames)"),
+            tr("Decided frames revisited for each new frame, to undo local mistakes (swapped "
+               "blobs, switched identities, ghost tracks). 0 = the paper's plain search."),
+            &o.refine_depth);
+  f->addInt("refine_hold", tr("Refinement hold (frames)"),
+            tr("Frames kept after their last revisit before they are written, so that a short "
+               "ghost track can still be removed whole. Longer uses more memory."),
+            &o.refine_hold);
+
+  f->addSection(tr("Tracks out"));
+  f->addBool("smooth_positions", tr("Smooth 3D positions"),
+             tr("Reduces triangulation noise by smoothing each track's 3D positions as much as "
+                "its own noise calls for (accurate tracks are left as they are). Image positions "
+                "stay the blobs'."),
+             &o.smooth_positions);
+  f->addInt("bridge_max_gap", tr("Join gaps up to (frames)"),
+            tr("Joins a track that ends with one that starts at most this many frames later when "
+               "both continue each other's motion; the missing frames are interpolated and "
+               "flagged. -1 = never join (joins give more complete tracks, and a wrong join makes "
+               "both pieces wrong)."),
+            &o.bridge_max_gap);
+  f->addDouble("bridge_gate_ratio", tr("Join tolerance"),
+               tr("How far the two pieces' extrapolations may disagree per frame of the gap, "
+                  "relative to the motion threshold."),
+               &o.bridge_gate_ratio);
+  f->addInt("bridge_min_length", tr("Join only tracks of at least (points)"),
+            tr("Short pieces are mostly ghosts and their velocity is unreliable."),
+            &o.bridge_min_length);
+
   f->addSection(tr("Shared blobs"));
   f->addChoice<BlobSharing>(
       "blob_sharing", tr("Blobs shared by animals"),
@@ -132,6 +161,11 @@ ReconstructionOptionsPanel::ReconstructionOptionsPanel(Document* document, QWidg
       {{tr("any blob, penalized"), BlobSharing::kAny},
        {tr("only merged blobs"), BlobSharing::kMerged},
        {tr("none"), BlobSharing::kNone}});
+  f->addDouble("merged_epipolar_margin_px", tr("Merged blob margin (px)"),
+               tr("A blob the detector marked merged lies up to this far from the animals it "
+                  "stands for: its pairings get this much more room on the epipolar line. "
+                  "0 = as any blob."),
+               &o.merged_epipolar_margin_px);
   f->addDouble("sharing_price", tr("Sharing price"),
                tr("Steers the proposals towards one animal per blob; 0 = the paper's plain "
                   "assignment."),
@@ -204,6 +238,13 @@ void ReconstructionOptionsPanel::updateEnabled() {
                           "num_configurations",
                           "num_initial_assignments",
                           "commit_delay",
+                          "refine_depth",
+                          "refine_hold",
+                          "smooth_positions",
+                          "bridge_max_gap",
+                          "bridge_gate_ratio",
+                          "bridge_min_length",
+                          "merged_epipolar_margin_px",
                           "blob_sharing",
                           "sharing_price",
                           "pricing_rounds",
