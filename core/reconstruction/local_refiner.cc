@@ -265,6 +265,16 @@ void LocalRefiner::Revert(const Change* changes, size_t count, const std::vector
 }
 
 // Undoes the moves journaled after `mark`, newest first.
+void LocalRefiner::AcceptCompoundMove(double gain) {
+  ++accepted_moves_;
+  cost_reduction_ += gain;
+  // Its parts' journal is needed only by an enclosing compound move.
+  if (!journaling_) {
+    journal_.clear();
+    journal_gain_.clear();
+  }
+}
+
 void LocalRefiner::Rollback(size_t mark) {
   while (journal_.size() > mark) {
     const size_t count = static_cast<size_t>(journal_.back().pairing);
@@ -334,12 +344,7 @@ bool LocalRefiner::TryTailSwap(int64_t frame, int a, int b) {
     journaling_ = was_journaling;
     if (after < before - kMinGain) {
       std::swap(source_of_[a], source_of_[b]);
-      ++accepted_moves_;
-      cost_reduction_ += before - swapped;
-      if (!journaling_) {
-        journal_.clear();
-        journal_gain_.clear();
-      }
+      AcceptCompoundMove(before - swapped);
       return true;
     }
     Rollback(mark);
@@ -502,12 +507,7 @@ bool LocalRefiner::TryExtendBirth(int64_t frame, int s, int32_t q) {
     const double after = RangeTotal(frame, frame + 2);
     if (after < before - kMinGain) {
       // The fills counted their own gains.
-      ++accepted_moves_;
-      cost_reduction_ += before - shortened_total;
-      if (!journaling_) {
-        journal_.clear();
-        journal_gain_.clear();
-      }
+      AcceptCompoundMove(before - shortened_total);
       return true;
     }
     Rollback(mark);

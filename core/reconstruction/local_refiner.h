@@ -94,6 +94,8 @@ class LocalRefiner {
   bool TryChanges(const Change* changes, size_t count);
   void Revert(const Change* changes, size_t count, const std::vector<int32_t>& old);
   void Rollback(size_t mark);
+  // Keeps a compound move whose parts were tried with journaling on.
+  void AcceptCompoundMove(double gain);
   double RangeTotal(int64_t first, int64_t last) const;
   bool SlotMoves(int64_t frame, int slot);
   bool TryDeleteTrack(int64_t frame, int slot);
