@@ -4,6 +4,7 @@
 #include "core/reconstruction/pairing_index.h"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 namespace swarmtrack {
@@ -216,6 +217,14 @@ bool LocalRefiner::SharingOk(const FrameState& state, int32_t pairing) const {
 }
 
 bool LocalRefiner::TryChanges(const Change* changes, size_t count) {
+  double gain = 0;
+  return ApplyChanges(changes, count, true, &gain);
+}
+
+// Applies `changes` when they keep the gates and, if `require_gain`, lower
+// the total; sets *gain to the cost they remove.
+bool LocalRefiner::ApplyChanges(const Change* changes, size_t count, bool require_gain,
+                                double* gain) {
   // Delta E(X_f) changes at f (f_E, f_C, f_K) and f_K at f + 1 and f + 2.
   int64_t lo = changes[0].frame, hi = lo;
   for (const Change* change = changes; change != changes + count; ++change) {
@@ -241,7 +250,8 @@ bool LocalRefiner::TryChanges(const Change* changes, size_t count) {
   }
   double after = 0;
   for (int64_t f = lo; f <= hi && At(f) != nullptr; ++f) after += FrameTotal(*At(f));
-  if (ok && after < before - kMinGain) {
+  *gain = before - after;
+  if (ok && (!require_gain || after < before - kMinGain)) {
     ++accepted_moves_;
     cost_reduction_ += before - after;
     if (journaling_) {
@@ -386,14 +396,7 @@ bool LocalRefiner::SlotMoves(int64_t frame, int s) {
     for (const auto& [distance, q] : near) {
       if (TryChanges({{frame, s, q}})) return true;
     }
-    if (!has_prediction && ExtendBirth(frame, s)) {
-      // The birth moved to `frame`: keep going back while it pays.
-      for (int64_t f = frame - 1; f >= next_emit_ && At(f) != nullptr; --f) {
-        if (!ExtendBirth(f, s)) break;
-      }
-      return true;
-    }
-    return false;
+    return !has_prediction && ExtendBirth(frame, s);
   }
   // Dropping a point pays two visibility switches inside a track: only its
   // ends are worth trying.
@@ -435,110 +438,127 @@ bool LocalRefiner::SlotMoves(int64_t frame, int s) {
   return false;
 }
 
-// Slot s is absent at `frame` and present at frame + 1: takes the pairing
-// nearest to its backward prediction that lowers the total with the
-// shortening of the tracks ending at `frame` on its blobs.
+// Slot s is absent at `frame` and present from frame + 1: extends its birth
+// back frame by frame (BirthStep), with the births next to the blobs each step
+// frees, and keeps the number of steps that lowers the total most. Single
+// steps rarely pay (a ghost's last frame costs about what the true track's
+// first frame does); a ghost removed whole saves its visibility switches.
 bool LocalRefiner::ExtendBirth(int64_t frame, int s) {
-  const FrameState* state = At(frame);
+  const size_t mark = journal_.size();
+  const bool was_journaling = journaling_;
+  journaling_ = true;
+  std::vector<int> group = {s}, extended, shortened;
+  double total = 0, best = 0;
+  size_t best_mark = mark;
+  for (int64_t f = frame; f >= next_emit_ && At(f + 1) != nullptr && !group.empty(); --f) {
+    const double before = RangeTotal(f, f + 2);
+    extended.clear();
+    for (size_t i = 0; i < group.size(); ++i) {  // BirthStep may append to group
+      if (BirthStep(f, group[i], &group, &shortened)) extended.push_back(group[i]);
+    }
+    if (extended.empty()) break;
+    total += RangeTotal(f, f + 2) - before;
+    if (total < best - kMinGain) {
+      best = total;
+      best_mark = journal_.size();
+    }
+    // A slot that reached the end of an earlier piece of its track, or the
+    // first frame of the recording, is extended as far as it goes.
+    group.clear();
+    const FrameState* previous = At(f)->has_previous ? At(f - 1) : nullptr;
+    for (int g : extended) {
+      if (previous != nullptr && previous->slots[g] == kDummy) group.push_back(g);
+    }
+  }
+  Rollback(best_mark);
+  journaling_ = was_journaling;
+  if (best_mark == mark) return false;
+  AcceptCompoundMove(0.0);  // the steps counted their own gains
+  return true;
+}
+
+// One slot's step of a birth extension: g, absent at `frame` and present at
+// frame + 1, takes the pairing near its backward prediction that raises the
+// total least, with the tracks ending at `frame` that hold its blobs
+// shortened; births at frame + 1 next to the blobs this frees join `group`.
+bool LocalRefiner::BirthStep(int64_t frame, int g, std::vector<int>* group,
+                             std::vector<int>* shortened) {
+  FrameState* state = At(frame);
   const FrameState* next = At(frame + 1);
-  if (state == nullptr || next == nullptr || state->slots[s] != kDummy ||
-      next->slots[s] == kDummy) {
+  if (state == nullptr || next == nullptr || state->slots[g] != kDummy ||
+      next->slots[g] == kDummy) {
     return false;
   }
-  if (At(frame - 1) != nullptr && At(frame - 1)->slots[s] != kDummy) return false;
   // Backward smooth motion from frame + 1 and frame + 2, else the next position.
-  KineticPosition center = next->index->position(next->slots[s]);
+  KineticPosition center = next->index->position(next->slots[g]);
   const FrameState* after = At(frame + 2);
-  if (KineticHistory(parameters_.model) == 2 && after != nullptr && after->slots[s] != kDummy) {
-    center = 2.0 * center - after->index->position(after->slots[s]);
+  if (KineticHistory(parameters_.model) == 2 && after != nullptr && after->slots[g] != kDummy) {
+    center = 2.0 * center - after->index->position(after->slots[g]);
   }
   std::vector<std::pair<double, int>> near;
   state->index->VisitNear(center, parameters_.kinetic_threshold,
                           [&](int q, double distance) { near.emplace_back(distance, q); });
   std::sort(near.begin(), near.end());
   if (near.size() > kMaxFillCandidates) near.resize(kMaxFillCandidates);
+  std::vector<Change> changes, best_changes;
+  std::vector<int32_t> evicted, best_evicted;  // the shortened tracks' pairings
+  double best_gain = -std::numeric_limits<double>::infinity();
   for (const auto& [distance, q] : near) {
-    if (TryExtendBirth(frame, s, q)) return true;
-  }
-  return false;
-}
-
-// One birth extension (see the class comment), accepted only when the total
-// over the frames it touches falls.
-bool LocalRefiner::TryExtendBirth(int64_t frame, int s, int32_t q) {
-  FrameState* state = At(frame);
-  const FrameState* next = At(frame + 1);
-  const Pairing& own = state->frame->pairings[q];
-  std::vector<Change> changes = {{frame, s, q}};
-  std::vector<std::pair<int, bool>> freed;  // the evicted tracks' other blobs
-  bool shortened = false;
-  for (int u = 0; u < num_slots_; ++u) {
-    const int32_t held = state->slots[u];
-    if (u == s || held == kDummy) continue;
-    const Pairing& h = state->frame->pairings[held];
-    const bool same_left = h.left == own.left, same_right = h.right == own.right;
-    if (!same_left && !same_right) continue;
-    // Only track ends are shortened; a track going on keeps its blob.
-    if (next->slots[u] != kDummy) return false;
-    changes.push_back({frame, u, kDummy});
-    shortened = true;
-    if (!same_left) freed.emplace_back(h.left, false);
-    if (!same_right) freed.emplace_back(h.right, true);
-  }
-  // Without a shortening this is the plain fill, already tried.
-  if (!shortened) return false;
-  const double before = RangeTotal(frame, frame + 2);
-  std::vector<int32_t> old(changes.size());
-  for (size_t i = 0; i < changes.size(); ++i) {
-    old[i] = state->slots[changes[i].slot];
-    SetSlot(state, changes[i].slot, changes[i].pairing);
-  }
-  bool ok = SharingOk(*state, q);
-  for (const Change& change : changes) {
-    for (int64_t f = frame; f <= frame + 2; ++f) ok = RefreshKinetic(f, change.slot) && ok;
-  }
-  if (ok) {
-    const double shortened_total = RangeTotal(frame, frame + 2);
-    const size_t mark = journal_.size();
-    const bool was_journaling = journaling_;
-    journaling_ = true;
-    for (const auto& [blob, right] : freed) FillFreedBlob(frame, blob, right);
-    journaling_ = was_journaling;
-    const double after = RangeTotal(frame, frame + 2);
-    if (after < before - kMinGain) {
-      // The fills counted their own gains.
-      AcceptCompoundMove(before - shortened_total);
-      return true;
+    const Pairing& own = state->frame->pairings[q];
+    changes.assign({{frame, g, q}});
+    evicted.clear();
+    bool blocked = false;
+    for (int u = 0; u < num_slots_ && !blocked; ++u) {
+      const int32_t held = state->slots[u];
+      if (u == g || held == kDummy) continue;
+      const Pairing& h = state->frame->pairings[held];
+      if (h.left != own.left && h.right != own.right) continue;
+      // The slots being extended keep what they hold.
+      blocked = std::find(group->begin(), group->end(), u) != group->end();
+      changes.push_back({frame, u, kDummy});
+      evicted.push_back(held);
     }
+    if (blocked) continue;
+    const size_t mark = journal_.size();
+    double gain = 0;
+    if (!ApplyChanges(changes.data(), changes.size(), false, &gain)) continue;
     Rollback(mark);
+    if (gain > best_gain) {
+      best_gain = gain;
+      best_changes = changes;
+      best_evicted = evicted;
+    }
   }
-  Revert(changes.data(), changes.size(), old);
-  return false;
-}
-
-// A blob freed by a birth extension at `frame`: a birth at frame + 1 next to
-// one of its pairings takes that pairing.
-bool LocalRefiner::FillFreedBlob(int64_t frame, int blob, bool right) {
-  FrameState* state = At(frame);
-  const FrameState* next = At(frame + 1);
-  const int begin = right ? state->right_begin[blob] : state->left_begin[blob];
-  const int end = right ? state->right_begin[blob + 1] : state->left_begin[blob + 1];
-  for (int i = begin; i < end; ++i) {
-    const int32_t r = right ? state->right_pairings[i] : i;
-    if (state->use[r] > 0) continue;
-    bool filled = false;
-    next->index->VisitNear(state->index->position(r), parameters_.kinetic_threshold,
-                           [&](int p, double) {
-                             const int x = next->user_slot[p];
-                             if (filled || x < 0 || state->slots[x] != kDummy) return;
-                             if (At(frame - 1) != nullptr && At(frame - 1)->slots[x] != kDummy) {
-                               return;
-                             }
-                             filled = TryChanges({{frame, x, r}});
-                           });
-    if (filled) return true;
+  if (best_changes.empty()) return false;
+  double gain = 0;
+  ApplyChanges(best_changes.data(), best_changes.size(), false, &gain);
+  for (size_t i = 1; i < best_changes.size(); ++i) shortened->push_back(best_changes[i].slot);
+  // The shortened tracks' other blobs are free now: a birth at frame + 1
+  // next to one of their pairings may take it.
+  const Pairing& own = state->frame->pairings[best_changes[0].pairing];
+  for (const int32_t held : best_evicted) {
+    const Pairing& h = state->frame->pairings[held];
+    for (const bool right : {false, true}) {
+      const int blob = right ? h.right : h.left;
+      if (blob == (right ? own.right : own.left)) continue;
+      const int begin = right ? state->right_begin[blob] : state->left_begin[blob];
+      const int end = right ? state->right_begin[blob + 1] : state->left_begin[blob + 1];
+      for (int i = begin; i < end; ++i) {
+        const int32_t r = right ? state->right_pairings[i] : i;
+        if (state->use[r] > 0) continue;
+        next->index->VisitNear(
+            state->index->position(r), parameters_.kinetic_threshold, [&](int p, double) {
+              const int x = next->user_slot[p];
+              if (x < 0 || state->slots[x] != kDummy) return;
+              if (std::find(shortened->begin(), shortened->end(), x) == shortened->end() &&
+                  std::find(group->begin(), group->end(), x) == group->end()) {
+                group->push_back(x);
+              }
+            });
+      }
+    }
   }
-  return false;
+  return true;
 }
 
 // A short track that ends at `frame` and lies wholly in the window, removed

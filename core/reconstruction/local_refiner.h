@@ -34,12 +34,13 @@ struct RefinerSettings {
 //   - blob exchange: two objects exchange their blobs in one view;
 //   - tail swap: two slots exchange everything from a frame on (an identity
 //     switch undone, or a track end linked to a birth next to it);
-//   - birth extension: a track is extended one frame back to the pairing its
-//     motion predicts there, the tracks ending there that hold that
-//     pairing's blobs are shortened, and births next to the blobs this frees
-//     are extended onto them; repeated back to the oldest frame held (the
-//     first frames' epipolar-only ambiguities, two ghosts holding two
-//     objects' crossed blobs until the true tracks are born).
+//   - birth extension: a track is extended back, frame by frame, to the
+//     pairings its motion predicts, the tracks holding those pairings' blobs
+//     are shortened (cut, if they go on), and births next to the blobs this
+//     frees are extended with it; the number of frames that lowers the total
+//     most is kept (the first frames' epipolar-only ambiguities: two ghosts
+//     holding two objects' crossed blobs until the true tracks are born,
+//     which pays only when the ghosts are removed whole).
 // Later frames keep arriving in the optimizer's slot numbering; a slot
 // permutation carries the tail swaps over to them. Frames are emitted in
 // order, each once no move can change it any more, so memory stays bounded
@@ -92,6 +93,7 @@ class LocalRefiner {
     return TryChanges(changes.begin(), changes.size());
   }
   bool TryChanges(const Change* changes, size_t count);
+  bool ApplyChanges(const Change* changes, size_t count, bool require_gain, double* gain);
   void Revert(const Change* changes, size_t count, const std::vector<int32_t>& old);
   void Rollback(size_t mark);
   // Keeps a compound move whose parts were tried with journaling on.
@@ -100,8 +102,7 @@ class LocalRefiner {
   bool SlotMoves(int64_t frame, int slot);
   bool TryDeleteTrack(int64_t frame, int slot);
   bool ExtendBirth(int64_t frame, int slot);
-  bool TryExtendBirth(int64_t frame, int slot, int32_t pairing);
-  bool FillFreedBlob(int64_t frame, int blob, bool right);
+  bool BirthStep(int64_t frame, int slot, std::vector<int>* group, std::vector<int>* shortened);
   void SwapTails(int64_t frame, int a, int b);
   bool TryTailSwap(int64_t frame, int a, int b);
   void RefineFrame(int64_t frame, bool swaps, bool points);

@@ -182,9 +182,12 @@ TEST(LocalRefinerTest, LinksATrackEndToTheBirthNextToIt) {
     input.push_back(t < 6 ? SlotPairings{0, kDummy} : SlotPairings{kDummy, 0});
   }
   const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  // Either slot may hold the joined track (a tail swap or a birth extension).
+  const int slot = SlotAt(run.emitted[0], 0) == 0 ? 0 : 1;
   for (size_t t = 0; t < frames.size(); ++t) {
     const bool in_one_slot =
-        (SlotAt(run.emitted[t], 0) == 0 && SlotAt(run.emitted[t], 1) == kDummy);
+        (SlotAt(run.emitted[t], slot) == 0 && SlotAt(run.emitted[t], 1 - slot) == kDummy);
     EXPECT_TRUE(in_one_slot) << "frame " << t;
   }
 }
@@ -214,6 +217,72 @@ TEST(LocalRefinerTest, ExtendsBirthsBackOverCrossedGhosts) {
   }
   const double before = TotalCost(TestParameters(), frames, input);
   EXPECT_NEAR(run.reduction, before - TotalCost(TestParameters(), frames, run.emitted), 1e-9);
+}
+
+TEST(LocalRefinerTest, RemovesSmoothCrossedGhostsWhole) {
+  // As above, but the ghosts move as smoothly as A and B: moving one birth
+  // back by one frame then costs what it saves, and only the extension over
+  // all four frames, which removes the ghosts and their switches, pays.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 14; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.5, 0)};
+    spec.pairs = {{0, 0}, {1, 1}};
+    spec.pair_points = {spec.points[0], spec.points[1]};
+    if (t < 5) {
+      spec.pairs.insert(spec.pairs.end(), {{0, 1}, {1, 0}});
+      spec.pair_points.insert(spec.pair_points.end(), {Eigen::Vector3d(0.05 * t, 0.25, 0.3),
+                                                       Eigen::Vector3d(0.05 * t, 0.25, -0.3)});
+    }
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t < 4 ? SlotPairings{kDummy, kDummy, 2, 3}
+                          : SlotPairings{0, 1, kDummy, kDummy});
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(run.emitted[t], (SlotPairings{0, 1, kDummy, kDummy})) << "frame " << t;
+  }
+  const double before = TotalCost(TestParameters(), frames, input);
+  const double after = TotalCost(TestParameters(), frames, run.emitted);
+  EXPECT_LT(after, before);
+  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+}
+
+TEST(LocalRefinerTest, CutsAGhostThatOutlivesTheBirthOfTheTrueTracks) {
+  // The ghosts of the test above go on one frame past A's and B's births, on
+  // the true tracks' blobs: the extension shortens them although they continue.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 14; ++t) {
+    FrameSpec spec;
+    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.5, 0)};
+    spec.pairs = {{0, 0}, {1, 1}};
+    spec.pair_points = {spec.points[0], spec.points[1]};
+    if (t < 6) {
+      spec.pairs.insert(spec.pairs.end(), {{0, 1}, {1, 0}});
+      spec.pair_points.insert(spec.pair_points.end(), {Eigen::Vector3d(0.05 * t, 0.25, 0.3),
+                                                       Eigen::Vector3d(0.05 * t, 0.25, -0.3)});
+    }
+    frames.push_back(MakeFrame(t, spec));
+    if (t < 4) {
+      input.push_back({kDummy, kDummy, 2, 3});
+    } else if (t == 4) {
+      input.push_back({0, 1, 2, 3});
+    } else {
+      input.push_back({0, 1, kDummy, kDummy});
+    }
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(run.emitted[t], (SlotPairings{0, 1, kDummy, kDummy})) << "frame " << t;
+  }
+  const double before = TotalCost(TestParameters(), frames, input);
+  const double after = TotalCost(TestParameters(), frames, run.emitted);
+  EXPECT_LT(after, before);
+  EXPECT_NEAR(run.reduction, before - after, 1e-9);
 }
 
 TEST(LocalRefinerTest, AccountsExactlyAndNeverRaisesTheCost) {
