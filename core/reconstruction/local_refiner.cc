@@ -432,8 +432,34 @@ bool LocalRefiner::SlotMoves(int64_t frame, int s) {
             keep_right ? state->Find(own.left, h.right) : state->Find(h.left, own.right);
         if (swapped == kDummy) continue;
         if (TryChanges({{frame, s, q}, {frame, s2, swapped}})) return true;
+        // Two objects close in one view often trade blobs there for a few frames.
+        if (TryViewExchanges(frame, s, s2, keep_right, +1)) return true;
+        if (TryViewExchanges(frame, s, s2, keep_right, -1)) return true;
       }
     }
+  }
+  return false;
+}
+
+// Slots s and s2 exchange their blobs in one view (the left one if
+// `left_view`) from `frame` on over two or more frames, forwards (step +1)
+// or backwards (step -1), the shortest exchange that lowers the total first.
+bool LocalRefiner::TryViewExchanges(int64_t frame, int s, int s2, bool left_view, int step) {
+  std::vector<Change>& changes = exchange_scratch_;
+  changes.clear();
+  for (int64_t f = frame; f >= next_emit_ && f <= point_limit_; f += step) {
+    const FrameState* state = At(f);
+    if (state == nullptr) return false;
+    const int32_t pa = state->slots[s], pb = state->slots[s2];
+    if (pa == kDummy || pb == kDummy) return false;
+    const Pairing& a = state->frame->pairings[pa];
+    const Pairing& b = state->frame->pairings[pb];
+    const int32_t na = left_view ? state->Find(b.left, a.right) : state->Find(a.left, b.right);
+    const int32_t nb = left_view ? state->Find(a.left, b.right) : state->Find(b.left, a.right);
+    if (na == kDummy || nb == kDummy) return false;
+    changes.push_back({f, s, na});
+    changes.push_back({f, s2, nb});
+    if (f != frame && TryChanges(changes.data(), changes.size())) return true;
   }
   return false;
 }

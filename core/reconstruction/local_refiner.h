@@ -31,7 +31,10 @@ struct RefinerSettings {
 //   - point move: one object takes another pairing at one frame (a pairing
 //     that shares a blob with its own, nothing, or, where it is absent, a
 //     pairing near its kinetic neighbour);
-//   - blob exchange: two objects exchange their blobs in one view;
+//   - blob exchange: two objects exchange their blobs in one view, at one
+//     frame or over a run of frames (two objects close in one image often
+//     trade blobs there for a few frames, and undoing one frame of it alone
+//     does not pay);
 //   - tail swap: two slots exchange everything from a frame on (an identity
 //     switch undone, or a track end linked to a birth next to it);
 //   - birth extension: a track is extended back, frame by frame, to the
@@ -101,6 +104,7 @@ class LocalRefiner {
   double RangeTotal(int64_t first, int64_t last) const;
   bool SlotMoves(int64_t frame, int slot);
   bool TryDeleteTrack(int64_t frame, int slot);
+  bool TryViewExchanges(int64_t frame, int a, int b, bool left_view, int step);
   bool ExtendBirth(int64_t frame, int slot);
   bool BirthStep(int64_t frame, int slot, std::vector<int>* group, std::vector<int>* shortened);
   void SwapTails(int64_t frame, int a, int b);
@@ -125,6 +129,7 @@ class LocalRefiner {
   std::vector<double> journal_gain_;  // per journaled move: the cost it removed
   std::vector<std::pair<double, int>> near_;  // scratch: fill candidates
   std::vector<int32_t> old_scratch_;          // scratch: pairings before a move
+  std::vector<Change> exchange_scratch_;      // scratch: a view exchange's changes
   int64_t accepted_moves_ = 0;
   double cost_reduction_ = 0;
 };

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <vector>
@@ -41,8 +42,29 @@ std::shared_ptr<const FramePairings> MakeFrame(int64_t index, const FrameSpec& s
     pairing.point = spec.pair_points.empty() ? spec.points[pairing.left] : spec.pair_points[k];
     frame->pairings.push_back(pairing);
   }
+  // FramePairings keeps its pairings sorted by (left, right).
+  std::stable_sort(frame->pairings.begin(), frame->pairings.end(),
+                   [](const Pairing& a, const Pairing& b) {
+                     return std::make_pair(a.left, a.right) < std::make_pair(b.left, b.right);
+                   });
   return frame;
 }
+
+// Slots holding the pairings of the given (left, right) blobs; {-1, -1} is absent.
+SlotPairings SlotsOf(const FramePairings& frame, const std::vector<std::pair<int, int>>& blobs) {
+  SlotPairings slots;
+  for (const auto& [left, right] : blobs) {
+    int32_t found = kDummy;
+    for (size_t p = 0; p < frame.pairings.size(); ++p) {
+      if (frame.pairings[p].left == left && frame.pairings[p].right == right) found = p;
+    }
+    EXPECT_TRUE(left < 0 || found != kDummy) << "no pairing (" << left << ", " << right << ")";
+    slots.push_back(found);
+  }
+  return slots;
+}
+
+constexpr std::pair<int, int> kAbsent{-1, -1};
 
 CostParameters TestParameters() {
   CostParameters parameters;
@@ -170,6 +192,34 @@ TEST(LocalRefinerTest, ReplacesAOneFrameGhostPairing) {
   EXPECT_NEAR(run.reduction, before - TotalCost(TestParameters(), frames, run.emitted), 1e-9);
 }
 
+TEST(LocalRefinerTest, UndoesABlobExchangeInOneViewOverSeveralFrames) {
+  // A and B fly side by side; their crossed pairings (0, 1) and (1, 0) lie
+  // 0.03 beside them (the right blobs exchanged). The input exchanges the
+  // right blobs at frames 5 to 7: undoing one frame of it alone leaves the
+  // others and does not pay, undoing all three does.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 14; ++t) {
+    FrameSpec spec;
+    const Eigen::Vector3d a(0.05 * t, 0, 0), b(0.05 * t, 0.2, 0), shift(0, 0, 0.03);
+    spec.points = {a, b};
+    spec.pairs = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
+    spec.pair_points = {a, b, a + shift, b + shift};
+    frames.push_back(MakeFrame(t, spec));
+    input.push_back(t >= 5 && t <= 7 ? SlotsOf(*frames.back(), {{0, 1}, {1, 0}})
+                                     : SlotsOf(*frames.back(), {{0, 0}, {1, 1}}));
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}})) << "frame " << t;
+  }
+  const double before = TotalCost(TestParameters(), frames, input);
+  const double after = TotalCost(TestParameters(), frames, run.emitted);
+  EXPECT_LT(after, before);
+  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+}
+
 TEST(LocalRefinerTest, LinksATrackEndToTheBirthNextToIt) {
   // The input breaks one straight trajectory into two slots at frame 6.
   std::vector<std::shared_ptr<const FramePairings>> frames;
@@ -207,13 +257,14 @@ TEST(LocalRefinerTest, ExtendsBirthsBackOverCrossedGhosts) {
     spec.pair_points = {spec.points[0], spec.points[1], Eigen::Vector3d(0.05 * t, 0.25 + zig, 0.3),
                         Eigen::Vector3d(0.05 * t, 0.25 - zig, -0.3)};
     frames.push_back(MakeFrame(t, spec));
-    input.push_back(t < 4 ? SlotPairings{kDummy, kDummy, 2, 3}
-                          : SlotPairings{0, 1, kDummy, kDummy});
+    input.push_back(t < 4 ? SlotsOf(*frames.back(), {kAbsent, kAbsent, {0, 1}, {1, 0}})
+                          : SlotsOf(*frames.back(), {{0, 0}, {1, 1}, kAbsent, kAbsent}));
   }
   const RefinedRun run = Refine(frames, input, RefinerSettings());
   ASSERT_EQ(run.emitted.size(), frames.size());
   for (size_t t = 0; t < frames.size(); ++t) {
-    EXPECT_EQ(run.emitted[t], (SlotPairings{0, 1, kDummy, kDummy})) << "frame " << t;
+    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}, kAbsent, kAbsent}))
+        << "frame " << t;
   }
   const double before = TotalCost(TestParameters(), frames, input);
   EXPECT_NEAR(run.reduction, before - TotalCost(TestParameters(), frames, run.emitted), 1e-9);
@@ -236,13 +287,14 @@ TEST(LocalRefinerTest, RemovesSmoothCrossedGhostsWhole) {
                                                        Eigen::Vector3d(0.05 * t, 0.25, -0.3)});
     }
     frames.push_back(MakeFrame(t, spec));
-    input.push_back(t < 4 ? SlotPairings{kDummy, kDummy, 2, 3}
-                          : SlotPairings{0, 1, kDummy, kDummy});
+    input.push_back(t < 4 ? SlotsOf(*frames.back(), {kAbsent, kAbsent, {0, 1}, {1, 0}})
+                          : SlotsOf(*frames.back(), {{0, 0}, {1, 1}, kAbsent, kAbsent}));
   }
   const RefinedRun run = Refine(frames, input, RefinerSettings());
   ASSERT_EQ(run.emitted.size(), frames.size());
   for (size_t t = 0; t < frames.size(); ++t) {
-    EXPECT_EQ(run.emitted[t], (SlotPairings{0, 1, kDummy, kDummy})) << "frame " << t;
+    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}, kAbsent, kAbsent}))
+        << "frame " << t;
   }
   const double before = TotalCost(TestParameters(), frames, input);
   const double after = TotalCost(TestParameters(), frames, run.emitted);
@@ -267,17 +319,18 @@ TEST(LocalRefinerTest, CutsAGhostThatOutlivesTheBirthOfTheTrueTracks) {
     }
     frames.push_back(MakeFrame(t, spec));
     if (t < 4) {
-      input.push_back({kDummy, kDummy, 2, 3});
+      input.push_back(SlotsOf(*frames.back(), {kAbsent, kAbsent, {0, 1}, {1, 0}}));
     } else if (t == 4) {
-      input.push_back({0, 1, 2, 3});
+      input.push_back(SlotsOf(*frames.back(), {{0, 0}, {1, 1}, {0, 1}, {1, 0}}));
     } else {
-      input.push_back({0, 1, kDummy, kDummy});
+      input.push_back(SlotsOf(*frames.back(), {{0, 0}, {1, 1}, kAbsent, kAbsent}));
     }
   }
   const RefinedRun run = Refine(frames, input, RefinerSettings());
   ASSERT_EQ(run.emitted.size(), frames.size());
   for (size_t t = 0; t < frames.size(); ++t) {
-    EXPECT_EQ(run.emitted[t], (SlotPairings{0, 1, kDummy, kDummy})) << "frame " << t;
+    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}, kAbsent, kAbsent}))
+        << "frame " << t;
   }
   const double before = TotalCost(TestParameters(), frames, input);
   const double after = TotalCost(TestParameters(), frames, run.emitted);
