@@ -51,9 +51,13 @@ Eigen::Vector2d Camera::Project(const Eigen::Vector3d& world,
 
 bool Camera::IsInFront(const Eigen::Vector3d& world) const { return CamFromWorld(world).z() > 0.0; }
 
-bool Camera::IsInImage(const Eigen::Vector2d& pixel) const {
+bool IsInImage(const Eigen::Vector2d& pixel, int width, int height) {
   return pixel.x() >= -0.5 && pixel.y() >= -0.5 && pixel.x() < width - 0.5 &&
          pixel.y() < height - 0.5;
+}
+
+bool Camera::IsInImage(const Eigen::Vector2d& pixel) const {
+  return swarmtrack::IsInImage(pixel, width, height);
 }
 
 bool Camera::HasDistortion() const { return (dist.array() != 0.0).any(); }

@@ -9,6 +9,10 @@ namespace swarmtrack {
 using Vector5d = Eigen::Matrix<double, 5, 1>;
 using Matrix3x4d = Eigen::Matrix<double, 3, 4>;
 
+// Whether a pixel lies in a width x height image: inside [-0.5, width - 0.5) x
+// [-0.5, height - 0.5), the centre of the top-left pixel being (0, 0).
+bool IsInImage(const Eigen::Vector2d& pixel, int width, int height);
+
 // Pinhole camera with OpenCV's 5-parameter distortion (k1 k2 p1 p2 k3).
 // x_cam = R * x_world + t (cam_from_world), then K and dist. Pixels follow
 // OpenCV: the centre of the top-left pixel is (0, 0). "Ideal" pixels are

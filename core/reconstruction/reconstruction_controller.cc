@@ -170,6 +170,10 @@ void ReconstructionController::RunFrames() {
   bridge.gate = options_.bridge_gate_ratio * kinetic_threshold;
   bridge.min_length = options_.bridge_min_length;
   bridge.metric = IsMetricModel(options_.kinetic_model);
+  bridge.left_width = rig_.left.width;
+  bridge.left_height = rig_.left.height;
+  bridge.right_width = rig_.right.width;
+  bridge.right_height = rig_.right.height;
   bridger_ = std::make_unique<TrackBridger>(
       bridge, [this](std::vector<TrackPoint>&& points) { EmitTrack(std::move(points)); });
   LocalRefiner refiner(

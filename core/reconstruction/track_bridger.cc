@@ -1,5 +1,6 @@
 #include "core/reconstruction/track_bridger.h"
 
+#include "core/geometry/camera.h"
 #include "core/io/error.h"
 
 #include <limits>
@@ -52,6 +53,7 @@ bool TrackBridger::Continue(std::vector<TrackPoint>* points) {
   if (q.hasNaN() || w.hasNaN()) return false;
   size_t best = waiting_.size();
   double best_error = std::numeric_limits<double>::infinity();
+  std::vector<TrackPoint> filled, best_filled;
   for (size_t i = 0; i < waiting_.size(); ++i) {
     const std::vector<TrackPoint>& piece = waiting_[i];
     if (piece.size() < 2 || static_cast<int>(piece.size()) < settings_.min_length) continue;
@@ -62,18 +64,29 @@ bool TrackBridger::Continue(std::vector<TrackPoint>* points) {
     if (p.hasNaN() || u.hasNaN()) continue;
     const double steps = static_cast<double>(gap + 1);
     const double error = 0.5 * (Distance(p + steps * u, q) + Distance(q - steps * w, p)) / steps;
-    if (error <= settings_.gate && error < best_error) {
-      best_error = error;
-      best = i;
-    }
+    if (!(error <= settings_.gate && error < best_error)) continue;
+    if (!Fill(piece[piece.size() - 2], piece.back(), first, second, &filled)) continue;
+    best_error = error;
+    best = i;
+    best_filled.swap(filled);
   }
   if (best == waiting_.size()) return false;
 
   std::vector<TrackPoint> joined = std::move(waiting_[best]);
   waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(best));
   waiting_points_ -= static_cast<int64_t>(joined.size());
-  const TrackPoint end = joined.back();
-  const TrackPoint before_end = joined[joined.size() - 2];
+  joined.insert(joined.end(), best_filled.begin(), best_filled.end());
+  filled_ += static_cast<int64_t>(best_filled.size());
+  joined.insert(joined.end(), points->begin(), points->end());
+  *points = std::move(joined);
+  ++bridges_;
+  return true;
+}
+
+bool TrackBridger::Fill(const TrackPoint& before_end, const TrackPoint& end,
+                        const TrackPoint& first, const TrackPoint& second,
+                        std::vector<TrackPoint>* filled) const {
+  filled->clear();
   const int64_t gap = static_cast<int64_t>(first.frame) - end.frame - 1;
   const double steps = static_cast<double>(gap + 1);
   // Tangents in units of the whole gap, for the parameter s in [0, 1].
@@ -83,20 +96,23 @@ bool TrackBridger::Continue(std::vector<TrackPoint>* points) {
   const Eigen::Vector2d lw = steps * (second.left - first.left);
   const Eigen::Vector2d ru = steps * (end.right - before_end.right);
   const Eigen::Vector2d rw = steps * (second.right - first.right);
+  const auto inside = [](const Eigen::Vector2d& pixel, int width, int height) {
+    return width <= 0 || height <= 0 || pixel.hasNaN() || IsInImage(pixel, width, height);
+  };
   for (int64_t k = 1; k <= gap; ++k) {
     const double s = static_cast<double>(k) / steps;
-    TrackPoint filled;
-    filled.frame = static_cast<FrameIndex>(end.frame + k);
-    filled.position = Hermite<Eigen::Vector3d>(end.position, pu, first.position, pw, s);
-    filled.left = Hermite<Eigen::Vector2d>(end.left, lu, first.left, lw, s);
-    filled.right = Hermite<Eigen::Vector2d>(end.right, ru, first.right, rw, s);
-    filled.flags = kFlagInterpolated;
-    joined.push_back(filled);
-    ++filled_;
+    TrackPoint point;
+    point.frame = static_cast<FrameIndex>(end.frame + k);
+    point.position = Hermite<Eigen::Vector3d>(end.position, pu, first.position, pw, s);
+    point.left = Hermite<Eigen::Vector2d>(end.left, lu, first.left, lw, s);
+    point.right = Hermite<Eigen::Vector2d>(end.right, ru, first.right, rw, s);
+    point.flags = kFlagInterpolated;
+    if (!inside(point.left, settings_.left_width, settings_.left_height) ||
+        !inside(point.right, settings_.right_width, settings_.right_height)) {
+      return false;
+    }
+    filled->push_back(point);
   }
-  joined.insert(joined.end(), points->begin(), points->end());
-  *points = std::move(joined);
-  ++bridges_;
   return true;
 }
 

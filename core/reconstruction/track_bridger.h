@@ -17,6 +17,9 @@ struct BridgeSettings {
   double gate = 1.0;   // largest mean extrapolation error per frame of the gap + 1
   int min_length = 2;  // fewest points of the ended piece (short pieces are mostly ghosts)
   bool metric = true;  // compare 3D positions; false: both image positions (weak rig)
+  // Image sizes (0: unknown). A gap is filled only where the interpolated
+  // positions lie inside both images: an object that left a view is not invented.
+  int left_width = 0, left_height = 0, right_width = 0, right_height = 0;
 };
 
 // Joins a trajectory that ended and one that begins up to max_gap frames later
@@ -27,7 +30,9 @@ struct BridgeSettings {
 // gate * (g + 1). The missing frames are filled by cubic Hermite interpolation
 // with those velocities and flagged kFlagInterpolated. These interruptions
 // are mostly frames where a pairing does not exist (a blob merged with a
-// neighbour's in one view moves rho over eps_e) or could not be kept.
+// neighbour's in one view moves rho over eps_e) or could not be kept. A gap
+// in which the object would lie outside an image is not filled: it left the
+// view (the protocol's ground truth also ends a trajectory there).
 //
 // Streaming: an ended trajectory waits max_gap + 2 frames for a continuation
 // (a new piece is judged at its second frame), then goes out. Memory is
@@ -57,6 +62,10 @@ class TrackBridger {
 
  private:
   Eigen::Vector4d Position(const TrackPoint& point) const;
+  // The points filling the gap between `end` (after `before_end`) and `first`
+  // (before `second`); false when one of them lies outside an image.
+  bool Fill(const TrackPoint& before_end, const TrackPoint& end, const TrackPoint& first,
+            const TrackPoint& second, std::vector<TrackPoint>* filled) const;
   double Distance(const Eigen::Vector4d& a, const Eigen::Vector4d& b) const;
 
   BridgeSettings settings_;

@@ -42,6 +42,27 @@ BridgeSettings Settings(int max_gap, double gate) {
   return settings;
 }
 
+TEST(TrackBridgerTest, DoesNotFillAGapWhereTheObjectLeftAnImage) {
+  // Left image x = 100 (0.01 (t - 5)^2 - 0.01) + shift px: 0 at frames 4 and
+  // 6, and at the missing frame 5 the interpolation gives -1.5 px, past the
+  // image's left edge at -0.5 (the object left the view), unless shifted in.
+  const Eigen::Vector3d velocity(-0.1, 0, 0.01), acceleration(0.02, 0, 0);
+  for (const double shift : {0.0, 5.0}) {
+    const Eigen::Vector3d start(0.24 + shift / 100, 0.2, 0.3);
+    BridgeSettings settings = Settings(2, 0.05);
+    settings.left_width = settings.right_width = 800;
+    settings.left_height = settings.right_height = 800;
+    BridgeRun run(settings);
+    run.bridger.Ended(Piece(0, 4, start, velocity, acceleration));
+    run.bridger.Advance(5);
+    std::vector<TrackPoint> born = Piece(6, 7, start, velocity, acceleration);
+    const bool inside = shift > 0;
+    ASSERT_EQ(run.bridger.Continue(&born), inside) << "shift " << shift;
+    EXPECT_EQ(run.bridger.Bridges(), inside ? 1 : 0);
+    if (inside) EXPECT_NEAR(born[5].left.x(), shift - 1.5, 1e-9);
+  }
+}
+
 TEST(TrackBridgerTest, JoinsAcrossAGapAndInterpolatesIt) {
   // x = 0.02 t + 0.001 t^2: frames 5 and 6 are missing.
   const Eigen::Vector3d start(0.1, 0.2, 0.3), velocity(0.02, 0, 0.01), acceleration(0.002, 0, 0);
