@@ -15,6 +15,9 @@ constexpr double kMinGain = 1e-9;
 // Pairings tried per absent object near its neighbour, nearest first.
 constexpr int kMaxFillCandidates = 4;
 
+// Journal marker of a tail swap; the entry before it is {frame, a, b}.
+constexpr int64_t kTailSwapRecord = -2;
+
 enum KineticState : uint8_t { kInactive = 0, kSwitching = 1, kContinuing = 2 };
 
 }  // namespace
@@ -274,7 +277,6 @@ void LocalRefiner::Revert(const Change* changes, size_t count, const std::vector
   }
 }
 
-// Undoes the moves journaled after `mark`, newest first.
 void LocalRefiner::AcceptCompoundMove(double gain) {
   ++accepted_moves_;
   cost_reduction_ += gain;
@@ -285,8 +287,19 @@ void LocalRefiner::AcceptCompoundMove(double gain) {
   }
 }
 
+// Undoes the moves journaled after `mark`, newest first.
 void LocalRefiner::Rollback(size_t mark) {
   while (journal_.size() > mark) {
+    if (journal_.back().frame == kTailSwapRecord) {
+      journal_.pop_back();
+      const Change swap = journal_.back();
+      journal_.pop_back();
+      ExchangeTails(swap.frame, swap.slot, swap.pairing);
+      --accepted_moves_;
+      cost_reduction_ -= journal_gain_.back();
+      journal_gain_.pop_back();
+      continue;
+    }
     const size_t count = static_cast<size_t>(journal_.back().pairing);
     journal_.pop_back();
     std::vector<Change> changes(journal_.end() - count, journal_.end());
@@ -325,6 +338,54 @@ void LocalRefiner::SwapTails(int64_t frame, int a, int b) {
     std::swap(state->kinetic_state[a], state->kinetic_state[b]);
     std::swap(state->deviation[a], state->deviation[b]);
   }
+}
+
+// Slots a and b exchange everything from `frame` on, with the optimizer
+// slots that feed them.
+bool LocalRefiner::ExchangeTails(int64_t frame, int a, int b) {
+  SwapTails(frame, a, b);
+  std::swap(source_of_[a], source_of_[b]);
+  bool ok = true;
+  for (int64_t f = frame; f <= frame + 1; ++f) {
+    ok = RefreshKinetic(f, a) && ok;
+    ok = RefreshKinetic(f, b) && ok;
+  }
+  return ok;
+}
+
+// During a birth extension: slot g, just extended to `frame`, continues the
+// track of a slot that ends at frame - 1 next to it (nearest prediction),
+// journaled; false when there is none.
+bool LocalRefiner::LinkExtendedBirth(int64_t frame, int g) {
+  const FrameState* state = At(frame);
+  const FrameState* previous = At(frame - 1);
+  if (previous == nullptr || frame - 1 < next_emit_ || !state->has_previous) return false;
+  const KineticPosition& position = state->index->position(state->slots[g]);
+  int best = -1;
+  double best_distance = parameters_.kinetic_threshold;
+  for (int u = 0; u < num_slots_; ++u) {
+    if (u == g || previous->slots[u] == kDummy || state->slots[u] != kDummy) continue;
+    KineticPosition predicted;
+    if (!Predict(frame, u, &predicted)) continue;
+    const double distance = KineticDistance(parameters_.model, position, predicted);
+    if (distance <= best_distance) {
+      best_distance = distance;
+      best = u;
+    }
+  }
+  if (best < 0) return false;
+  const double before = RangeTotal(frame, frame + 1);
+  if (!ExchangeTails(frame, best, g)) {
+    ExchangeTails(frame, best, g);
+    return false;
+  }
+  const double gain = before - RangeTotal(frame, frame + 1);
+  ++accepted_moves_;
+  cost_reduction_ += gain;
+  journal_.push_back({frame, best, g});
+  journal_.push_back({kTailSwapRecord, 0, 0});
+  journal_gain_.push_back(gain);
+  return true;
 }
 
 // A tail swap alone, or with the point moves of both objects at frame - 1
@@ -483,6 +544,8 @@ bool LocalRefiner::ExtendBirth(int64_t frame, int s) {
       if (BirthStep(f, group[i], &group, &shortened)) extended.push_back(group[i]);
     }
     if (extended.empty()) break;
+    // An extended birth next to the end of another track continues it.
+    for (int g : extended) LinkExtendedBirth(f, g);
     total += RangeTotal(f, f + 2) - before;
     if (total < best - kMinGain) {
       best = total;

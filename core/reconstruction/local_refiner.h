@@ -40,10 +40,12 @@ struct RefinerSettings {
 //   - birth extension: a track is extended back, frame by frame, to the
 //     pairings its motion predicts, the tracks holding those pairings' blobs
 //     are shortened (cut, if they go on), and births next to the blobs this
-//     frees are extended with it; the number of frames that lowers the total
-//     most is kept (the first frames' epipolar-only ambiguities: two ghosts
-//     holding two objects' crossed blobs until the true tracks are born,
-//     which pays only when the ghosts are removed whole).
+//     frees are extended with it; an extended birth next to the end of
+//     another track continues that track; the number of frames that lowers
+//     the total most is kept (the first frames' epipolar-only ambiguities:
+//     two ghosts holding two objects' crossed blobs until the true tracks
+//     are born, which pays only when the ghosts are removed whole; and two
+//     tracks that end on each other's blobs and are born again).
 // Later frames keep arriving in the optimizer's slot numbering; a slot
 // permutation carries the tail swaps over to them. Frames are emitted in
 // order, each once no move can change it any more, so memory stays bounded
@@ -108,6 +110,8 @@ class LocalRefiner {
   bool ExtendBirth(int64_t frame, int slot);
   bool BirthStep(int64_t frame, int slot, std::vector<int>* group, std::vector<int>* shortened);
   void SwapTails(int64_t frame, int a, int b);
+  bool ExchangeTails(int64_t frame, int a, int b);
+  bool LinkExtendedBirth(int64_t frame, int slot);
   bool TryTailSwap(int64_t frame, int a, int b);
   void RefineFrame(int64_t frame, bool swaps, bool points);
   void PointMoves(int64_t frame);

@@ -338,6 +338,42 @@ TEST(LocalRefinerTest, CutsAGhostThatOutlivesTheBirthOfTheTrueTracks) {
   EXPECT_NEAR(run.reduction, before - after, 1e-9);
 }
 
+TEST(LocalRefinerTest, JoinsTracksAcrossCrossedGhostEnds) {
+  // A and B take each other's right blobs at frames 5 to 7 (the crossed
+  // pairings zig-zag), end there, and are born again at frame 8 in new slots:
+  // the births are extended back over the crossed ends and continue A and B.
+  std::vector<std::shared_ptr<const FramePairings>> frames;
+  std::vector<SlotPairings> input;
+  for (int t = 0; t < 16; ++t) {
+    FrameSpec spec;
+    const Eigen::Vector3d a(0.05 * t, 0, 0), b(0.05 * t, 0.1, 0);
+    const double zig = 0.01 * (t % 2);
+    spec.points = {a, b};
+    spec.pairs = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
+    spec.pair_points = {a, b, Eigen::Vector3d(0.05 * t, 0.03 + zig, 0.03),
+                        Eigen::Vector3d(0.05 * t, 0.07 - zig, -0.03)};
+    frames.push_back(MakeFrame(t, spec));
+    const FramePairings& frame = *frames.back();
+    if (t < 5) {
+      input.push_back(SlotsOf(frame, {{0, 0}, {1, 1}, kAbsent, kAbsent}));
+    } else if (t < 8) {
+      input.push_back(SlotsOf(frame, {{0, 1}, {1, 0}, kAbsent, kAbsent}));
+    } else {
+      input.push_back(SlotsOf(frame, {kAbsent, kAbsent, {0, 0}, {1, 1}}));
+    }
+  }
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}, kAbsent, kAbsent}))
+        << "frame " << t;
+  }
+  const double before = TotalCost(TestParameters(), frames, input);
+  const double after = TotalCost(TestParameters(), frames, run.emitted);
+  EXPECT_LT(after, before);
+  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+}
+
 TEST(LocalRefinerTest, AccountsExactlyAndNeverRaisesTheCost) {
   // Random swarms with ghost pairings and a perturbed truth as input: the
   // cost removed must equal the cost difference computed by cost_terms.
