@@ -393,38 +393,30 @@ bool LocalRefiner::LinkExtendedBirth(int64_t frame, int g) {
 // identities and blobs at once).
 bool LocalRefiner::TryTailSwap(int64_t frame, int a, int b) {
   const double before = RangeTotal(frame - 1, frame + 2);
-  SwapTails(frame, a, b);
-  bool ok = true;
-  for (int64_t f = frame; f <= frame + 1; ++f) {
-    ok = RefreshKinetic(f, a) && ok;
-    ok = RefreshKinetic(f, b) && ok;
-  }
-  if (ok) {
-    const double swapped = RangeTotal(frame - 1, frame + 2);
+  if (ExchangeTails(frame, a, b)) {
+    const double swap_gain = before - RangeTotal(frame - 1, frame + 2);
     const size_t mark = journal_.size();
+    const size_t gain_mark = journal_gain_.size();
     const bool was_journaling = journaling_;
     journaling_ = true;
-    if (!(swapped < before - kMinGain)) {
+    if (!(swap_gain > kMinGain)) {
       for (int64_t f = frame - 1; f <= std::min(frame, point_limit_); ++f) {
         if (f < next_emit_) continue;
         SlotMoves(f, a);
         SlotMoves(f, b);
       }
     }
-    const double after = RangeTotal(frame - 1, frame + 2);
     journaling_ = was_journaling;
-    if (after < before - kMinGain) {
-      std::swap(source_of_[a], source_of_[b]);
-      AcceptCompoundMove(before - swapped);
+    // The point moves may change frames beyond the swap's: their own gains count.
+    double gain = swap_gain;
+    for (size_t i = gain_mark; i < journal_gain_.size(); ++i) gain += journal_gain_[i];
+    if (gain > kMinGain) {
+      AcceptCompoundMove(swap_gain);
       return true;
     }
     Rollback(mark);
   }
-  SwapTails(frame, a, b);
-  for (int64_t f = frame; f <= frame + 1; ++f) {
-    RefreshKinetic(f, a);
-    RefreshKinetic(f, b);
-  }
+  ExchangeTails(frame, a, b);
   return false;
 }
 
@@ -562,7 +554,8 @@ bool LocalRefiner::ExtendBirth(int64_t frame, int s) {
   Rollback(best_mark);
   journaling_ = was_journaling;
   if (best_mark == mark) return false;
-  AcceptCompoundMove(0.0);  // the steps counted their own gains
+  // The steps counted their own gains; inside a compound move that one counts.
+  if (!was_journaling) AcceptCompoundMove(0.0);
   return true;
 }
 
@@ -572,6 +565,7 @@ bool LocalRefiner::ExtendBirth(int64_t frame, int s) {
 // shortened; births at frame + 1 next to the blobs this frees join `group`.
 bool LocalRefiner::BirthStep(int64_t frame, int g, std::vector<int>* group,
                              std::vector<int>* shortened) {
+  ST_CHECK(journaling_, "birth steps are rolled back through the journal");
   FrameState* state = At(frame);
   const FrameState* next = At(frame + 1);
   if (state == nullptr || next == nullptr || state->slots[g] != kDummy ||

@@ -126,11 +126,13 @@ class LocalRefiner {
   int64_t next_emit_ = 0;                           // oldest frame not emitted yet
   int64_t pushed_ = 0;                              // frames pushed so far
   int num_slots_ = 0;
-  std::vector<int> source_of_;        // optimizer slot that feeds each of our slots
-  int64_t point_limit_ = 0;           // newest frame point moves may change
-  bool journaling_ = false;           // record accepted moves (inside a compound move)
-  std::vector<Change> journal_;       // per move: its slots' previous pairings, then a count
-  std::vector<double> journal_gain_;  // per journaled move: the cost it removed
+  std::vector<int> source_of_;  // optimizer slot that feeds each of our slots
+  int64_t point_limit_ = 0;     // newest frame point moves may change
+  bool journaling_ = false;     // record accepted moves (inside a compound move)
+  // Per move: its slots' previous pairings, then {-1, 0, count}; per tail
+  // swap: {frame, a, b}, then {kTailSwapRecord, 0, 0}.
+  std::vector<Change> journal_;
+  std::vector<double> journal_gain_;          // per journaled move: the cost it removed
   std::vector<std::pair<double, int>> near_;  // scratch: fill candidates
   std::vector<int32_t> old_scratch_;          // scratch: pairings before a move
   std::vector<Change> exchange_scratch_;      // scratch: a view exchange's changes

@@ -79,10 +79,12 @@ CostParameters TestParameters() {
   return parameters;
 }
 
-// Sum of Delta E over a configuration sequence, by cost_terms.
+// Sum of Delta E over a configuration sequence, by cost_terms; with
+// `feasible`, whether every gate holds (else each frame must keep them).
 double TotalCost(const CostParameters& parameters,
                  const std::vector<std::shared_ptr<const FramePairings>>& frames,
-                 const std::vector<SlotPairings>& slots) {
+                 const std::vector<SlotPairings>& slots, bool* feasible = nullptr) {
+  if (feasible != nullptr) *feasible = true;
   double total = 0;
   for (size_t t = 0; t < frames.size(); ++t) {
     ConfigurationHistory history;
@@ -92,7 +94,11 @@ double TotalCost(const CostParameters& parameters,
       history.before_previous_slots = &slots[t - 2];
     }
     const FrameCost cost = EvaluateFrameCost(parameters, *frames[t], slots[t], history);
-    EXPECT_TRUE(cost.feasible) << "frame " << t;
+    if (feasible != nullptr) {
+      *feasible = *feasible && cost.feasible;
+    } else {
+      EXPECT_TRUE(cost.feasible) << "frame " << t;
+    }
     total += cost.total;
   }
   return total;
@@ -431,6 +437,134 @@ TEST(LocalRefinerTest, AccountsExactlyAndNeverRaisesTheCost) {
     moves += run.moves;
   }
   EXPECT_GT(moves, 10);
+}
+
+// Random swarms whose input has the mistakes the moves undo (ghost pairings,
+// gaps, identity swaps, splits into new slots, late births after a ghost,
+// blob exchanges in one view over a few frames), refined with several
+// settings: the output keeps every gate, never costs more than the input,
+// and the cost removed equals the difference computed by cost_terms.
+void ExpectExactAccounting(KineticModel model, uint32_t seed, int trials) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto pairing_of = [](const FramePairings& frame, int left, int right) {
+    for (size_t k = 0; k < frame.pairings.size(); ++k) {
+      if (frame.pairings[k].left == left && frame.pairings[k].right == right) {
+        return static_cast<int32_t>(k);
+      }
+    }
+    return kDummy;
+  };
+  CostParameters parameters = TestParameters();
+  parameters.model = model;
+  int done = 0;
+  for (int attempt = 0; attempt < 50 * trials && done < trials; ++attempt) {
+    const int objects = 6 + attempt % 4, length = 24;
+    const double box = 0.25 + 0.1 * (attempt % 3);
+    std::vector<Eigen::Vector3d> position(objects), velocity(objects), acceleration(objects);
+    for (int i = 0; i < objects; ++i) {
+      position[i] = box * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      velocity[i] = 0.03 * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+      acceleration[i] = 0.002 * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+    }
+    std::vector<std::shared_ptr<const FramePairings>> frames;
+    for (int t = 0; t < length; ++t) {
+      FrameSpec spec;
+      for (int i = 0; i < objects; ++i) {
+        spec.points.push_back(position[i] + t * velocity[i] + 0.5 * t * t * acceleration[i]);
+      }
+      for (int l = 0; l < objects; ++l) {
+        for (int r = 0; r < objects; ++r) {
+          if (l != r && (spec.points[l] - spec.points[r]).norm() > 0.2) continue;
+          spec.pairs.push_back({l, r});
+          const double w = l == r ? 0.0 : 0.1 + 0.3 * unit(rng);
+          spec.pair_points.push_back(spec.points[l] + w * (spec.points[r] - spec.points[l]));
+        }
+      }
+      frames.push_back(MakeFrame(t, spec));
+    }
+    const int num_slots = objects + 4;  // spare slots for splits and ghosts
+    std::vector<SlotPairings> input(length, SlotPairings(num_slots, kDummy));
+    for (int t = 0; t < length; ++t) {
+      for (int i = 0; i < objects; ++i) input[t][i] = pairing_of(*frames[t], i, i);
+    }
+    int spare = objects;
+    for (int k = 2 + static_cast<int>(unit(rng) * 6); k > 0; --k) {
+      const int kind = static_cast<int>(unit(rng) * 6);
+      const int i = static_cast<int>(unit(rng) * objects);
+      const int t0 = 1 + static_cast<int>(unit(rng) * (length - 4));
+      int j = -1;  // an object close to i at t0
+      for (int o = 0; o < objects; ++o) {
+        if (o != i && pairing_of(*frames[t0], i, o) != kDummy &&
+            pairing_of(*frames[t0], o, i) != kDummy) {
+          j = o;
+        }
+      }
+      if (kind == 0) {  // a ghost pairing at one frame
+        for (int o = 0; o < objects; ++o) {
+          const int32_t q = pairing_of(*frames[t0], i, o);
+          if (o != i && q != kDummy && unit(rng) < 0.5) input[t0][i] = q;
+        }
+      } else if (kind == 1) {  // a gap
+        input[t0][i] = kDummy;
+      } else if (kind == 2 && j >= 0) {  // an identity swap from t0 on
+        for (int t = t0; t < length; ++t) std::swap(input[t][i], input[t][j]);
+      } else if (kind == 3 && spare < num_slots) {  // a split into another slot
+        const int s = spare++;
+        for (int t = t0; t < length; ++t) std::swap(input[t][i], input[t][s]);
+      } else if (kind == 4 && spare < num_slots) {  // a late birth after a ghost
+        const int s = spare++;
+        for (int t = 0, birth = 2 + static_cast<int>(unit(rng) * 5); t < birth; ++t) {
+          for (int o = 0; o < objects; ++o) {
+            const int32_t q = pairing_of(*frames[t], i, o);
+            if (o != i && q != kDummy) input[t][s] = q;
+          }
+          input[t][i] = kDummy;
+        }
+      } else if (kind == 5 && j >= 0) {  // a blob exchange in one view over a few frames
+        for (int t = t0, end = std::min(length, t0 + 1 + static_cast<int>(unit(rng) * 4)); t < end;
+             ++t) {
+          const int32_t a = pairing_of(*frames[t], i, j), b = pairing_of(*frames[t], j, i);
+          if (a == kDummy || b == kDummy || input[t][i] == kDummy || input[t][j] == kDummy) break;
+          input[t][i] = a;
+          input[t][j] = b;
+        }
+      }
+    }
+    bool feasible = true;
+    const double before = TotalCost(parameters, frames, input, &feasible);
+    if (!feasible) continue;
+    ++done;
+    RefinerSettings settings;
+    if (attempt % 4 == 1) settings.depth = 2, settings.hold = 0;
+    if (attempt % 4 == 2) settings.depth = 5, settings.hold = 3;
+    if (attempt % 4 == 3) settings.blob_sharing = BlobSharing::kNone;
+    std::vector<SlotPairings> emitted;
+    LocalRefiner refiner(
+        parameters, settings,
+        [&](const FramePairings&, const SlotPairings& slots) { emitted.push_back(slots); });
+    for (int t = 0; t < length; ++t) refiner.Push(frames[t], input[t]);
+    refiner.Finish();
+    ASSERT_EQ(emitted.size(), frames.size());
+    for (SlotPairings& slots : emitted) slots.resize(num_slots, kDummy);
+    bool kept = true;
+    const double after = TotalCost(parameters, frames, emitted, &kept);
+    EXPECT_TRUE(kept) << "attempt " << attempt;
+    EXPECT_LE(after, before + 1e-9) << "attempt " << attempt;
+    EXPECT_NEAR(refiner.CostReduction(), before - after, 1e-9) << "attempt " << attempt;
+  }
+  EXPECT_EQ(done, trials);
+}
+
+// Seed 26 hits both ways a tail swap's nested moves once broke the exact
+// accounting (an optimizer-slot mapping swapped in the wrong order, and
+// moves reaching beyond the frames the swap was judged on).
+TEST(LocalRefinerTest, RandomMistakesAreUndoneWithExactAccountingSmoothMotion) {
+  ExpectExactAccounting(KineticModel::kSmoothMotion, 26, 20);
+}
+
+TEST(LocalRefinerTest, RandomMistakesAreUndoneWithExactAccountingNearestNeighbour) {
+  ExpectExactAccounting(KineticModel::kNearestNeighbor, 26, 20);
 }
 
 TEST(LocalRefinerTest, SharingRuleIsKept) {
