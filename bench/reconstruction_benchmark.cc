@@ -35,13 +35,19 @@ ReconstructionOptions BenchmarkOptions() {
                                             {"price", &options.sharing_price},
                                             {"bgate", &options.bridge_gate_ratio},
                                             {"merged_margin", &options.merged_epipolar_margin_px}};
-  std::map<std::string, int*> ints = {
-      {"K", &options.num_assignments},     {"Kp", &options.num_recompositions},
-      {"Kt", &options.num_configurations}, {"K0", &options.num_initial_assignments},
-      {"L", &options.commit_delay},        {"threads", &options.num_threads},
-      {"N", &options.num_slots},           {"rounds", &options.pricing_rounds},
-      {"depth", &options.refine_depth},    {"hold", &options.refine_hold},
-      {"gap", &options.bridge_max_gap},    {"bmin", &options.bridge_min_length}};
+  std::map<std::string, int*> ints = {{"K", &options.num_assignments},
+                                      {"Kp", &options.num_recompositions},
+                                      {"Kt", &options.num_configurations},
+                                      {"K0", &options.num_initial_assignments},
+                                      {"L", &options.commit_delay},
+                                      {"threads", &options.num_threads},
+                                      {"N", &options.num_slots},
+                                      {"rounds", &options.pricing_rounds},
+                                      {"depth", &options.refine_depth},
+                                      {"hold", &options.refine_hold},
+                                      {"gap", &options.bridge_max_gap},
+                                      {"bmin", &options.bridge_min_length},
+                                      {"rev", &options.reverse_start_frames}};
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {

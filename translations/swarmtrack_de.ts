@@ -3002,6 +3002,16 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>Backward start (frames)</source>
+        <translation>Rückwärtsstart (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first frame&apos;s left-right matches are chosen by solving this many frames backwards in time, so that the objects&apos; motion decides them and not only the epipolar lines. 0 = the paper&apos;s start (the best epipolar matches).</source>
+        <translation>Die Links-rechts-Zuordnungen des ersten Frames werden gewählt, indem so viele Frames rückwärts in der Zeit gelöst werden, sodass die Bewegung der Objekte sie bestimmt und nicht nur die Epipolarlinien. 0 = der Start des Artikels (die besten epipolaren Zuordnungen).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Decision delay (frames)</source>
         <translation>Entscheidungsverzögerung (Frames)</translation>
     </message>

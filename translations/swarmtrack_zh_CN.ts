@@ -2990,6 +2990,16 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>Backward start (frames)</source>
+        <translation>反向起始（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first frame&apos;s left-right matches are chosen by solving this many frames backwards in time, so that the objects&apos; motion decides them and not only the epipolar lines. 0 = the paper&apos;s start (the best epipolar matches).</source>
+        <translation>通过按时间倒序求解这么多帧来选择第一帧的左右匹配，使其由目标的运动而不仅由极线决定。0 = 论文中的起始方式（最佳极线匹配）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Decision delay (frames)</source>
         <translation>决策延迟（帧）</translation>
     </message>

@@ -118,6 +118,11 @@ ReconstructionOptionsPanel::ReconstructionOptionsPanel(Document* document, QWidg
   f->addInt("num_initial_assignments", tr("Hypotheses at the first frame"),
             tr("How many left-right pairings are tried at the first frame."),
             &o.num_initial_assignments);
+  f->addInt("reverse_start_frames", tr("Backward start (frames)"),
+            tr("The first frame's left-right matches are chosen by solving this many frames "
+               "backwards in time, so that the objects' motion decides them and not only the "
+               "epipolar lines. 0 = the paper's start (the best epipolar matches)."),
+            &o.reverse_start_frames);
   f->addInt("commit_delay", tr("Decision delay (frames)"),
             tr("A frame is decided at the latest this many frames later (L); earlier when all "
                "hypotheses agree. Longer delays fix more mistakes and use more memory."),
@@ -237,6 +242,7 @@ void ReconstructionOptionsPanel::updateEnabled() {
                           "num_recompositions",
                           "num_configurations",
                           "num_initial_assignments",
+                          "reverse_start_frames",
                           "commit_delay",
                           "refine_depth",
                           "refine_hold",

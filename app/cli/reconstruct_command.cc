@@ -122,6 +122,9 @@ int RunReconstructCommand(int argc, char** argv) {
   args.Add("--configurations", &options.num_configurations, "K~",
            "K~: configurations kept per frame");
   args.Add("--initial-assignments", &options.num_initial_assignments, "K", "K at the first frame");
+  args.Add("--reverse-start", &options.reverse_start_frames, "N",
+           "the first frame's pairings come from solving the first N frames backwards; "
+           "0 = the paper's start (best epipolar assignments)");
   args.Add("--commit-delay", &options.commit_delay, "L",
            "L: frames after which a frame is committed at the latest");
   args.AddChoice("--blob-sharing", &sharing, {"any", "merged", "none"},

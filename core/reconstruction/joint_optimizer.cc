@@ -204,6 +204,11 @@ void JointOptimizer::AddFrame(FramePairings frame_in) {
   CommitReadyFrames();
 }
 
+void JointOptimizer::SeedFirstFrame(SlotPairings slots) {
+  ST_CHECK(current_frame_ < 0, "the first frame is seeded before it is added");
+  seed_ = std::move(slots);
+}
+
 void JointOptimizer::Finish() {
   if (beam_.empty()) return;
   std::vector<std::shared_ptr<ConfigurationNode>> chain;
@@ -239,13 +244,30 @@ void JointOptimizer::StartFirstFrame(const std::shared_ptr<const FramePairings>&
   const BlobProblem blob = MakeBlobProblem(*frame, none_left, none_right, [&](const Pairing& p) {
     return parameters_.alpha * p.cost - cover_gain;
   });
-  std::vector<Assignment> assignments;
-  if (blob.row_left.empty()) {
-    assignments.push_back(Assignment{0.0, {}});
-  } else {
-    assignments = ThreadSolver().Rank(blob.problem, settings_.num_initial_assignments);
-  }
   std::vector<Child> children;
+  if (!seed_.empty()) {
+    Child child;
+    child.slots = std::move(seed_);
+    seed_.clear();
+    if (static_cast<int>(child.slots.size()) < num_slots_) child.slots.resize(num_slots_, kDummy);
+    for (int32_t p : child.slots) {
+      ST_CHECK(p == kDummy || (p >= 0 && p < static_cast<int32_t>(frame->pairings.size())),
+               "a seed names pairings of the first frame");
+    }
+    const FrameCost cost = EvaluateFrameCost(parameters_, *frame, child.slots, {});
+    if (cost.feasible) {
+      child.cost = cost.total;
+      children.push_back(std::move(child));
+    }
+  }
+  std::vector<Assignment> assignments;
+  if (children.empty()) {
+    if (blob.row_left.empty()) {
+      assignments.push_back(Assignment{0.0, {}});
+    } else {
+      assignments = ThreadSolver().Rank(blob.problem, settings_.num_initial_assignments);
+    }
+  }
   for (size_t k = 0; k < assignments.size(); ++k) {
     Child child;
     child.order = static_cast<int>(k);

@@ -64,6 +64,10 @@ class JointOptimizer {
 
   // Solves the next frame (frames must be consecutive).
   void AddFrame(FramePairings frame);
+  // The first frame starts from `slots` (pairing indices of that frame)
+  // instead of the K best epipolar assignments, unless they break a gate.
+  // Call before the first AddFrame.
+  void SeedFirstFrame(SlotPairings slots);
   // Commits every remaining frame along the best configuration.
   void Finish();
 
@@ -99,6 +103,7 @@ class JointOptimizer {
   std::vector<std::shared_ptr<ConfigurationNode>> beam_;  // sorted by cost, best first
   int64_t peak_live_nodes_ = 0;
   int64_t forced_commits_ = 0;
+  SlotPairings seed_;  // SeedFirstFrame's configuration, empty when none
 };
 
 }  // namespace swarmtrack

@@ -41,6 +41,40 @@ int EstimateSlots(const ReconstructionOptions& options, const std::vector<FrameP
          options.slot_margin;
 }
 
+// The configuration at the first frame found by solving the first `frames`
+// frames backwards in time: there the first frame is the last one, reached
+// with the objects' motion known, while forwards it has only epipolar
+// distances to go by (two objects near one epipolar line pair crosswise).
+SlotPairings ReverseStartConfiguration(const ReconstructionOptions& options,
+                                       const CostParameters& parameters,
+                                       const std::vector<FramePairings>& window, int frames) {
+  frames = std::min(frames, static_cast<int>(window.size()));
+  const int64_t first_frame = frames - 1;  // the first frame, last in reverse
+  SlotPairings first_frame_slots;
+  const auto keep = [&](const FramePairings& frame, const SlotPairings& slots) {
+    if (frame.frame == first_frame) first_frame_slots = slots;
+  };
+  LocalRefiner refiner(parameters, RefinerSettings::FromOptions(options), keep);
+  const bool refine = options.refine_depth > 0;
+  JointOptimizer optimizer(
+      parameters, OptimizerSettings::FromOptions(options, EstimateSlots(options, window)),
+      [&](const std::shared_ptr<const FramePairings>& frame, const SlotPairings& slots) {
+        if (refine) {
+          refiner.Push(frame, slots);
+        } else {
+          keep(*frame, slots);
+        }
+      });
+  for (int k = 0; k < frames; ++k) {
+    FramePairings reversed = window[frames - 1 - k];
+    reversed.frame = k;
+    optimizer.AddFrame(std::move(reversed));
+  }
+  optimizer.Finish();
+  refiner.Finish();
+  return first_frame_slots;
+}
+
 }  // namespace
 
 std::optional<double> MeanNearestPairingDistance(KineticModel model,
@@ -180,6 +214,11 @@ void ReconstructionController::RunFrames() {
       cost_parameters, RefinerSettings::FromOptions(options_),
       [this](const FramePairings& frame, const SlotPairings& slots) { EmitFrame(frame, slots); });
   const bool refine = options_.refine_depth > 0;
+  SlotPairings start_slots;
+  if (options_.reverse_start_frames > 1 && window.size() >= 2) {
+    start_slots =
+        ReverseStartConfiguration(options_, cost_parameters, window, options_.reverse_start_frames);
+  }
   JointOptimizer optimizer(
       cost_parameters, OptimizerSettings::FromOptions(options_, EstimateSlots(options_, window)),
       [&](const std::shared_ptr<const FramePairings>& frame, const SlotPairings& slots) {
@@ -190,6 +229,7 @@ void ReconstructionController::RunFrames() {
         }
       });
 
+  if (!start_slots.empty()) optimizer.SeedFirstFrame(start_slots);
   const auto solve = [&](FramePairings frame) {
     const Clock::time_point frame_start = Clock::now();
     stats_.pairings += static_cast<int64_t>(frame.pairings.size());

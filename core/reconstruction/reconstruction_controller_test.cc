@@ -151,6 +151,47 @@ TEST(ReconstructionControllerTest, ThirtyObjectsPaperProtocol) {
   EXPECT_GE(pr, 0.95);
 }
 
+// Points of the first frame within kappa of an object there.
+int CorrectFirstFramePoints(const TrackSet& truth, const TrackSet& tracks) {
+  std::vector<Eigen::Vector3d> objects;
+  for (const Track& track : truth.tracks()) {
+    if (!track.points.empty() && track.points.front().frame == 0) {
+      objects.push_back(track.points.front().position);
+    }
+  }
+  int correct = 0;
+  for (const Track& track : tracks.tracks()) {
+    if (track.points.empty() || track.points.front().frame != 0) continue;
+    for (const Eigen::Vector3d& object : objects) {
+      if ((track.points.front().position - object).norm() < EvaluationOptions().kappa) {
+        ++correct;
+        break;
+      }
+    }
+  }
+  return correct;
+}
+
+TEST(ReconstructionControllerTest, BackwardStartFindsTheFirstFramesPairings) {
+  // 100 objects: at the first frame, pairs of objects near one epipolar line
+  // pair crosswise about as cheaply as correctly. Solving the first frames
+  // backwards reaches the first frame with their motion known.
+  int backward = 0, paper = 0, objects = 0;
+  for (int64_t seed : {1, 3}) {
+    const SimulationResult sim = ProtocolScenario(100, 20, seed);
+    for (const Track& track : sim.truth.tracks()) objects += track.points.front().frame == 0;
+    ReconstructionOptions options;
+    ASSERT_GT(options.reverse_start_frames, 1);
+    backward += CorrectFirstFramePoints(sim.truth,
+                                        Reconstruct(sim.left, sim.right, sim.rig, options).tracks);
+    options.reverse_start_frames = 0;
+    paper += CorrectFirstFramePoints(sim.truth,
+                                     Reconstruct(sim.left, sim.right, sim.rig, options).tracks);
+  }
+  EXPECT_GE(backward, 0.98 * objects) << "paper's start: " << paper << " of " << objects;
+  EXPECT_LT(paper, backward);
+}
+
 TEST(ReconstructionControllerTest, WeakCalibrationWithImageSmoothMotionGives2DTracks) {
   const SimulationResult sim = ProtocolScenario(30, 60, 7);
   StereoRig weak;

@@ -111,6 +111,7 @@ std::vector<std::string> ReconstructionOptions::Validate() const {
   RequireRange(num_recompositions, 1, kMaxRanked, "num_recompositions", &problems);
   RequireRange(num_configurations, 1, kMaxRanked, "num_configurations", &problems);
   RequireRange(num_initial_assignments, 1, kMaxRanked, "num_initial_assignments", &problems);
+  RequireRange(reverse_start_frames, 0, 100000, "reverse_start_frames", &problems);
   RequireRange(commit_delay, 1, 100000, "commit_delay", &problems);
   RequireRange(refine_depth, 0, 1000, "refine_depth", &problems);
   RequireRange(refine_hold, 0, 1000, "refine_hold", &problems);

@@ -73,6 +73,11 @@ struct ReconstructionOptions {
   int num_configurations = 20;
   // K at the initial frame (left-right assignments).
   int num_initial_assignments = 40;
+  // The first frame's configuration is the one found by solving the first
+  // this many frames backwards in time, where the first frame comes last,
+  // with the objects' motion known (at most estimation_frames are used).
+  // 0 or 1 = the paper's start: the K best assignments by epipolar cost.
+  int reverse_start_frames = 20;
   // L: a frame is committed at the latest this many frames after it was
   // solved (N-scan pruning); earlier when all configurations agree on it.
   int commit_delay = 10;

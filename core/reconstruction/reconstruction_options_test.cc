@@ -37,6 +37,7 @@ TEST(ReconstructionOptionsTest, EachOutOfRangeValueIsRefusedByName) {
       {"num_configurations", [](O& o) { o.num_configurations = 0; }},
       {"num_configurations", [](O& o) { o.num_configurations = 1000000; }},
       {"num_initial_assignments", [](O& o) { o.num_initial_assignments = 0; }},
+      {"reverse_start_frames", [](O& o) { o.reverse_start_frames = -1; }},
       {"commit_delay", [](O& o) { o.commit_delay = 0; }},
       {"refine_depth", [](O& o) { o.refine_depth = -1; }},
       {"refine_hold", [](O& o) { o.refine_hold = 1001; }},
