@@ -47,7 +47,8 @@ int EstimateSlots(const ReconstructionOptions& options, const std::vector<FrameP
 // distances to go by (two objects near one epipolar line pair crosswise).
 SlotPairings ReverseStartConfiguration(const ReconstructionOptions& options,
                                        const CostParameters& parameters,
-                                       const std::vector<FramePairings>& window, int frames) {
+                                       const std::vector<FramePairings>& window, int frames,
+                                       const StopToken& stop) {
   frames = std::min(frames, static_cast<int>(window.size()));
   const int64_t first_frame = frames - 1;  // the first frame, last in reverse
   SlotPairings first_frame_slots;
@@ -66,6 +67,7 @@ SlotPairings ReverseStartConfiguration(const ReconstructionOptions& options,
         }
       });
   for (int k = 0; k < frames; ++k) {
+    if (stop.StopRequested()) return {};  // the forward pass sees the stop too
     FramePairings reversed = window[frames - 1 - k];
     reversed.frame = k;
     optimizer.AddFrame(std::move(reversed));
@@ -216,8 +218,8 @@ void ReconstructionController::RunFrames() {
   const bool refine = options_.refine_depth > 0;
   SlotPairings start_slots;
   if (options_.reverse_start_frames > 1 && window.size() >= 2) {
-    start_slots =
-        ReverseStartConfiguration(options_, cost_parameters, window, options_.reverse_start_frames);
+    start_slots = ReverseStartConfiguration(options_, cost_parameters, window,
+                                            options_.reverse_start_frames, stop_);
   }
   JointOptimizer optimizer(
       cost_parameters, OptimizerSettings::FromOptions(options_, EstimateSlots(options_, window)),
