@@ -131,6 +131,23 @@ RefinedRun Refine(const std::vector<std::shared_ptr<const FramePairings>>& frame
   return run;
 }
 
+// Refines `input` and expects every frame to end up with the pairings of
+// `expected` (blob pairs per slot), a lower total cost, and the cost removed
+// equal to the cost_terms difference.
+void ExpectRefinedTo(const std::vector<std::shared_ptr<const FramePairings>>& frames,
+                     const std::vector<SlotPairings>& input,
+                     const std::vector<std::pair<int, int>>& expected) {
+  const RefinedRun run = Refine(frames, input, RefinerSettings());
+  ASSERT_EQ(run.emitted.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], expected)) << "frame " << t;
+  }
+  const double before = TotalCost(TestParameters(), frames, input);
+  const double after = TotalCost(TestParameters(), frames, run.emitted);
+  EXPECT_LT(after, before);
+  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+}
+
 TEST(LocalRefinerTest, UndoesAnIdentitySwapOfTwoCrossingObjects) {
   // A and B fly side by side 0.03 apart; the input swaps their slots from
   // frame 5 on, which the smooth-motion term pays at frames 5 and 6.
@@ -215,15 +232,7 @@ TEST(LocalRefinerTest, UndoesABlobExchangeInOneViewOverSeveralFrames) {
     input.push_back(t >= 5 && t <= 7 ? SlotsOf(*frames.back(), {{0, 1}, {1, 0}})
                                      : SlotsOf(*frames.back(), {{0, 0}, {1, 1}}));
   }
-  const RefinedRun run = Refine(frames, input, RefinerSettings());
-  ASSERT_EQ(run.emitted.size(), frames.size());
-  for (size_t t = 0; t < frames.size(); ++t) {
-    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}})) << "frame " << t;
-  }
-  const double before = TotalCost(TestParameters(), frames, input);
-  const double after = TotalCost(TestParameters(), frames, run.emitted);
-  EXPECT_LT(after, before);
-  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+  ExpectRefinedTo(frames, input, {{0, 0}, {1, 1}});
 }
 
 TEST(LocalRefinerTest, LinksATrackEndToTheBirthNextToIt) {
@@ -276,6 +285,22 @@ TEST(LocalRefinerTest, ExtendsBirthsBackOverCrossedGhosts) {
   EXPECT_NEAR(run.reduction, before - TotalCost(TestParameters(), frames, run.emitted), 1e-9);
 }
 
+// A (blob 0 in both views) and B (blob 1), far apart, moving in parallel;
+// with `ghosts`, also their crossed pairings (0, 1) and (1, 0), which move
+// as smoothly as they do.
+std::shared_ptr<const FramePairings> SmoothCrossedGhostFrame(int t, bool ghosts) {
+  FrameSpec spec;
+  spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.5, 0)};
+  spec.pairs = {{0, 0}, {1, 1}};
+  spec.pair_points = {spec.points[0], spec.points[1]};
+  if (ghosts) {
+    spec.pairs.insert(spec.pairs.end(), {{0, 1}, {1, 0}});
+    spec.pair_points.insert(spec.pair_points.end(), {Eigen::Vector3d(0.05 * t, 0.25, 0.3),
+                                                     Eigen::Vector3d(0.05 * t, 0.25, -0.3)});
+  }
+  return MakeFrame(t, spec);
+}
+
 TEST(LocalRefinerTest, RemovesSmoothCrossedGhostsWhole) {
   // As above, but the ghosts move as smoothly as A and B: moving one birth
   // back by one frame then costs what it saves, and only the extension over
@@ -283,29 +308,11 @@ TEST(LocalRefinerTest, RemovesSmoothCrossedGhostsWhole) {
   std::vector<std::shared_ptr<const FramePairings>> frames;
   std::vector<SlotPairings> input;
   for (int t = 0; t < 14; ++t) {
-    FrameSpec spec;
-    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.5, 0)};
-    spec.pairs = {{0, 0}, {1, 1}};
-    spec.pair_points = {spec.points[0], spec.points[1]};
-    if (t < 5) {
-      spec.pairs.insert(spec.pairs.end(), {{0, 1}, {1, 0}});
-      spec.pair_points.insert(spec.pair_points.end(), {Eigen::Vector3d(0.05 * t, 0.25, 0.3),
-                                                       Eigen::Vector3d(0.05 * t, 0.25, -0.3)});
-    }
-    frames.push_back(MakeFrame(t, spec));
+    frames.push_back(SmoothCrossedGhostFrame(t, t < 5));
     input.push_back(t < 4 ? SlotsOf(*frames.back(), {kAbsent, kAbsent, {0, 1}, {1, 0}})
                           : SlotsOf(*frames.back(), {{0, 0}, {1, 1}, kAbsent, kAbsent}));
   }
-  const RefinedRun run = Refine(frames, input, RefinerSettings());
-  ASSERT_EQ(run.emitted.size(), frames.size());
-  for (size_t t = 0; t < frames.size(); ++t) {
-    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}, kAbsent, kAbsent}))
-        << "frame " << t;
-  }
-  const double before = TotalCost(TestParameters(), frames, input);
-  const double after = TotalCost(TestParameters(), frames, run.emitted);
-  EXPECT_LT(after, before);
-  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+  ExpectRefinedTo(frames, input, {{0, 0}, {1, 1}, kAbsent, kAbsent});
 }
 
 TEST(LocalRefinerTest, CutsAGhostThatOutlivesTheBirthOfTheTrueTracks) {
@@ -314,16 +321,7 @@ TEST(LocalRefinerTest, CutsAGhostThatOutlivesTheBirthOfTheTrueTracks) {
   std::vector<std::shared_ptr<const FramePairings>> frames;
   std::vector<SlotPairings> input;
   for (int t = 0; t < 14; ++t) {
-    FrameSpec spec;
-    spec.points = {Eigen::Vector3d(0.05 * t, 0, 0), Eigen::Vector3d(0.05 * t, 0.5, 0)};
-    spec.pairs = {{0, 0}, {1, 1}};
-    spec.pair_points = {spec.points[0], spec.points[1]};
-    if (t < 6) {
-      spec.pairs.insert(spec.pairs.end(), {{0, 1}, {1, 0}});
-      spec.pair_points.insert(spec.pair_points.end(), {Eigen::Vector3d(0.05 * t, 0.25, 0.3),
-                                                       Eigen::Vector3d(0.05 * t, 0.25, -0.3)});
-    }
-    frames.push_back(MakeFrame(t, spec));
+    frames.push_back(SmoothCrossedGhostFrame(t, t < 6));
     if (t < 4) {
       input.push_back(SlotsOf(*frames.back(), {kAbsent, kAbsent, {0, 1}, {1, 0}}));
     } else if (t == 4) {
@@ -332,16 +330,7 @@ TEST(LocalRefinerTest, CutsAGhostThatOutlivesTheBirthOfTheTrueTracks) {
       input.push_back(SlotsOf(*frames.back(), {{0, 0}, {1, 1}, kAbsent, kAbsent}));
     }
   }
-  const RefinedRun run = Refine(frames, input, RefinerSettings());
-  ASSERT_EQ(run.emitted.size(), frames.size());
-  for (size_t t = 0; t < frames.size(); ++t) {
-    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}, kAbsent, kAbsent}))
-        << "frame " << t;
-  }
-  const double before = TotalCost(TestParameters(), frames, input);
-  const double after = TotalCost(TestParameters(), frames, run.emitted);
-  EXPECT_LT(after, before);
-  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+  ExpectRefinedTo(frames, input, {{0, 0}, {1, 1}, kAbsent, kAbsent});
 }
 
 TEST(LocalRefinerTest, JoinsTracksAcrossCrossedGhostEnds) {
@@ -368,16 +357,7 @@ TEST(LocalRefinerTest, JoinsTracksAcrossCrossedGhostEnds) {
       input.push_back(SlotsOf(frame, {kAbsent, kAbsent, {0, 0}, {1, 1}}));
     }
   }
-  const RefinedRun run = Refine(frames, input, RefinerSettings());
-  ASSERT_EQ(run.emitted.size(), frames.size());
-  for (size_t t = 0; t < frames.size(); ++t) {
-    EXPECT_EQ(run.emitted[t], SlotsOf(*frames[t], {{0, 0}, {1, 1}, kAbsent, kAbsent}))
-        << "frame " << t;
-  }
-  const double before = TotalCost(TestParameters(), frames, input);
-  const double after = TotalCost(TestParameters(), frames, run.emitted);
-  EXPECT_LT(after, before);
-  EXPECT_NEAR(run.reduction, before - after, 1e-9);
+  ExpectRefinedTo(frames, input, {{0, 0}, {1, 1}, kAbsent, kAbsent});
 }
 
 TEST(LocalRefinerTest, AccountsExactlyAndNeverRaisesTheCost) {
