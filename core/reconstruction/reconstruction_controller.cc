@@ -41,6 +41,34 @@ int EstimateSlots(const ReconstructionOptions& options, const std::vector<FrameP
          options.slot_margin;
 }
 
+// The joint search followed by the local refinement (unless refine_depth is
+// 0): frames go in, and each frame comes out once with its final slots.
+struct RefinedSearch {
+  RefinedSearch(const ReconstructionOptions& options, const CostParameters& parameters,
+                int num_slots, LocalRefiner::EmitCallback on_frame)
+      : refine(options.refine_depth > 0),
+        emit(std::move(on_frame)),
+        refiner(parameters, RefinerSettings::FromOptions(options), emit),
+        optimizer(
+            parameters, OptimizerSettings::FromOptions(options, num_slots),
+            [this](const std::shared_ptr<const FramePairings>& frame, const SlotPairings& slots) {
+              if (refine) {
+                refiner.Push(frame, slots);
+              } else {
+                emit(*frame, slots);
+              }
+            }) {}
+  void Finish() {
+    optimizer.Finish();
+    refiner.Finish();
+  }
+
+  const bool refine;
+  const LocalRefiner::EmitCallback emit;
+  LocalRefiner refiner;
+  JointOptimizer optimizer;
+};
+
 // The configuration at the first frame found by solving the first `frames`
 // frames backwards in time: there the first frame is the last one, reached
 // with the objects' motion known, while forwards it has only epipolar
@@ -52,28 +80,17 @@ SlotPairings ReverseStartConfiguration(const ReconstructionOptions& options,
   frames = std::min(frames, static_cast<int>(window.size()));
   const int64_t first_frame = frames - 1;  // the first frame, last in reverse
   SlotPairings first_frame_slots;
-  const auto keep = [&](const FramePairings& frame, const SlotPairings& slots) {
-    if (frame.frame == first_frame) first_frame_slots = slots;
-  };
-  LocalRefiner refiner(parameters, RefinerSettings::FromOptions(options), keep);
-  const bool refine = options.refine_depth > 0;
-  JointOptimizer optimizer(
-      parameters, OptimizerSettings::FromOptions(options, EstimateSlots(options, window)),
-      [&](const std::shared_ptr<const FramePairings>& frame, const SlotPairings& slots) {
-        if (refine) {
-          refiner.Push(frame, slots);
-        } else {
-          keep(*frame, slots);
-        }
-      });
+  RefinedSearch search(options, parameters, EstimateSlots(options, window),
+                       [&](const FramePairings& frame, const SlotPairings& slots) {
+                         if (frame.frame == first_frame) first_frame_slots = slots;
+                       });
   for (int k = 0; k < frames; ++k) {
     if (stop.StopRequested()) return {};  // the forward pass sees the stop too
     FramePairings reversed = window[frames - 1 - k];
     reversed.frame = k;
-    optimizer.AddFrame(std::move(reversed));
+    search.optimizer.AddFrame(std::move(reversed));
   }
-  optimizer.Finish();
-  refiner.Finish();
+  search.Finish();
   return first_frame_slots;
 }
 
@@ -212,25 +229,16 @@ void ReconstructionController::RunFrames() {
   bridge.right_height = rig_.right.height;
   bridger_ = std::make_unique<TrackBridger>(
       bridge, [this](std::vector<TrackPoint>&& points) { EmitTrack(std::move(points)); });
-  LocalRefiner refiner(
-      cost_parameters, RefinerSettings::FromOptions(options_),
-      [this](const FramePairings& frame, const SlotPairings& slots) { EmitFrame(frame, slots); });
-  const bool refine = options_.refine_depth > 0;
   SlotPairings start_slots;
   if (options_.reverse_start_frames > 1 && window.size() >= 2) {
     start_slots = ReverseStartConfiguration(options_, cost_parameters, window,
                                             options_.reverse_start_frames, stop_);
   }
-  JointOptimizer optimizer(
-      cost_parameters, OptimizerSettings::FromOptions(options_, EstimateSlots(options_, window)),
-      [&](const std::shared_ptr<const FramePairings>& frame, const SlotPairings& slots) {
-        if (refine) {
-          refiner.Push(frame, slots);
-        } else {
-          EmitFrame(*frame, slots);
-        }
-      });
-
+  RefinedSearch search(
+      options_, cost_parameters, EstimateSlots(options_, window),
+      [this](const FramePairings& frame, const SlotPairings& slots) { EmitFrame(frame, slots); });
+  JointOptimizer& optimizer = search.optimizer;
+  const LocalRefiner& refiner = search.refiner;
   if (!start_slots.empty()) optimizer.SeedFirstFrame(start_slots);
   const auto solve = [&](FramePairings frame) {
     const Clock::time_point frame_start = Clock::now();
@@ -261,8 +269,7 @@ void ReconstructionController::RunFrames() {
     solve(FindPairings(rig_, next_frame++, std::move(input.left), std::move(input.right), eps_e,
                        options_.merged_epipolar_margin_px));
   }
-  optimizer.Finish();
-  refiner.Finish();
+  search.Finish();
   CloseAllTracks();
   bridger_->Finish();
   stats_.bridges = bridger_->Bridges();
