@@ -561,8 +561,9 @@ bool LocalRefiner::ExtendBirth(int64_t frame, int s) {
 
 // One slot's step of a birth extension: g, absent at `frame` and present at
 // frame + 1, takes the pairing near its backward prediction that raises the
-// total least, with the tracks ending at `frame` that hold its blobs
-// shortened; births at frame + 1 next to the blobs this frees join `group`.
+// total least, with the tracks holding its blobs at `frame` shortened there
+// (cut, if they go on); births at frame + 1 next to the blobs this frees join
+// `group`.
 bool LocalRefiner::BirthStep(int64_t frame, int g, std::vector<int>* group,
                              std::vector<int>* shortened) {
   ST_CHECK(journaling_, "birth steps are rolled back through the journal");
