@@ -20,7 +20,7 @@ struct OptimizerSettings {
   int num_slots = 1;                 // N (grows when a frame needs more)
   int num_assignments = 6;           // K
   int num_recompositions = 2;        // K'
-  int num_configurations = 20;       // K~
+  int num_configurations = 15;       // K~
   int num_initial_assignments = 40;  // K at the first frame
   int commit_delay = 10;             // L
   BlobSharing blob_sharing = BlobSharing::kAny;

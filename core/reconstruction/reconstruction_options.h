@@ -70,7 +70,7 @@ struct ReconstructionOptions {
   // K': recompositions of unmatched blobs into free slots per assignment.
   int num_recompositions = 2;
   // K~: configurations kept per frame.
-  int num_configurations = 20;
+  int num_configurations = 15;
   // K at the initial frame (left-right assignments).
   int num_initial_assignments = 40;
   // The first frame's configuration is the one found by solving the first
