@@ -10,27 +10,36 @@ constexpr int kMinPairs = 8;     // SmoothingWeight's default min_pairs
 constexpr double kMinZ = 3.0;    // SmoothingWeight's default min_z
 constexpr int kMinOutliers = 3;  // fewest repairable unreliable points for OutlierWeight
 
-bool Usable(const std::vector<TrackPoint>& track, const std::vector<bool>& unreliable, size_t i) {
-  const TrackPoint& point = track[i];
-  return point.HasPosition() && !point.HasFlag(kFlagInterpolated) &&
-         (unreliable.empty() || !unreliable[i]);
+bool Observed(const TrackPoint& point) {
+  return point.HasPosition() && !point.HasFlag(kFlagInterpolated);
 }
 
-// d_i for inner points with usable consecutive neighbours; `valid` marks them.
-void SecondDifferences(const std::vector<TrackPoint>& track, const std::vector<bool>& unreliable,
-                       std::vector<Eigen::Vector3d>* d, std::vector<bool>* valid) {
-  d->assign(track.size(), Eigen::Vector3d::Zero());
-  valid->assign(track.size(), false);
-  for (size_t i = 1; i + 1 < track.size(); ++i) {
-    if (!Usable(track, unreliable, i - 1) || !Usable(track, unreliable, i) ||
-        !Usable(track, unreliable, i + 1) || track[i - 1].frame + 1 != track[i].frame ||
-        track[i].frame + 1 != track[i + 1].frame) {
-      continue;
+// d_i at the inner points whose neighbours are observed at consecutive frames
+// (`observed` marks them), and which of those are `reliable` (no point of the
+// three marked unreliable) or an `outlier` (marked, its neighbours not).
+struct SecondDifferences {
+  std::vector<Eigen::Vector3d> d;
+  std::vector<bool> observed, reliable, outlier;
+
+  SecondDifferences(const std::vector<TrackPoint>& track, const std::vector<bool>& unreliable)
+      : d(track.size(), Eigen::Vector3d::Zero()),
+        observed(track.size(), false),
+        reliable(track.size(), false),
+        outlier(track.size(), false) {
+    const auto marked = [&](size_t i) { return !unreliable.empty() && unreliable[i]; };
+    for (size_t i = 1; i + 1 < track.size(); ++i) {
+      if (!Observed(track[i - 1]) || !Observed(track[i]) || !Observed(track[i + 1]) ||
+          track[i - 1].frame + 1 != track[i].frame || track[i].frame + 1 != track[i + 1].frame) {
+        continue;
+      }
+      d[i] = track[i - 1].position - 2.0 * track[i].position + track[i + 1].position;
+      observed[i] = true;
+      const bool neighbours_marked = marked(i - 1) || marked(i + 1);
+      reliable[i] = !marked(i) && !neighbours_marked;
+      outlier[i] = marked(i) && !neighbours_marked;
     }
-    (*d)[i] = track[i - 1].position - 2.0 * track[i].position + track[i + 1].position;
-    (*valid)[i] = true;
   }
-}
+};
 
 // Mean and variance of the mean of d_i . d_{i + lag} over the valid pairs.
 struct LagMoment {
@@ -70,34 +79,13 @@ double WeightOf(const std::vector<Eigen::Vector3d>& d, const std::vector<bool>& 
   return std::min(12.0 * noise / c0.mean, 2.0 / 3.0);
 }
 
-// Second differences r_i at the unreliable points whose two neighbours are
-// usable and consecutive; `at` marks them.
-void OutlierDifferences(const std::vector<TrackPoint>& track, const std::vector<bool>& unreliable,
-                        std::vector<Eigen::Vector3d>* r, std::vector<bool>* at) {
-  r->assign(track.size(), Eigen::Vector3d::Zero());
-  at->assign(track.size(), false);
-  if (unreliable.empty()) return;
-  for (size_t i = 1; i + 1 < track.size(); ++i) {
-    const TrackPoint& point = track[i];
-    if (!unreliable[i] || !point.HasPosition() || point.HasFlag(kFlagInterpolated) ||
-        !Usable(track, unreliable, i - 1) || !Usable(track, unreliable, i + 1) ||
-        track[i - 1].frame + 1 != point.frame || point.frame + 1 != track[i + 1].frame) {
-      continue;
-    }
-    (*r)[i] = track[i - 1].position - 2.0 * point.position + track[i + 1].position;
-    (*at)[i] = true;
-  }
-}
-
 // With outlier variance S^2 at the unreliable points, E|r|^2 = C0 + 4 S^2
 // (C0 of the usable points, which also holds the accelerations), and the
 // weight minimising the expected error of x_i + (w / 2) r_i is
 // S^2 / (S^2 + C0 / 4) = 1 - C0 / E|r|^2.
-double OutlierWeightOf(const std::vector<Eigen::Vector3d>& d, const std::vector<bool>& valid,
-                       const std::vector<Eigen::Vector3d>& r, const std::vector<bool>& at,
-                       int min_pairs) {
-  const LagMoment c0 = Moment(d, valid, 0);
-  const LagMoment outliers = Moment(r, at, 0);
+double OutlierWeightOf(const SecondDifferences& differences, int min_pairs) {
+  const LagMoment c0 = Moment(differences.d, differences.reliable, 0);
+  const LagMoment outliers = Moment(differences.d, differences.outlier, 0);
   if (c0.count < min_pairs || outliers.count < kMinOutliers || !(outliers.mean > 0)) return 0.0;
   return std::clamp(1.0 - c0.mean / outliers.mean, 0.0, 1.0);
 }
@@ -106,39 +94,25 @@ double OutlierWeightOf(const std::vector<Eigen::Vector3d>& d, const std::vector<
 
 double OutlierWeight(const std::vector<TrackPoint>& points, const std::vector<bool>& unreliable,
                      int min_pairs) {
-  std::vector<Eigen::Vector3d> d, r;
-  std::vector<bool> valid, at;
-  SecondDifferences(points, unreliable, &d, &valid);
-  OutlierDifferences(points, unreliable, &r, &at);
-  return OutlierWeightOf(d, valid, r, at, min_pairs);
+  return OutlierWeightOf(SecondDifferences(points, unreliable), min_pairs);
 }
 
 double SmoothingWeight(const std::vector<TrackPoint>& points, const std::vector<bool>& unreliable,
                        int min_pairs, double min_z) {
-  std::vector<Eigen::Vector3d> d;
-  std::vector<bool> valid;
-  SecondDifferences(points, unreliable, &d, &valid);
-  return WeightOf(d, valid, min_pairs, min_z);
+  const SecondDifferences differences(points, unreliable);
+  return WeightOf(differences.d, differences.reliable, min_pairs, min_z);
 }
 
 void SmoothTrackPositions(std::vector<TrackPoint>* points, const std::vector<bool>& unreliable) {
-  std::vector<Eigen::Vector3d> d;
-  std::vector<bool> valid;
-  SecondDifferences(*points, unreliable, &d, &valid);
-  std::vector<Eigen::Vector3d> r;
-  std::vector<bool> at;
-  OutlierDifferences(*points, unreliable, &r, &at);
-  const double w = WeightOf(d, valid, kMinPairs, kMinZ);
-  const double w_outlier = std::max(w, OutlierWeightOf(d, valid, r, at, kMinPairs));
+  const SecondDifferences differences(*points, unreliable);
+  const double w = WeightOf(differences.d, differences.reliable, kMinPairs, kMinZ);
+  const double w_outlier = std::max(w, OutlierWeightOf(differences, kMinPairs));
   // The weights come from the reliable points only; the corrections, from the
   // original positions, apply to every point between two observed ones.
-  std::vector<Eigen::Vector3d> all;
-  std::vector<bool> observed;
-  SecondDifferences(*points, {}, &all, &observed);
   for (size_t i = 0; i < points->size(); ++i) {
-    if (!observed[i]) continue;
-    const double weight = at[i] ? w_outlier : w;
-    if (weight > 0) (*points)[i].position += 0.5 * weight * all[i];
+    if (!differences.observed[i]) continue;
+    const double weight = differences.outlier[i] ? w_outlier : w;
+    if (weight > 0) (*points)[i].position += 0.5 * weight * differences.d[i];
   }
 }
 
