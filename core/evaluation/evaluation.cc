@@ -477,39 +477,30 @@ const char* TruthOutcomeName(TruthOutcome outcome) {
 }
 
 std::string FormatTruthDiagnosisTable(const EvaluationResult& r) {
+  // Per outcome, then the sum: tracks, missing start, middle, middle runs, end.
   constexpr int kOutcomes = 6;
-  int64_t count[kOutcomes] = {}, start[kOutcomes] = {}, middle[kOutcomes] = {}, end[kOutcomes] = {},
-          runs[kOutcomes] = {};
+  int64_t rows[kOutcomes + 1][5] = {};
   for (const TruthDiagnosis& d : r.truth_diagnoses) {
-    const int o = static_cast<int>(d.outcome);
-    ++count[o];
-    start[o] += d.missing_start;
-    middle[o] += d.missing_middle;
-    end[o] += d.missing_end;
-    runs[o] += d.middle_runs;
+    for (int64_t* row : {rows[static_cast<int>(d.outcome)], rows[kOutcomes]}) {
+      row[0] += 1;
+      row[1] += d.missing_start;
+      row[2] += d.missing_middle;
+      row[3] += d.middle_runs;
+      row[4] += d.missing_end;
+    }
   }
   std::ostringstream out;
   out << "truth outcome   tracks  missing frames: start  middle (runs)  end\n";
-  int64_t total[5] = {};
-  for (int o = 0; o < kOutcomes; ++o) {
+  for (int o = 0; o <= kOutcomes; ++o) {
+    const int64_t* row = rows[o];
     char line[128];
     std::snprintf(line, sizeof(line), "  %-13s %6lld  %21lld  %6lld (%4lld)  %3lld\n",
-                  TruthOutcomeName(static_cast<TruthOutcome>(o)), static_cast<long long>(count[o]),
-                  static_cast<long long>(start[o]), static_cast<long long>(middle[o]),
-                  static_cast<long long>(runs[o]), static_cast<long long>(end[o]));
+                  o < kOutcomes ? TruthOutcomeName(static_cast<TruthOutcome>(o)) : "all",
+                  static_cast<long long>(row[0]), static_cast<long long>(row[1]),
+                  static_cast<long long>(row[2]), static_cast<long long>(row[3]),
+                  static_cast<long long>(row[4]));
     out << line;
-    total[0] += count[o];
-    total[1] += start[o];
-    total[2] += middle[o];
-    total[3] += runs[o];
-    total[4] += end[o];
   }
-  char line[128];
-  std::snprintf(line, sizeof(line), "  %-13s %6lld  %21lld  %6lld (%4lld)  %3lld\n", "all",
-                static_cast<long long>(total[0]), static_cast<long long>(total[1]),
-                static_cast<long long>(total[2]), static_cast<long long>(total[3]),
-                static_cast<long long>(total[4]));
-  out << line;
   return out.str();
 }
 
