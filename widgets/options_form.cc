@@ -187,6 +187,12 @@ void OptionsForm::setFieldEnabled(const QString& key, bool enabled) {
   }
 }
 
+QStringList OptionsForm::keys() const {
+  QStringList keys;
+  for (const Field& field : fields_) keys.push_back(field.key);
+  return keys;
+}
+
 QWidget* OptionsForm::field(const QString& key) const {
   for (const Field& field : fields_) {
     if (field.key == key) return field.editor;

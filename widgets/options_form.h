@@ -61,6 +61,8 @@ class OptionsForm : public QWidget {
   void setFieldEnabled(const QString& key, bool enabled);
   // The editor widget of a field (objectName = key), or nullptr.
   QWidget* field(const QString& key) const;
+  // Every field's key, in the order the fields were added.
+  QStringList keys() const;
 
   bool isValid() const { return problems_.isEmpty(); }
   // Every current problem, in words.

@@ -224,38 +224,12 @@ std::vector<std::string> ReconstructionOptionsPanel::problems() const {
 
 void ReconstructionOptionsPanel::updateEnabled() {
   const bool joint = run_.method == ReconstructionMethod::kJoint;
-  for (const char* key : {"kinetic_model",
-                          "epipolar_threshold_px",
-                          "kinetic_threshold",
-                          "kinetic_threshold_ratio",
-                          "estimation_frames",
-                          "switch_penalty_ratio",
-                          "epipolar_weight",
-                          "missing_match_weight",
-                          "duplicate_match_weight",
-                          "kinetic_weight",
-                          "match_normalizer",
-                          "num_slots",
-                          "slot_margin_ratio",
-                          "slot_margin",
-                          "num_assignments",
-                          "num_recompositions",
-                          "num_configurations",
-                          "num_initial_assignments",
-                          "reverse_start_frames",
-                          "commit_delay",
-                          "refine_depth",
-                          "refine_hold",
-                          "smooth_positions",
-                          "bridge_max_gap",
-                          "bridge_gate_ratio",
-                          "bridge_min_length",
-                          "merged_epipolar_margin_px",
-                          "blob_sharing",
-                          "sharing_price",
-                          "pricing_rounds",
-                          "num_threads"}) {
-    form()->setFieldEnabled(key, joint);
+  // Every field but the run's own (method, frames, detection) sets an option
+  // of the joint method, which the baselines do not use.
+  static const QStringList kRunFields = {"method", "frames", "range_first", "range_last",
+                                         "detect_first"};
+  for (const QString& key : form()->keys()) {
+    if (!kRunFields.contains(key)) form()->setFieldEnabled(key, joint);
   }
   form()->setFieldEnabled("range_first", frames_ == Frames::kRange);
   form()->setFieldEnabled("range_last", frames_ == Frames::kRange);

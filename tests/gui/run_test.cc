@@ -21,9 +21,9 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
-#include <QDir>
 #include <QFile>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -212,6 +212,26 @@ TEST_F(RunTest, InvalidOptionsAreMarkedAndDisableRun) {
   document()->setRig(weak, "weak.yml");
   EXPECT_FALSE(run->isEnabled());
   EXPECT_FALSE(panel()->form()->fieldProblems("kinetic_model").isEmpty());
+}
+
+TEST_F(RunTest, BaselineMethodsDisableTheJointMethodsFields) {
+  runs()->reconstructAction()->trigger();
+  auto* method = qobject_cast<QComboBox*>(panel()->form()->field("method"));
+  ASSERT_NE(method, nullptr);
+  const auto enabled = [&](const char* key) { return panel()->form()->field(key)->isEnabled(); };
+  const QStringList keys = panel()->form()->keys();
+  ASSERT_TRUE(keys.contains("reverse_start_frames"));
+  for (int choice : {1, 0}) {  // RT, then joint again
+    method->setCurrentIndex(choice);
+    const bool joint = choice == 0;
+    for (const char* key : {"kinetic_model", "epipolar_threshold_px", "reverse_start_frames",
+                            "refine_depth", "bridge_max_gap", "num_threads"}) {
+      EXPECT_EQ(enabled(key), joint) << key;
+    }
+    // The run's own fields do not depend on the method.
+    EXPECT_TRUE(enabled("method"));
+    EXPECT_TRUE(enabled("frames"));
+  }
 }
 
 TEST_F(RunTest, PanelsAndTheProjectParametersStayEqual) {
