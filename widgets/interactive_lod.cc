@@ -16,7 +16,6 @@
 namespace swarmtrack {
 namespace {
 
-
 // The polyline-only input of a plain polydata mapper, or nullptr.
 vtkPolyData* LineInput(vtkActor* actor) {
   if (!actor->GetVisibility()) return nullptr;
