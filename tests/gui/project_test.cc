@@ -474,9 +474,14 @@ TEST_F(ProjectGuiTest, RecoversTheEditsOfAKilledProcess) {
   QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
   environment.insert("XDG_DATA_HOME", data_home);
   environment.insert("XDG_CONFIG_HOME", config_home);
+  // A whole autosave: the tracks and, written after them, the recovery project
+  // (a kill between the two would leave no project to recover from).
   auto find_recovery_tracks = [&data_home] {
     QDirIterator it(data_home, {"recovery.tracks.csv"}, QDir::Files, QDirIterator::Subdirectories);
-    return it.hasNext() ? it.next() : QString();
+    if (!it.hasNext()) return QString();
+    const QString tracks = it.next();
+    return QFileInfo::exists(QFileInfo(tracks).dir().filePath("recovery.swarmproj")) ? tracks
+                                                                                     : QString();
   };
 
   QProcess first;
