@@ -50,8 +50,7 @@ function(swarmtrack_add_test source)
   endif()
   target_compile_definitions(${target} PRIVATE
     SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SWARMTRACK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-    SWARMTRACK_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    SWARMTRACK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   set(command $<TARGET_FILE:${target}>)
   if(ARG_GL)
     swarmtrack_gl_test_command(command ${command})

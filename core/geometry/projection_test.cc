@@ -40,7 +40,7 @@ TEST(DecomposeProjectionMatrix, RejectsSingularAndNonFinite) {
 }
 
 TEST(DecomposeProjectionMatrix, RealFlydraCamerasRecomposeUpToScale) {
-  CsvReader csv(std::string(SWARMTRACK_SHARED_DATA_DIR) + "/real_flies_flydra_cameras.csv");
+  CsvReader csv(std::string(SWARMTRACK_TEST_DATA_DIR) + "/flydra/real_flies_flydra_cameras.csv");
   const int width = csv.RequireColumn("width");
   std::vector<int> entries;
   for (int r = 0; r < 3; ++r) {
