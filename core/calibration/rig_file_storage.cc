@@ -19,80 +19,75 @@ constexpr char kWeak[] = "weak";
   throw Error(code, message, ErrorLocation{"", 0, key});
 }
 
-const char* NodeTypeName(const cv::FileNode& node) {
-  if (node.isNone()) return "nothing";
-  if (node.isInt()) return "an integer";
-  if (node.isReal()) return "a number";
-  if (node.isString()) return "a string";
-  if (node.isSeq()) return "a list";
-  if (node.isMap()) return "a map";
-  return "an unknown value";
+std::string SizeText(int64_t rows, int64_t cols) {
+  return std::to_string(rows) + "x" + std::to_string(cols);
 }
 
-std::string SizeText(int rows, int cols) {
-  return std::to_string(rows) + "x" + std::to_string(cols);
+// Channels of an OpenCV matrix element type: "d" is 1, "3d" is 3.
+int64_t Channels(const std::string& dt) {
+  int64_t channels = 0;
+  size_t i = 0;
+  for (; i < dt.size() && i < 3 && std::isdigit(static_cast<unsigned char>(dt[i])); ++i) {
+    channels = channels * 10 + (dt[i] - '0');
+  }
+  return i == 0 ? 1 : channels;
 }
 
 // Any-size matrix from an !!opencv-matrix map or a flat list of numbers
 // (returned as one row). Throws when missing, malformed or not finite.
-Eigen::MatrixXd ReadAnyMatrix(const cv::FileNode& map, const std::string& key,
+Eigen::MatrixXd ReadAnyMatrix(const StorageNode& map, const std::string& key,
                               const std::string& full_key, const std::string& expected) {
   if (!HasKey(map, key))
     Fail(ErrorCode::kValidation, full_key, "missing key: expected " + expected);
-  const cv::FileNode node = map[key];
-  Eigen::MatrixXd matrix;
-  if (node.isSeq()) {
-    matrix.resize(1, static_cast<Eigen::Index>(node.size()));
-    int index = 0;
-    for (const cv::FileNode& element : node) {
-      if (!element.isInt() && !element.isReal()) {
-        Fail(ErrorCode::kParse, full_key,
-             "element " + std::to_string(index) + " is " + NodeTypeName(element) +
-                 ", expected a number");
-      }
-      matrix(0, index++) = static_cast<double>(element);
-    }
-  } else if (node.isMap()) {
-    // OpenCV only asserts on a data count mismatch, and allocates rows x cols
-    // before reading the data: a corrupt size must fail here, in words.
-    const cv::FileNode rows_node = node["rows"];
-    const cv::FileNode cols_node = node["cols"];
-    const cv::FileNode data_node = node["data"];
-    if (!rows_node.isInt() || !cols_node.isInt() || !data_node.isSeq()) {
+  const StorageNode& node = map[key];
+  const StorageNode* elements = &node;
+  Eigen::Index rows = 1;
+  Eigen::Index cols = static_cast<Eigen::Index>(node.size());
+  if (node.IsMap()) {
+    const StorageNode& rows_node = node["rows"];
+    const StorageNode& cols_node = node["cols"];
+    const StorageNode& dt_node = node["dt"];
+    const StorageNode& data_node = node["data"];
+    // XML holds a one-element list as a bare number.
+    const bool data_ok = data_node.IsSeq() || data_node.IsNumber();
+    if (!rows_node.IsInt() || !cols_node.IsInt() || !dt_node.IsString() || !data_ok) {
       Fail(ErrorCode::kParse, full_key,
-           "not a valid !!opencv-matrix: expected integer rows and cols and a data list");
+           "not a valid !!opencv-matrix: expected integer rows and cols, a dt type and a data "
+           "list");
     }
-    const int64_t rows = static_cast<int>(rows_node);
-    const int64_t cols = static_cast<int>(cols_node);
-    const int64_t count = static_cast<int64_t>(data_node.size());
-    if (rows <= 0 || cols <= 0 || rows * cols > count || count % (rows * cols) != 0) {
+    const int64_t count = data_node.IsSeq() ? static_cast<int64_t>(data_node.size()) : 1;
+    const int64_t channels = Channels(dt_node.AsString());
+    const int64_t file_rows = rows_node.AsInt();
+    const int64_t file_cols = cols_node.AsInt();
+    // Checked before multiplying: a corrupt size must not overflow.
+    if (file_rows <= 0 || file_cols <= 0 || channels <= 0 || file_rows > count ||
+        file_cols > count || channels > count || file_rows * file_cols * channels != count) {
       Fail(ErrorCode::kParse, full_key,
            "has " + std::to_string(count) + " data elements, but rows x cols = " +
-               std::to_string(rows) + "x" + std::to_string(cols));
+               SizeText(file_rows, file_cols) +
+               (channels != 1 ? " with " + std::to_string(channels) + " channels" : ""));
     }
-    cv::Mat mat;
-    try {
-      node >> mat;
-    } catch (const cv::Exception& e) {
-      Fail(ErrorCode::kParse, full_key,
-           "not a valid !!opencv-matrix (rows, cols, dt, data): " + e.err);
-    }
-    if (mat.empty() || mat.dims != 2) {
-      Fail(ErrorCode::kParse, full_key, "empty matrix: expected " + expected);
-    }
-    if (mat.channels() != 1) {
+    if (channels != 1) {
       Fail(ErrorCode::kParse, full_key, "a multi-channel matrix: expected " + expected);
     }
-    cv::Mat values;
-    mat.convertTo(values, CV_64F);
-    matrix.resize(values.rows, values.cols);
-    for (int r = 0; r < values.rows; ++r) {
-      for (int c = 0; c < values.cols; ++c) matrix(r, c) = values.at<double>(r, c);
-    }
-  } else {
+    rows = static_cast<Eigen::Index>(file_rows);
+    cols = static_cast<Eigen::Index>(file_cols);
+    elements = &data_node;
+  } else if (!node.IsSeq()) {
     Fail(ErrorCode::kParse, full_key,
-         std::string("found ") + NodeTypeName(node) + ", expected " + expected +
+         std::string("found ") + node.KindName() + ", expected " + expected +
              " (!!opencv-matrix or a list of numbers)");
+  }
+  Eigen::MatrixXd matrix(rows, cols);
+  for (Eigen::Index index = 0; index < rows * cols; ++index) {
+    const StorageNode& element =
+        elements->IsSeq() ? (*elements)[static_cast<size_t>(index)] : *elements;
+    if (!element.IsNumber()) {
+      Fail(ErrorCode::kParse, full_key,
+           "element " + std::to_string(index) + " is " + element.KindName() +
+               ", expected a number");
+    }
+    matrix(index / cols, index % cols) = element.AsReal();  // data is row-major
   }
   for (Eigen::Index r = 0; r < matrix.rows(); ++r) {
     for (Eigen::Index c = 0; c < matrix.cols(); ++c) {
@@ -115,11 +110,11 @@ cv::Mat ToMat(const Eigen::MatrixXd& matrix) {
 }
 
 // Reads a camera; a weak camera only has a name and an image size.
-Camera ReadCamera(const cv::FileNode& node, bool metric, const Camera& default_value,
+Camera ReadCamera(const StorageNode& node, bool metric, const Camera& default_value,
                   const std::string& prefix) {
-  if (!node.isMap()) {
+  if (!node.IsMap()) {
     Fail(ErrorCode::kParse, prefix.empty() ? std::string() : prefix.substr(0, prefix.size() - 1),
-         std::string("found ") + NodeTypeName(node) + ", expected a map of camera keys");
+         std::string("found ") + node.KindName() + ", expected a map of camera keys");
   }
   Camera camera;
   camera.name = HasKey(node, "name") ? ReadStringKey(node, "name", prefix) : default_value.name;
@@ -149,16 +144,16 @@ void WriteCamera(cv::FileStorage& fs, const std::string& name, const Camera& cam
 
 }  // namespace
 
-bool HasKey(const cv::FileNode& map, const std::string& key) {
-  return map.isMap() && !map[key].isNone();
+bool HasKey(const StorageNode& map, const std::string& key) {
+  return map.IsMap() && !map[key].IsNone();
 }
 
-Eigen::MatrixXd ReadMatrixKey(const cv::FileNode& map, const std::string& key, int rows, int cols,
+Eigen::MatrixXd ReadMatrixKey(const StorageNode& map, const std::string& key, int rows, int cols,
                               const std::string& key_prefix) {
   const std::string full_key = key_prefix + key;
   const std::string expected = "a " + SizeText(rows, cols) + " matrix";
   Eigen::MatrixXd matrix = ReadAnyMatrix(map, key, full_key, expected);
-  const bool from_list = map[key].isSeq();
+  const bool from_list = map[key].IsSeq();
   if (from_list && matrix.size() == rows * cols) {
     // Lists are row-major.
     Eigen::MatrixXd shaped(rows, cols);
@@ -184,7 +179,7 @@ Eigen::MatrixXd ReadMatrixKey(const cv::FileNode& map, const std::string& key, i
   return matrix;
 }
 
-Vector5d ReadDistortionKey(const cv::FileNode& map, const std::string& key,
+Vector5d ReadDistortionKey(const StorageNode& map, const std::string& key,
                            const std::string& key_prefix) {
   const std::string full_key = key_prefix + key;
   const Eigen::MatrixXd matrix =
@@ -208,13 +203,19 @@ Vector5d ReadDistortionKey(const cv::FileNode& map, const std::string& key,
   return dist;
 }
 
-int ReadIntKey(const cv::FileNode& map, const std::string& key, const std::string& key_prefix) {
+int ReadIntKey(const StorageNode& map, const std::string& key, const std::string& key_prefix) {
   const std::string full_key = key_prefix + key;
   if (!HasKey(map, key)) Fail(ErrorCode::kValidation, full_key, "missing key: expected an integer");
-  const cv::FileNode node = map[key];
-  if (node.isInt()) return static_cast<int>(node);
-  if (node.isReal()) {
-    const double value = static_cast<double>(node);
+  const StorageNode& node = map[key];
+  if (node.IsInt()) {
+    if (std::abs(node.AsInt()) <= std::numeric_limits<int>::max()) {
+      return static_cast<int>(node.AsInt());
+    }
+    Fail(ErrorCode::kParse, full_key,
+         "found " + std::to_string(node.AsInt()) + ", expected an integer that fits 32 bits");
+  }
+  if (node.IsReal()) {
+    const double value = node.AsReal();
     if (std::isfinite(value) && value == std::floor(value) &&
         std::abs(value) <= std::numeric_limits<int>::max()) {
       return static_cast<int>(value);
@@ -222,27 +223,27 @@ int ReadIntKey(const cv::FileNode& map, const std::string& key, const std::strin
     Fail(ErrorCode::kParse, full_key, "found " + FormatDouble(value) + ", expected an integer");
   }
   Fail(ErrorCode::kParse, full_key,
-       std::string("found ") + NodeTypeName(node) + ", expected an integer");
+       std::string("found ") + node.KindName() + ", expected an integer");
 }
 
-std::string ReadStringKey(const cv::FileNode& map, const std::string& key,
+std::string ReadStringKey(const StorageNode& map, const std::string& key,
                           const std::string& key_prefix) {
   const std::string full_key = key_prefix + key;
   if (!HasKey(map, key)) Fail(ErrorCode::kValidation, full_key, "missing key: expected a string");
-  const cv::FileNode node = map[key];
-  if (!node.isString()) {
+  const StorageNode& node = map[key];
+  if (!node.IsString()) {
     Fail(ErrorCode::kParse, full_key,
-         std::string("found ") + NodeTypeName(node) + ", expected a string");
+         std::string("found ") + node.KindName() + ", expected a string");
   }
-  return static_cast<std::string>(node);
+  return node.AsString();
 }
 
 void write(cv::FileStorage& fs, const std::string& name, const Camera& camera) {
   WriteCamera(fs, name, camera, /*metric=*/true);
 }
 
-void read(const cv::FileNode& node, Camera& camera, const Camera& default_value) {
-  if (node.isNone()) {
+void read(const StorageNode& node, Camera& camera, const Camera& default_value) {
+  if (node.IsNone()) {
     camera = default_value;
     return;
   }
@@ -262,14 +263,14 @@ void write(cv::FileStorage& fs, const std::string& name, const StereoRig& rig) {
   if (!name.empty()) fs.endWriteStruct();
 }
 
-void read(const cv::FileNode& node, StereoRig& rig, const StereoRig& default_value) {
-  if (node.isNone()) {
+void read(const StorageNode& node, StereoRig& rig, const StereoRig& default_value) {
+  if (node.IsNone()) {
     rig = default_value;
     return;
   }
-  if (!node.isMap()) {
+  if (!node.IsMap()) {
     Fail(ErrorCode::kParse, "",
-         std::string("found ") + NodeTypeName(node) +
+         std::string("found ") + node.KindName() +
              ", expected a map of rig keys at the top level");
   }
   const int version = HasKey(node, "version") ? ReadIntKey(node, "version") : kRigFormatVersion;
@@ -290,18 +291,18 @@ void read(const cv::FileNode& node, StereoRig& rig, const StereoRig& default_val
   if (!HasKey(node, "cameras")) {
     Fail(ErrorCode::kValidation, "cameras", "missing key: expected a list of two cameras");
   }
-  const cv::FileNode cameras = node["cameras"];
-  if (!cameras.isSeq() || cameras.size() != 2) {
+  const StorageNode& cameras = node["cameras"];
+  if (!cameras.IsSeq() || cameras.size() != 2) {
     Fail(ErrorCode::kValidation, "cameras",
-         cameras.isSeq()
+         cameras.IsSeq()
              ? "found " + std::to_string(cameras.size()) +
                    " cameras, expected exactly 2 (left, then right)"
-             : std::string("found ") + NodeTypeName(cameras) + ", expected a list of two cameras");
+             : std::string("found ") + cameras.KindName() + ", expected a list of two cameras");
   }
   for (int i = 0; i < 2; ++i) {
     Camera default_camera;
     default_camera.name = i == 0 ? "left" : "right";
-    result.camera(i) = ReadCamera(cameras[i], result.HasMetric(), default_camera,
+    result.camera(i) = ReadCamera(cameras[static_cast<size_t>(i)], result.HasMetric(), default_camera,
                                   "cameras[" + std::to_string(i) + "].");
   }
   if (result.weak) {

@@ -195,33 +195,6 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-Error ConvertCvException(const cv::Exception& e, const std::string& path) {
-  if (e.code == cv::Error::StsParseError) {
-    // OpenCV puts "<file>(<line>): <what>" in the function field.
-    const std::string& where = e.func;
-    const size_t open = where.rfind('(', where.find("): "));
-    const size_t close = where.find("): ");
-    int line = 0;
-    std::string what = where;
-    if (open != std::string::npos && close != std::string::npos && close > open) {
-      int64_t parsed = 0;
-      if (ParseInt(where.substr(open + 1, close - open - 1), &parsed)) {
-        line = static_cast<int>(parsed);
-      }
-      what = where.substr(close + 3);
-    }
-    return Error(ErrorCode::kParse, "syntax error: " + what, ErrorLocation{path, line, ""});
-  }
-  if (e.err.find("Input file is invalid") != std::string::npos) {
-    return Error(ErrorCode::kParse,
-                 "not an OpenCV FileStorage file: YAML must start with \"%YAML:1.0\", XML with "
-                 "\"<?xml\", JSON with \"{\"",
-                 ErrorLocation{path, 0, ""});
-  }
-  return Error(ErrorCode::kParse, "cannot read as OpenCV FileStorage: " + e.err,
-               ErrorLocation{path, 0, ""});
-}
-
 // Runs a reader; errors without a file get `path`, OpenCV errors become Error.
 template <typename Function>
 auto WithFileErrors(const std::string& path, Function function) -> decltype(function()) {
@@ -231,104 +204,12 @@ auto WithFileErrors(const std::string& path, Function function) -> decltype(func
     if (!e.location().file.empty()) throw;
     throw Error(e.code(), e.message(), ErrorLocation{path, e.location().line, e.location().key});
   } catch (const cv::Exception& e) {
-    throw ConvertCvException(e, path);
-  }
-}
-
-// OpenCV 4.6's YAML parser can loop forever when the top level is indented
-// or a sequence (found by rig_fuzzer: "%YAML:1.0\n - 0\nx  -\n" and
-// "%YAML:1.0\n t:0\n- --\n"). Every calibration format is a map, and OpenCV
-// writes its keys at the start of the line, so the first line after the
-// directive must be such a key; checked before OpenCV parses the file.
-// `begin`..`end` is the start of the file.
-void CheckYamlTopLevelIsMap(const std::string& path, const char* begin, const char* end) {
-  const std::string_view text(begin, static_cast<size_t>(end - begin));
-  if (text.substr(0, 5) != "%YAML") return;
-  size_t start = text.find('\n');
-  for (int line = 2; start != std::string_view::npos; ++line) {
-    const size_t eol = text.find('\n', start + 1);
-    const std::string_view row = text.substr(
-        start + 1, eol == std::string_view::npos ? std::string_view::npos : eol - start - 1);
-    start = eol;
-    const size_t first = row.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || row[first] == '#' || row.substr(first, 3) == "---") {
-      continue;
-    }
-    if (row[first] == '-' &&
-        (first + 1 == row.size() ||
-         std::string_view(" \t\r").find(row[first + 1]) != std::string_view::npos)) {
-      throw Error(ErrorCode::kParse, "expected a map of keys at the top level, found a sequence",
-                  ErrorLocation{path, line, ""});
-    }
-    if (first > 0) {
-      throw Error(ErrorCode::kParse,
-                  "expected the top-level keys at the start of the line, found an indented one",
-                  ErrorLocation{path, line, ""});
-    }
-    return;
-  }
-}
-
-void CheckReadable(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw Error(ErrorCode::kFileNotFound, "is a directory, expected a calibration file",
+    throw Error(ErrorCode::kParse, "cannot use the calibration: " + e.err,
                 ErrorLocation{path, 0, ""});
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw Error(ErrorCode::kFileNotFound, "cannot open the file", ErrorLocation{path, 0, ""});
-  }
-  if (in.peek() == std::ifstream::traits_type::eof()) {
-    throw Error(ErrorCode::kParse, "the file is empty", ErrorLocation{path, 0, ""});
-  }
-  // OpenCV's parsers crash on some text with NUL bytes (found by rig_fuzzer),
-  // and a calibration file is text: stop at the first NUL (a video given by
-  // mistake stops within its first bytes).
-  int line = 1;
-  std::array<char, 1 << 16> chunk;
-  for (bool first_chunk = true; in.read(chunk.data(), chunk.size()) || in.gcount() > 0;
-       first_chunk = false) {
-    const char* begin = chunk.data();
-    const char* end = begin + in.gcount();
-    const char* nul = std::find(begin, end, '\0');
-    if (first_chunk) CheckYamlTopLevelIsMap(path, begin, nul);
-    line += static_cast<int>(std::count(begin, nul, '\n'));
-    if (nul != end) {
-      throw Error(ErrorCode::kParse,
-                  "binary data (a NUL byte): expected a text file (YAML, XML or JSON)",
-                  ErrorLocation{path, line, ""});
-    }
-  }
 }
 
-cv::FileStorage OpenStorage(const std::string& path) {
-  CheckReadable(path);
-  return WithFileErrors(path, [&] {
-    cv::FileStorage storage;
-    try {
-      storage.open(path, cv::FileStorage::READ);
-    } catch (const cv::Exception&) {
-      throw;
-    } catch (const std::exception& e) {
-      // OpenCV's parsers let standard exceptions through on some malformed
-      // files (an empty YAML key gives std::length_error).
-      throw Error(ErrorCode::kParse,
-                  std::string("malformed OpenCV FileStorage file (") + e.what() + ")",
-                  ErrorLocation{path, 0, ""});
-    }
-    if (!storage.isOpened()) {
-      throw Error(ErrorCode::kFileNotFound, "cannot open the file", ErrorLocation{path, 0, ""});
-    }
-    if (!storage.root().isMap()) {
-      throw Error(ErrorCode::kParse, "expected a map of keys at the top level",
-                  ErrorLocation{path, 0, ""});
-    }
-    return storage;
-  });
-}
-
-std::string KeysOf(const cv::FileNode& map) {
+std::string KeysOf(const StorageNode& map) {
   std::string keys;
   for (const std::string& key : map.keys()) keys += (keys.empty() ? "" : ", ") + key;
   return keys.empty() ? "none" : keys;
@@ -337,7 +218,7 @@ std::string KeysOf(const cv::FileNode& map) {
 // Image sizes of both cameras: image_width/image_height (both cameras),
 // image_width1/image_height1 and image_width2/image_height2 (per camera), or
 // OpenCV's cv::Size as imageSize / image_size ([width, height]).
-void ReadImageSizes(const cv::FileNode& root, StereoRig* rig, RigKeys* keys) {
+void ReadImageSizes(const StorageNode& root, StereoRig* rig, RigKeys* keys) {
   for (int i = 0; i < 2; ++i) {
     const std::string suffix = std::to_string(i + 1);
     Camera& camera = rig->camera(i);
@@ -370,9 +251,9 @@ void ReadImageSizes(const cv::FileNode& root, StereoRig* rig, RigKeys* keys) {
   }
 }
 
-StereoRig ReadNative(const std::string& path, const cv::FileStorage& storage) {
+StereoRig ReadNative(const std::string& path, const StorageNode& root) {
   StereoRig rig;
-  WithFileErrors(path, [&] { storage.root() >> rig; });
+  WithFileErrors(path, [&] { read(root, rig, StereoRig()); });
   ThrowIfInvalid(path, rig, NativeKeys());
   return rig;
 }
@@ -416,9 +297,8 @@ StereoRig ReadRig(const std::string& path) {
                 "and height (ImportDltCoefficients)",
                 ErrorLocation{path, 0, ""});
   }
-  const cv::FileStorage storage = OpenStorage(path);
-  const cv::FileNode root = storage.root();
-  if (HasKey(root, "cameras")) return ReadNative(path, storage);
+  const StorageNode root = ReadStorageFile(path);
+  if (HasKey(root, "cameras")) return ReadNative(path, root);
   if (HasKey(root, "M1")) return ImportOpenCvStereo(path);
   if (HasKey(root, "P1")) return ImportProjectionMatrices(path);
   if (HasKey(root, "F")) return ImportWeakCalibration(path);
@@ -430,18 +310,16 @@ StereoRig ReadRig(const std::string& path) {
 }
 
 StereoRig ImportOpenCvStereo(const std::string& path, const std::string& extrinsics_path) {
-  const cv::FileStorage primary = OpenStorage(path);
-  cv::FileStorage secondary;
-  if (!extrinsics_path.empty()) secondary = OpenStorage(extrinsics_path);
-  const cv::FileNode primary_root = primary.root();
-  const cv::FileNode secondary_root = extrinsics_path.empty() ? cv::FileNode() : secondary.root();
+  const StorageNode primary_root = ReadStorageFile(path);
+  const StorageNode secondary_root =
+      extrinsics_path.empty() ? StorageNode() : ReadStorageFile(extrinsics_path);
 
   // Each key comes from the first file that has it; errors name that file.
   auto in_secondary = [&](const std::string& key) {
     return !HasKey(primary_root, key) && !extrinsics_path.empty() && HasKey(secondary_root, key);
   };
   auto file_of = [&](const std::string& key) { return in_secondary(key) ? extrinsics_path : path; };
-  auto root_of = [&](const std::string& key) {
+  auto root_of = [&](const std::string& key) -> const StorageNode& {
     return in_secondary(key) ? secondary_root : primary_root;
   };
   auto read_key = [&](const std::string& key, const auto& reader) {
@@ -455,19 +333,21 @@ StereoRig ImportOpenCvStereo(const std::string& path, const std::string& extrins
     return WithFileErrors(file_of(key), [&] { return reader(root_of(key), key); });
   };
   auto matrix_reader = [](int rows, int cols) {
-    return [rows, cols](const cv::FileNode& root, const std::string& key) {
+    return [rows, cols](const StorageNode& root, const std::string& key) {
       return Eigen::MatrixXd(ReadMatrixKey(root, key, rows, cols));
     };
   };
-  auto distortion_reader = [](const cv::FileNode& root, const std::string& key) {
+  auto distortion_reader = [](const StorageNode& root, const std::string& key) {
     return ReadDistortionKey(root, key);
   };
   // R may be a 3x3 matrix or a Rodrigues vector, as cv::stereoCalibrate users store both.
-  auto rotation_reader = [](const cv::FileNode& root, const std::string& key) {
-    const cv::FileNode node = root[key];
-    const bool is_vector = (node.isMap() && node["rows"].isInt() && node["cols"].isInt() &&
-                            static_cast<int>(node["rows"]) * static_cast<int>(node["cols"]) == 3) ||
-                           (node.isSeq() && node.size() == 3);
+  auto rotation_reader = [](const StorageNode& root, const std::string& key) {
+    const StorageNode& node = root[key];
+    const bool is_vector =
+        (node.IsMap() && node["rows"].IsInt() && node["cols"].IsInt() &&
+         ((node["rows"].AsInt() == 3 && node["cols"].AsInt() == 1) ||
+          (node["rows"].AsInt() == 1 && node["cols"].AsInt() == 3))) ||
+        (node.IsSeq() && node.size() == 3);
     if (!is_vector) return Eigen::MatrixXd(ReadMatrixKey(root, key, 3, 3));
     const Eigen::MatrixXd rodrigues = ReadMatrixKey(root, key, 3, 1);
     cv::Mat rotation;
@@ -507,8 +387,7 @@ StereoRig ImportOpenCvStereo(const std::string& path, const std::string& extrins
 }
 
 StereoRig ImportProjectionMatrices(const std::string& path) {
-  const cv::FileStorage storage = OpenStorage(path);
-  const cv::FileNode root = storage.root();
+  const StorageNode root = ReadStorageFile(path);
   StereoRig rig;
   RigKeys keys = NativeKeys();
   WithFileErrors(path, [&] {
@@ -537,8 +416,7 @@ StereoRig ImportProjectionMatrices(const std::string& path) {
 }
 
 StereoRig ImportWeakCalibration(const std::string& path) {
-  const cv::FileStorage storage = OpenStorage(path);
-  const cv::FileNode root = storage.root();
+  const StorageNode root = ReadStorageFile(path);
   StereoRig rig;
   rig.weak = true;
   rig.left.name = "left";

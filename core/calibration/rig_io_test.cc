@@ -120,14 +120,17 @@ TEST(RigIo, FileStorageIdiomForCameras) {
   cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   out << "camera" << camera;
   const std::string text = out.releaseAndGetString();
-  cv::FileStorage in(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  // Written by cv::FileStorage, read back by our own parsers.
+  const StorageNode in = ParseStorageText(text, "camera.yml");
   Camera back;
-  in["camera"] >> back;
+  read(in["camera"], back, Camera());
   ExpectCamerasEqual(back, camera);
   Camera missing;
   missing.name = "unchanged";
-  in["no_such_camera"] >> missing;  // a missing node gives the default
-  EXPECT_EQ(missing.name, "");
+  Camera default_camera;
+  default_camera.name = "default";
+  read(in["no_such_camera"], missing, default_camera);  // a missing node gives the default
+  EXPECT_EQ(missing.name, "default");
 }
 
 TEST(RigIo, WeakRigRoundTrip) {
@@ -382,13 +385,13 @@ TEST(RigIo, BadFilesGetMessagesNamingTheProblem) {
       {"opencv_missing_T.yml", "T", "missing key"},
       {"opencv_rational_distortion.yml", "D2", "only the 5-parameter model"},
       {"projection_singular.yml", "P2", "singular"},
-      // Found by rig_fuzzer: OpenCV's YAML parser throws std::length_error here.
-      {"empty_key.yml", "", "malformed OpenCV FileStorage file"},
+      // Found by rig_fuzzer: OpenCV's YAML parser threw std::length_error here.
+      {"empty_key.yml", "", "a key is empty", 7},
       // Found by rig_fuzzer: OpenCV's XML parser dereferences null on these NUL bytes.
       {"nul_bytes.yml", "", "binary data (a NUL byte)", 1},
-      // Found by rig_fuzzer: OpenCV's YAML parser loops forever on this sequence.
+      // Found by rig_fuzzer: OpenCV's YAML parser looped forever on these two.
       {"top_level_sequence.yml", "", "expected a map of keys at the top level", 4},
-      {"indented_top_level.yml", "", "expected the top-level keys at the start of the line", 4},
+      {"indented_top_level.yml", "", "expected a map of keys at the top level", 4},
   };
   std::set<std::string> covered;
   for (const BadCase& bad : cases) {
