@@ -5,3 +5,4 @@ swarmtrack_core_library(project
 
 swarmtrack_add_test(project_test.cc LIBS swarmtrack_project)
 swarmtrack_add_test(project_kill_test.cc LIBS swarmtrack_project)
+swarmtrack_add_test(options_table_test.cc LIBS swarmtrack_project)

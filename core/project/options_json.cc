@@ -61,6 +61,7 @@ const OptionsTable<ReconstructionOptions>& ReconstructionOptionsTable() {
           .Boolean("smooth_positions", &O::smooth_positions)
           .Choice("blob_sharing", &O::blob_sharing,
                   {BlobSharing::kAny, BlobSharing::kMerged, BlobSharing::kNone}, &BlobSharingName)
+          .Number("merged_epipolar_margin_px", &O::merged_epipolar_margin_px)
           .Number("sharing_price", &O::sharing_price)
           .Integer("pricing_rounds", &O::pricing_rounds)
           .Integer("num_threads", &O::num_threads);
