@@ -392,6 +392,8 @@ TEST(RigIo, BadFilesGetMessagesNamingTheProblem) {
       // Found by rig_fuzzer: OpenCV's YAML parser looped forever on these two.
       {"top_level_sequence.yml", "", "expected a map of keys at the top level", 4},
       {"indented_top_level.yml", "", "expected a map of keys at the top level", 4},
+      // Issue 23: OpenCV 4.6's YAML parser spun forever on these 25 bytes.
+      {"opencv_hang.yml", "", "expected a map of keys at the top level, found a string", 2},
   };
   std::set<std::string> covered;
   for (const BadCase& bad : cases) {

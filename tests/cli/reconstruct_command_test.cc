@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -97,6 +98,34 @@ TEST_F(ReconstructCommandTest, BadOptionsAndInputsExitWithUsageCode) {
   EXPECT_EQ(parse.exit_code, 2);
   EXPECT_NE(parse.err.find("broken.csv:3"), std::string::npos) << parse.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad.csv"));
+}
+
+// Issue 23: this 25-byte rig made OpenCV 4.6's YAML parser spin forever, under
+// both extensions. It is now refused within a second, with a message that
+// names the file, and no output is written.
+TEST_F(ReconstructCommandTest, RefusesTheRigThatHungOpenCvInASecond) {
+  const std::string hang = "%YAML:1.0\n-----1.0\n.0\n--M";
+  for (const char* name : {"hang.yml", "hang.xml"}) {
+    SCOPED_TRACE(name);
+    const fs::path rig = dir_ / name;
+    std::ofstream(rig, std::ios::binary) << hang;
+    ASSERT_EQ(fs::file_size(rig), 25u);
+    const fs::path out = dir_ / "hang_tracks.csv";
+    fs::remove(out);
+    const auto start = std::chrono::steady_clock::now();
+    const Output output = RunReconstruct("--rig \"" + rig.string() + "\" --left \"" +
+                                         (dir_ / "left.csv").string() + "\" --right \"" +
+                                         (dir_ / "right.csv").string() + "\" --out \"" +
+                                         out.string() + "\"");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 1.0);
+    EXPECT_EQ(output.exit_code, 2);
+    EXPECT_NE(output.err.find(name), std::string::npos) << output.err;
+    EXPECT_NE(output.err.find("expected a map of keys at the top level"), std::string::npos)
+        << output.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 TEST_F(ReconstructCommandTest, WeakCalibrationNeedsAnImageModel) {
