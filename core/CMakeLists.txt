@@ -1,7 +1,7 @@
 # One Qt-free static library per folder, in dependency order.
 set(SWARMTRACK_CORE_FOLDERS
   io geometry calibration tracks detection assignment simulation
-  reconstruction evaluation project)
+  reconstruction evaluation project pipeline)
 foreach(folder IN LISTS SWARMTRACK_CORE_FOLDERS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
