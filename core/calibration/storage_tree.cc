@@ -166,13 +166,12 @@ StorageNode ParseYaml(std::string text, Budget* budget) {
   // line as a comment so line numbers stay.
   const size_t directive = text.find("%YAML");
   if (directive != std::string::npos) text[directive] = '#';
-  YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const YAML::Node root = YAML::Load(text);
+    return FromYaml(root, 0, budget);
   } catch (const YAML::Exception& e) {
     Fail(budget->path, YamlLine(e.mark), "syntax error: " + e.msg);
   }
-  return FromYaml(root, 0, budget);
 }
 
 // ---- XML (pugixml) ----
@@ -333,6 +332,12 @@ StorageNode ParseJson(const std::string& text, Budget* budget) {
   OrderedJson document;
   try {
     document = OrderedJson::parse(text);
+  } catch (const OrderedJson::out_of_range& e) {
+    // A number beyond double (found by rig_fuzzer): nlohmann gives no position.
+    std::string reason = e.what();
+    const size_t bracket = reason.find("] ");
+    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    Fail(budget->path, 0, "syntax error: " + reason);
   } catch (const OrderedJson::parse_error& e) {
     // Keep nlohmann's reason, drop its "[json.exception...] ... column N: " prefix.
     std::string reason = e.what();

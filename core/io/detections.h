@@ -25,9 +25,11 @@ struct DetectionSequence {
   int64_t TotalCount() const;
 };
 
-// Largest frame index the readers accept; guards against absurd allocations
-// from a corrupt file.
-constexpr int kMaxFrameIndex = 10'000'000;
+// Largest frame index the readers accept: 5.5 hours at 100 frames per
+// second in one file. Guards against absurd allocations from a corrupt file:
+// a detections file naming this frame costs 48 MB of empty frames (10 million
+// cost 240 MB and over 2 s under AddressSanitizer, a fuzzing timeout).
+constexpr int kMaxFrameIndex = 2'000'000;
 
 // Reads the detections CSV of formats.md (`frame,x,y[,area,intensity][,merged]`).
 // frames.size() is the last frame with a detection + 1: trailing frames
