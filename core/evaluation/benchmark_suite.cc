@@ -4,6 +4,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/error.h"
+#include "core/io/process_memory.h"
 #include "core/reconstruction/stereo_detection_source.h"
 #include "core/reconstruction/reconstruction_controller.h"
 #include "core/tracks/tracks_csv.h"
@@ -20,7 +21,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <malloc.h>
 #include <map>
 #include <poll.h>
 #include <sstream>
@@ -44,24 +44,6 @@ std::vector<double> Steps(double first, double last, double step) {
 
 bool Contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-// A value of /proc/self/status in MiB ("VmHWM", "VmRSS"); 0 when unreadable.
-double ProcStatusMiB(const std::string& key) {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
-  }
-  return 0;
-}
-
-// Returns freed heap to the system and restarts VmHWM at the current
-// resident size, so the next VmHWM is the peak of what follows.
-double RestartPeakMemory() {
-  malloc_trim(0);
-  std::ofstream("/proc/self/clear_refs") << "5";
-  return ProcStatusMiB("VmRSS");
 }
 
 std::string FormatValue(double value) {
@@ -380,7 +362,7 @@ BenchmarkRecord RunBenchmarkRun(const BenchmarkRun& run, const BenchmarkOptions&
   record.run = run;
   try {
     const SimulationResult simulation = Simulate(run.scenario);
-    const double resident_at_start = RestartPeakMemory();
+    const double resident_at_start = RestartPeakResidentMiB();
     TrackSet tracks;
     if (run.method == "joint") {
       tracks = RunJoint(simulation, options.reconstruction, *run.kinetic_model, stop, &record);
@@ -392,7 +374,7 @@ BenchmarkRecord RunBenchmarkRun(const BenchmarkRun& run, const BenchmarkOptions&
       record.frames = static_cast<int64_t>(simulation.left.frames.size());
       record.status = RunStatus::kSuccess;
     }
-    record.peak_memory_mib = ProcStatusMiB("VmHWM");
+    record.peak_memory_mib = PeakResidentMiB();
     record.reconstruction_memory_mib = std::max(0.0, record.peak_memory_mib - resident_at_start);
     record.frames_per_second = record.frames / std::max(record.seconds, 1e-9);
     if (record.status == RunStatus::kSuccess) {
