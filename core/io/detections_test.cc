@@ -88,6 +88,7 @@ TEST(DetectionsCsv, RejectsBadInputWithLine) {
       {"frame,x,y,merged\n0,1,1,2\n", 2, "0 or 1"},
       {"frame,x,y\n0,1,1,4\n", 2, "fields"},
       {"frame,x,y\n99999999999,1,1\n", 2, "maximum"},
+      {"frame,x,y\n2000001,1,1\n", 2, "maximum"},
       {"frame,y\n0,1\n", 1, "missing required column 'x'"},
   };
   for (const BadInput& bad : cases) {
@@ -101,6 +102,14 @@ TEST(DetectionsCsv, RejectsBadInputWithLine) {
       EXPECT_NE(std::string(error.what()).find("input.csv"), std::string::npos) << error.what();
     }
   }
+}
+
+// The last frame allowed costs 48 MB of empty frames, not the 240 MB that a
+// bound of 10 million did (a fuzzing timeout under AddressSanitizer).
+TEST(DetectionsCsv, AcceptsTheLastFrameIndex) {
+  const DetectionSequence read = ReadDetectionsCsv(WriteText("frame,x,y\n2000000,1,1\n"));
+  ASSERT_EQ(read.frames.size(), static_cast<size_t>(kMaxFrameIndex) + 1);
+  EXPECT_EQ(read.frames.back().size(), 1u);
 }
 
 TEST(DetectionsCsv, MissingFileAndUnwritableValues) {
