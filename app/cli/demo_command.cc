@@ -7,6 +7,7 @@
 #include "core/io/detections.h"
 #include "core/io/error.h"
 #include "core/io/video_source.h"
+#include "core/project/rig_fit.h"
 #include "core/simulation/demo_dataset.h"
 #include "core/tracks/tracks_csv.h"
 
@@ -77,8 +78,7 @@ int RunDemoCommand(int argc, char** argv) {
   const StereoRig rig = ReadRig(dataset.rig_path);
   StereoSource stereo(OpenImageSequence(dataset.left_frames_dir),
                       OpenImageSequence(dataset.right_frames_dir));
-  stereo.CheckImageSizes({rig.left.width, rig.left.height}, {rig.right.width, rig.right.height},
-                         dataset.rig_path);
+  CheckRigFitsImages(rig, dataset.rig_path, &stereo.left(), &stereo.right());
   DetectionController detection{DetectionOptions()};
   detection.SetProgressCallback(TerminalProgress());
   const RunStatus detected = detection.Run(stereo);

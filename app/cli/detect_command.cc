@@ -7,6 +7,7 @@
 #include "core/io/detections.h"
 #include "core/io/error.h"
 #include "core/io/video_source.h"
+#include "core/project/rig_fit.h"
 
 #include <filesystem>
 #include <iostream>
@@ -51,8 +52,7 @@ int RunDetectCommand(int argc, char** argv) {
   StereoSource stereo = OpenStereo(detection, left_path, right_path, "detect");
   if (!rig_path.empty()) {
     const StereoRig rig = ReadRig(rig_path);
-    stereo.CheckImageSizes({rig.left.width, rig.left.height}, {rig.right.width, rig.right.height},
-                           rig_path);
+    CheckRigFitsImages(rig, rig_path, &stereo.left(), &stereo.right());
   }
 
   std::error_code error;

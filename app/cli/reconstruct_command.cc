@@ -6,6 +6,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/error.h"
+#include "core/project/rig_fit.h"
 #include "core/reconstruction/reconstruction_controller.h"
 #include "core/reconstruction/stereo_detection_source.h"
 #include "core/tracks/tracks_csv.h"
@@ -212,8 +213,7 @@ int RunReconstructCommand(int argc, char** argv) {
   std::vector<DetectionSequence> detected;
   if (video_input) {
     StereoSource stereo = OpenStereo(detection, left_video, right_video, "reconstruct");
-    stereo.CheckImageSizes({rig.left.width, rig.left.height}, {rig.right.width, rig.right.height},
-                           rig_path);
+    CheckRigFitsImages(rig, rig_path, &stereo.left(), &stereo.right());
     DetectionController detector(detection.options);
     if (RunDetection(&stereo, &detector, "reconstruct") == RunStatus::kCancelled) {
       std::cerr << "swarmtrack reconstruct: cancelled while detecting; nothing written\n";
