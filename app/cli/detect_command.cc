@@ -86,8 +86,7 @@ int RunDetectCommand(int argc, char** argv) {
     const CameraDetectionSummary& summary = controller.summaries()[camera];
     std::cout << names[camera] << ": " << summary.detection_count << " detections ("
               << summary.merged_count << " merged) in " << controller.frames_done()
-              << " frames; noise sigma " << summary.noise_sigma << ", threshold "
-              << summary.threshold << " grey levels -> " << path << "\n";
+              << " frames; " << summary.threshold_explanation << " -> " << path << "\n";
   }
   return kExitSuccess;
 }

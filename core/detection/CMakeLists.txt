@@ -5,3 +5,4 @@ swarmtrack_core_library(detection
 swarmtrack_add_test(blob_detector_test.cc LIBS swarmtrack_detection)
 swarmtrack_add_test(detection_controller_test.cc LIBS swarmtrack_detection)
 swarmtrack_add_test(simulated_frames_test.cc LIBS swarmtrack_detection swarmtrack_simulation)
+swarmtrack_add_test(encoded_video_test.cc LIBS swarmtrack_detection swarmtrack_simulation)

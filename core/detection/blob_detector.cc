@@ -8,8 +8,10 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -94,6 +96,74 @@ void CollectBlobs(const cv::Mat& difference, const DetectionOptions& options, do
     detection.intensity = std::min(1.0, sum[1] / area / full_scale);
     detections->push_back(detection);
   }
+}
+
+// Per component of the labelled runs: area and largest difference.
+template <typename Pixel>
+void CollectPeaks(const cv::Mat& difference, int min_area, DetectionWorkspace* workspace,
+                  std::vector<double>* peaks) {
+  const std::vector<ForegroundRun>& runs = workspace->runs;
+  std::vector<double>& sums = workspace->sums;
+  sums.assign(2 * runs.size(), 0.0);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const ForegroundRun& run = runs[i];
+    const Pixel* row = difference.ptr<Pixel>(run.y);
+    double* sum = &sums[2 * static_cast<size_t>(workspace->parents[i])];
+    sum[0] += run.x1 - run.x0 + 1;
+    for (int x = run.x0; x <= run.x1; ++x) sum[1] = std::max<double>(sum[1], row[x]);
+  }
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (workspace->parents[i] == static_cast<int>(i) && sums[2 * i] >= min_area) {
+      peaks->push_back(sums[2 * i + 1]);
+    }
+  }
+}
+
+// Median of a grid of pixels, interpolated within the median's grey level
+// (value v covers [v - 0.5, v + 0.5)). 8-bit images count into a histogram,
+// which costs a few microseconds per frame; 16-bit ones sort.
+template <typename Pixel>
+double GridMedian(const cv::Mat& image) {
+  constexpr int kStep = 4;
+  std::vector<Pixel> samples;
+  std::array<int, 256> histogram{};
+  for (int y = kStep / 2 % image.rows; y < image.rows; y += kStep) {
+    const Pixel* row = image.ptr<Pixel>(y);
+    for (int x = kStep / 2 % image.cols; x < image.cols; x += kStep) {
+      if constexpr (sizeof(Pixel) == 1) {
+        ++histogram[row[x]];
+      } else {
+        samples.push_back(row[x]);
+      }
+    }
+  }
+  size_t count = 0;
+  size_t below = 0;
+  size_t equal = 0;
+  double median = 0;
+  if constexpr (sizeof(Pixel) == 1) {
+    for (int value : histogram) count += value;
+    size_t value = 0;
+    while (below + histogram[value] <= count / 2) below += histogram[value++];
+    median = static_cast<double>(value);
+    equal = histogram[value];
+  } else {
+    count = samples.size();
+    std::nth_element(samples.begin(), samples.begin() + count / 2, samples.end());
+    const Pixel middle = samples[count / 2];
+    for (Pixel value : samples) {
+      below += value < middle;
+      equal += value == middle;
+    }
+    median = middle;
+  }
+  return median - 0.5 + (count / 2.0 - below) / equal;
+}
+
+std::string Grey(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), value < 10 ? "%.2f" : "%.0f", value);
+  return text;
 }
 
 }  // namespace
@@ -251,11 +321,125 @@ double EstimateNoiseSigma(const std::vector<cv::Mat>& frames) {
 
 double FullScale(int depth) { return depth == CV_16U ? 65535.0 : 255.0; }
 
+double FrameLevel(const cv::Mat& image) {
+  ST_CHECK(!image.empty() && image.channels() == 1, "the level needs a gray image");
+  if (image.depth() == CV_8U) return GridMedian<uint8_t>(image);
+  ST_CHECK(image.depth() == CV_16U, "frames must be 8- or 16-bit");
+  return GridMedian<uint16_t>(image);
+}
+
+double NormalizeFrameLevels(std::vector<cv::Mat>* frames) {
+  if (frames->empty()) return 0;
+  std::vector<double> levels;
+  for (const cv::Mat& frame : *frames) levels.push_back(FrameLevel(frame));
+  std::vector<double> sorted = levels;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double reference = sorted[sorted.size() / 2];
+  if (reference < 1) return 0;  // a black ground has no level to follow
+  double largest = 0;
+  for (size_t k = 0; k < frames->size(); ++k) {
+    if (std::abs(levels[k] - reference) < kLevelTolerance || levels[k] < 1) continue;
+    largest = std::max(largest, std::abs(levels[k] / reference - 1));
+    cv::Mat scaled;
+    (*frames)[k].convertTo(scaled, (*frames)[k].type(), reference / levels[k]);
+    (*frames)[k] = scaled;
+  }
+  return largest;
+}
+
+std::vector<double> BlobPeakContrasts(const std::vector<cv::Mat>& frames, const cv::Mat& background,
+                                      Polarity polarity, double threshold, int min_area) {
+  std::vector<double> peaks;
+  DetectionWorkspace workspace;
+  for (const cv::Mat& frame : frames) {
+    ST_CHECK(frame.size() == background.size() && frame.type() == background.type(),
+             "a frame must match the background's size and type");
+    if (polarity == Polarity::kDarkOnBright) {
+      cv::subtract(background, frame, workspace.difference);
+    } else {
+      cv::subtract(frame, background, workspace.difference);
+    }
+    cv::compare(workspace.difference, std::floor(threshold), workspace.mask, cv::CMP_GT);
+    LabelForegroundRuns(workspace.mask, &workspace);
+    if (frame.depth() == CV_8U) {
+      CollectPeaks<uint8_t>(workspace.difference, min_area, &workspace, &peaks);
+    } else {
+      CollectPeaks<uint16_t>(workspace.difference, min_area, &workspace, &peaks);
+    }
+  }
+  return peaks;
+}
+
+AutomaticThreshold EstimateAutomaticThreshold(const std::vector<cv::Mat>& frames,
+                                              const cv::Mat& background,
+                                              const DetectionOptions& options) {
+  AutomaticThreshold result;
+  result.noise_sigma = EstimateNoiseSigma(frames);
+  result.noise_threshold = std::max(1.0, options.noise_factor * result.noise_sigma);
+  result.threshold = result.noise_threshold;
+  std::vector<double> peaks = BlobPeakContrasts(frames, background, options.polarity,
+                                                result.noise_threshold, options.min_area);
+  std::sort(peaks.begin(), peaks.end());
+  const size_t n = peaks.size();
+  result.blob_count = static_cast<int>(n);
+  // Otsu's split of the log peak contrasts: contrast is multiplicative.
+  size_t split = 0;
+  if (n >= 2) {
+    std::vector<double> prefix(n + 1, 0.0);
+    for (size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + std::log(peaks[i]);
+    double best = -1;
+    for (size_t i = 1; i < n; ++i) {
+      if (peaks[i] == peaks[i - 1]) continue;
+      const double low_mean = prefix[i] / i;
+      const double high_mean = (prefix[n] - prefix[i]) / (n - i);
+      const double score =
+          static_cast<double>(i) * (n - i) * (high_mean - low_mean) * (high_mean - low_mean);
+      if (score > best) {
+        best = score;
+        split = i;
+      }
+    }
+  }
+  // Two groups: enough low blobs to matter (a handful of noise blobs is not a
+  // group) and objects several times deeper than them.
+  const size_t kMinGroup = 10;
+  if (split > 0 && split >= kMinGroup && split >= n / 100) {
+    const double low_median = peaks[split / 2];
+    const double high_median = peaks[split + (n - split) / 2];
+    if (high_median >= kContrastGroupRatio * low_median) {
+      result.artefact_count = static_cast<int>(split);
+      result.artefact_peak = peaks[static_cast<size_t>(0.99 * (split - 1))];
+      result.object_peak = high_median;
+      result.threshold =
+          std::max(result.noise_threshold, std::min(result.artefact_peak, 0.5 * high_median));
+    }
+  }
+  if (n > 0 && result.object_peak == 0) result.object_peak = peaks[n / 2];
+  const double frame_count = static_cast<double>(frames.size());
+  if (result.artefact_count == 0) {
+    result.explanation = "noise sigma " + Grey(result.noise_sigma) + " x " +
+                         FormatDouble(options.noise_factor) + " = threshold " +
+                         Grey(result.threshold) + " grey levels";
+  } else {
+    char counts[64];
+    std::snprintf(counts, sizeof(counts), "%.0f of %.0f", result.artefact_count / frame_count,
+                  n / frame_count);
+    result.explanation =
+        "noise sigma " + Grey(result.noise_sigma) + " x " + FormatDouble(options.noise_factor) +
+        " = " + Grey(result.noise_threshold) + " would pass " + counts +
+        " blobs per frame as faint as compression artefacts (peak contrast up to " +
+        Grey(result.artefact_peak) + ", objects " + Grey(result.object_peak) +
+        "): threshold raised to " + Grey(result.threshold) + " grey levels";
+  }
+  return result;
+}
+
 BlobDetector::BlobDetector(const DetectionOptions& options, cv::Mat background, double threshold)
     : options_(options), background_(std::move(background)), threshold_(threshold) {
   ST_CHECK(background_.channels() == 1 &&
                (background_.depth() == CV_8U || background_.depth() == CV_16U),
            "the background must be 8- or 16-bit gray");
+  background_level_ = FrameLevel(background_);
   ST_CHECK(std::isfinite(threshold_) && threshold_ > 0, "the threshold must be positive");
 }
 
@@ -263,11 +447,20 @@ std::vector<Detection> BlobDetector::Detect(const cv::Mat& frame,
                                             DetectionWorkspace* workspace) const {
   ST_CHECK(frame.size() == background_.size() && frame.type() == background_.type(),
            "a frame must match the background's size and type");
+  const cv::Mat* background = &background_;
+  if (background_level_ >= 1) {
+    const double level = FrameLevel(frame);
+    if (std::abs(level - background_level_) >= kLevelTolerance) {
+      background_.convertTo(workspace->scaled_background, background_.type(),
+                            level / background_level_);
+      background = &workspace->scaled_background;
+    }
+  }
   // Saturating subtraction keeps only the polarity's side of the difference.
   if (options_.polarity == Polarity::kDarkOnBright) {
-    cv::subtract(background_, frame, workspace->difference);
+    cv::subtract(*background, frame, workspace->difference);
   } else {
-    cv::subtract(frame, background_, workspace->difference);
+    cv::subtract(frame, *background, workspace->difference);
   }
   // Differences are integers: d > t exactly when d > floor(t).
   cv::compare(workspace->difference, std::floor(threshold_), workspace->mask, cv::CMP_GT);

@@ -19,8 +19,9 @@ enum class Polarity {
 };
 
 enum class ThresholdMode {
-  kAutomatic,  // noise_factor x robust noise sigma of the difference image
-  kAbsolute,   // the fixed `threshold` in grey levels
+  kAutomatic,  // noise_factor x robust noise sigma, raised above compression artefacts
+
+  kAbsolute,  // the fixed `threshold` in grey levels
 };
 
 // What a frame that cannot be read (corrupt image, video data that ends
@@ -104,6 +105,53 @@ double EstimateNoiseSigma(const std::vector<cv::Mat>& frames);
 // 255 for 8-bit images, 65535 for 16-bit: contrast is a fraction of it.
 double FullScale(int depth);
 
+// Peak contrast (largest polarity-signed difference to the background, grey
+// levels) of every blob of `min_area` pixels or more whose pixels exceed
+// `threshold`, over all `frames`, in no particular order.
+std::vector<double> BlobPeakContrasts(const std::vector<cv::Mat>& frames, const cv::Mat& background,
+                                      Polarity polarity, double threshold, int min_area);
+
+// How ThresholdMode::kAutomatic chose its threshold. Lossy codecs (MJPEG,
+// H.264) smooth the sensor noise, so noise_factor x sigma falls below their
+// block and ringing artefacts. Blobs found at that noise threshold then form
+// two groups of peak contrast, artefacts a few grey levels deep and objects
+// far deeper; the threshold is raised to the top of the artefacts' group
+// (its 99th percentile), at most half the objects' median peak. With one
+// group (lossless video) the noise threshold stands unchanged.
+struct AutomaticThreshold {
+  double noise_sigma = 0;      // robust temporal noise sigma, grey levels
+  double noise_threshold = 0;  // max(1, noise_factor x noise_sigma)
+  int blob_count = 0;          // blobs of the sampled frames at the noise threshold
+  int artefact_count = 0;      // of them, in the low-contrast group (0: one group)
+  double artefact_peak = 0;    // 99th percentile peak of the low group (0: one group)
+  double object_peak = 0;      // median peak of the objects' group
+  double threshold = 0;        // what detection uses, grey levels
+  std::string explanation;     // the above in words, for the user
+};
+
+// Blobs whose median peak is at least this many times the low group's make two groups.
+constexpr double kContrastGroupRatio = 4;
+
+// The automatic threshold from the frames sampled for the background
+// (>= 2 frames).
+AutomaticThreshold EstimateAutomaticThreshold(const std::vector<cv::Mat>& frames,
+                                              const cv::Mat& background,
+                                              const DetectionOptions& options);
+
+// The brightness level of an image: the median of a grid of its pixels
+// (every 4th pixel of every 4th row), interpolated within its grey level so
+// that sub-grey changes show. Objects are a minority and barely move it.
+double FrameLevel(const cv::Mat& image);
+
+// A level change smaller than this (grey levels) is left alone, so steady
+// light gives the very same blobs as without the normalization.
+constexpr double kLevelTolerance = 0.5;
+
+// Scales each frame whose level differs from the frames' median level by
+// kLevelTolerance or more to that median (flicker, lighting changes), in
+// place. Returns the largest relative level change found, 0 when steady.
+double NormalizeFrameLevels(std::vector<cv::Mat>* frames);
+
 // One horizontal run of foreground pixels, x0..x1 inclusive, in row y.
 struct ForegroundRun {
   int y = 0;
@@ -114,6 +162,7 @@ struct ForegroundRun {
 // Reusable per-thread buffers, so detecting a frame allocates nothing after
 // the first frames of a given size.
 struct DetectionWorkspace {
+  cv::Mat scaled_background;        // the background at the frame's level (flicker)
   cv::Mat difference;               // polarity-signed foreground difference, saturated at 0
   cv::Mat mask;                     // difference > threshold, 0 or 255
   cv::Mat opening_kernel;           // structuring element of the opening
@@ -139,7 +188,9 @@ class BlobDetector {
 
   // 8-connected blobs in raster order of their first pixel, with area
   // (pixels), intensity = mean difference / FullScale, and the centroid
-  // weighted by the difference.
+  // weighted by the difference. A frame brighter or darker than the
+  // background as a whole (flicker) is compared with the background scaled
+  // to its FrameLevel.
   std::vector<Detection> Detect(const cv::Mat& frame, DetectionWorkspace* workspace) const;
 
   double threshold() const { return threshold_; }
@@ -148,6 +199,7 @@ class BlobDetector {
  private:
   DetectionOptions options_;
   cv::Mat background_;
+  double background_level_;  // FrameLevel of the background
   double threshold_;
 };
 

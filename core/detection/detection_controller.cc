@@ -1,11 +1,14 @@
 #include "core/detection/detection_controller.h"
 
+#include "core/io/csv.h"
+
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 namespace swarmtrack {
@@ -23,6 +26,17 @@ struct PipelineItem {
 std::string JoinProblems(const std::vector<std::string>& problems) {
   std::string text;
   for (const std::string& problem : problems) text += (text.empty() ? "" : "; ") + problem;
+  return text;
+}
+
+// Says that frames were brought to one brightness level, and by how much.
+std::string FlickerNote(const CameraDetectionSummary& summary) {
+  if (summary.brightness_change <= 0) return "";
+  char text[160];
+  std::snprintf(text, sizeof(text),
+                "; frame brightness varies by up to %.1f %% (flicker or changing light): each "
+                "frame is compared with the background at its own level",
+                100 * summary.brightness_change);
   return text;
 }
 
@@ -56,10 +70,13 @@ bool DetectionController::PrepareCamera(FrameSource& source, CameraDetectionSumm
                     unreadable.front().reason,
                 {source.path(), 0, ""});
   }
+  summary->brightness_change = NormalizeFrameLevels(&samples);
   summary->background = MedianBackground(samples);
   if (options_.threshold_mode == ThresholdMode::kAbsolute) {
     summary->threshold = options_.threshold;
     if (samples.size() >= 2) summary->noise_sigma = EstimateNoiseSigma(samples);
+    summary->threshold_explanation = "absolute threshold " + FormatDouble(options_.threshold) +
+                                     " grey levels" + FlickerNote(*summary);
     return true;
   }
   if (samples.size() < 2) {
@@ -70,9 +87,13 @@ bool DetectionController::PrepareCamera(FrameSource& source, CameraDetectionSumm
                   {source.path(), 0, ""});
     }
     samples = {source.Frame(0), source.Frame(source.FrameCount() - 1)};
+    NormalizeFrameLevels(&samples);
   }
-  summary->noise_sigma = EstimateNoiseSigma(samples);
-  summary->threshold = std::max(1.0, options_.noise_factor * summary->noise_sigma);
+  const AutomaticThreshold automatic =
+      EstimateAutomaticThreshold(samples, summary->background, options_);
+  summary->noise_sigma = automatic.noise_sigma;
+  summary->threshold = automatic.threshold;
+  summary->threshold_explanation = automatic.explanation + FlickerNote(*summary);
   return true;
 }
 

@@ -16,10 +16,12 @@ namespace swarmtrack {
 
 // What the controller learned about one camera.
 struct CameraDetectionSummary {
-  cv::Mat background;       // median background, the source's size and depth
-  double noise_sigma = 0;   // robust noise estimate, grey levels
-  double threshold = 0;     // threshold used, grey levels
-  double typical_area = 0;  // area the merged test compared against, pixels
+  cv::Mat background;                 // median background, the source's size and depth
+  double noise_sigma = 0;             // robust noise estimate, grey levels
+  double threshold = 0;               // threshold used, grey levels
+  std::string threshold_explanation;  // how the threshold was chosen, in words
+  double brightness_change = 0;       // largest relative level change of the sampled frames
+  double typical_area = 0;            // area the merged test compared against, pixels
   int64_t detection_count = 0;
   int64_t merged_count = 0;
 };
