@@ -5,6 +5,7 @@
 #include "core/io/video_source.h"
 #include "widgets/annotated_image_widget.h"
 #include "widgets/background_task.h"
+#include "widgets/document.h"
 #include "widgets/error_text.h"
 #include "widgets/gray_image.h"
 #include "widgets/local_path.h"
@@ -16,6 +17,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
@@ -164,6 +166,17 @@ void CalibrationWizard::setBoard(const BoardSpec& board) {
 }
 
 void CalibrationWizard::setFrameStep(int step) { sources_page_->stepSpin()->setValue(step); }
+
+void CalibrationWizard::setProject(Document* project, const QString& folder) {
+  state_->project = project;
+  state_->project_folder = folder;
+  if (!project) return;
+  // The wizard is modeless: the project may change under it.
+  connect(project, &Document::frameSourcesChanged, report_page_,
+          &CalibrationReportPage::updateProjectFit);
+  connect(project, &Document::contentsReplaced, report_page_,
+          &CalibrationReportPage::updateProjectFit);
+}
 
 void CalibrationWizard::setAutoAdvance(bool enabled, PageId last_page) {
   auto_advance_ = enabled;
@@ -674,7 +687,14 @@ CalibrationReportPage::CalibrationReportPage(CalibrationWizardState* state, QWid
   path_->setObjectName("RigPathEdit");
   auto* browse = new QPushButton(tr("Browse..."));
   use_in_project_ = new QCheckBox(tr("&Use it in the current project"));
+  use_in_project_->setObjectName("UseInProjectCheck");
   use_in_project_->setChecked(true);
+  project_fit_ = new QLabel;
+  project_fit_->setObjectName("ProjectFitLabel");
+  project_fit_->setWordWrap(true);
+  project_fit_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  project_fit_->setStyleSheet("color: #b03a2e");
+  project_fit_->hide();
   scale_button_ = new QPushButton(tr("Chec&k Scale..."));
   scale_button_->setToolTip(
       tr("Click two points a known distance apart in both images and "
@@ -691,6 +711,7 @@ CalibrationReportPage::CalibrationReportPage(CalibrationWizardState* state, QWid
   layout->addWidget(summary_);
   layout->addWidget(middle, 1);
   layout->addLayout(save_row);
+  layout->addWidget(project_fit_);
 
   connect(cancel_, &QPushButton::clicked, this, [this] {
     if (task_) task_->cancel();
@@ -723,8 +744,14 @@ void CalibrationReportPage::initializePage() {
   cancel_->show();
   scale_button_->setEnabled(false);
   if (path_->text().isEmpty()) {
-    const QFileInfo left(state_->left_path);
-    path_->setText(left.absoluteDir().filePath(QStringLiteral("rig.yml")));
+    // The project's folder; else beside the recordings, never inside an image
+    // folder. A name not taken yet: the project's own rig may be rig.yml.
+    QString folder = state_->project_folder;
+    if (folder.isEmpty()) folder = QFileInfo(QDir::cleanPath(state_->left_path)).absolutePath();
+    const QDir dir(folder);
+    QString name = QStringLiteral("rig.yml");
+    for (int k = 2; dir.exists(name); ++k) name = QStringLiteral("rig-%1.yml").arg(k);
+    path_->setText(dir.filePath(name));
   }
   const CalibrationViewSet views = state_->views;
   const StereoCalibrationOptions options = state_->options;
@@ -851,6 +878,24 @@ void CalibrationReportPage::showReport() {
   series->attachAxis(x);
   series->attachAxis(y);
   scale_button_->setEnabled(true);
+  updateProjectFit();
+}
+
+void CalibrationReportPage::updateProjectFit() {
+  std::optional<Error> mismatch;
+  if (state_->project && state_->result) {
+    mismatch = state_->project->rigMismatchFor(state_->result->rig, path_->text().trimmed());
+  }
+  // Checked only when it fits; the main window refuses a rig that does not anyway.
+  use_in_project_->setEnabled(!mismatch);
+  use_in_project_->setChecked(!mismatch);
+  project_fit_->setVisible(mismatch.has_value());
+  if (mismatch) {
+    project_fit_->setText(
+        tr("This rig does not fit the images of the open project, so it will not be used "
+           "there: %1")
+            .arg(QString::fromStdString(mismatch->what())));
+  }
 }
 
 int CalibrationReportPage::chartBarCount() const {

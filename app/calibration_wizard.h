@@ -3,6 +3,7 @@
 #include "core/calibration/stereo_calibration.h"
 
 #include <QDialog>
+#include <QPointer>
 #include <QWizard>
 
 #include <memory>
@@ -22,6 +23,7 @@ namespace swarmtrack {
 
 class AnnotatedImageWidget;
 class BackgroundTask;
+class Document;
 class FrameSource;
 
 // What the wizard's pages share: the sources, the board, the views found and
@@ -34,6 +36,9 @@ struct CalibrationWizardState {
   CalibrationViewSet views;
   StereoCalibrationOptions options;
   std::optional<StereoCalibrationResult> result;
+  // The project the rig is for (CalibrationWizard::setProject); null for none.
+  QPointer<Document> project;
+  QString project_folder;  // where the rig is saved by default; empty: beside the recordings
 };
 
 class CalibrationSourcesPage;
@@ -60,6 +65,11 @@ class CalibrationWizard : public QWizard {
   void setSources(const QString& left, const QString& right);
   void setBoard(const BoardSpec& board);
   void setFrameStep(int step);
+  // The project the rig is meant for: "Use it in the current project" is
+  // checked (and enabled) only when the calibrated rig fits its images, and
+  // the rig is saved in `folder` by default (the project's). Without a
+  // project, or with an empty folder, the rig goes beside the recordings.
+  void setProject(Document* project, const QString& folder);
   // Go to the next page by itself whenever the current one is complete, up
   // to `last_page` (unattended screenshots and tests).
   void setAutoAdvance(bool enabled, PageId last_page = kReportPage);
@@ -198,12 +208,19 @@ class CalibrationReportPage : public QWizardPage {
   QWidget* chartView() const { return chart_view_; }
   QLineEdit* pathEdit() const { return path_; }
   QCheckBox* useInProjectCheck() const { return use_in_project_; }
+  // Why the rig is not used in the project (it does not fit); hidden when it fits.
+  QLabel* projectFitLabel() const { return project_fit_; }
   QPushButton* scaleCheckButton() const { return scale_button_; }
   // Bars in the per-view chart (three per view: left, right, stereo).
   int chartBarCount() const;
 
  signals:
   void calibrationFinished(bool succeeded);
+
+ public slots:
+  // "Use it in the current project" and its note, from the rig and the
+  // project (again after the project's images changed).
+  void updateProjectFit();
 
  private:
   void calibrationDone(RunStatus status, const QString& error);
@@ -218,6 +235,7 @@ class CalibrationReportPage : public QWizardPage {
   QWidget* chart_view_ = nullptr;
   QLineEdit* path_ = nullptr;
   QCheckBox* use_in_project_ = nullptr;
+  QLabel* project_fit_ = nullptr;
   QPushButton* scale_button_ = nullptr;
   std::optional<StereoCalibrationResult> pending_;
   QString error_;

@@ -325,6 +325,10 @@ void EditActions::updateActions() {
 
 bool EditActions::push(const std::function<TrackEdit()>& make, const QString& text,
                        std::optional<QSet<TrackId>> selection_after) {
+  if (document_->isReadOnly()) {
+    showRefusal(document_->readOnlyText());
+    return false;
+  }
   TrackEdit edit;
   try {
     edit = make();

@@ -12,10 +12,13 @@
 #include "core/io/detections.h"
 #include "core/io/error.h"
 #include "core/io/video_source.h"
+#include "core/project/rig_fit.h"
 #include "core/simulation/demo_dataset.h"
+#include "core/tracks/track_retriangulation.h"
 #include "core/tracks/tracks_csv.h"
 #include "widgets/background_task.h"
 #include "widgets/document.h"
+#include "widgets/document_commands.h"
 #include "widgets/error_text.h"
 #include "widgets/local_path.h"
 #include "widgets/review_actions.h"
@@ -41,6 +44,7 @@
 #include <QHBoxLayout>
 #include <QIcon>
 #include <QKeySequence>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMap>
 #include <QMenuBar>
@@ -52,6 +56,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <opencv2/core/version.hpp>
 #include <vtkVersion.h>
 
@@ -94,6 +99,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(document_, &Document::tracksEdited, this, &MainWindow::updateStatus);
   connect(document_, &Document::groundTruthChanged, this, &MainWindow::updateVolume);
+  connect(document_, &Document::rigChanged, this, [this] {
+    scene_view_->setUnits(document_->rig() ? ToQString(document_->rig()->units) : QString());
+  });
+  connect(document_, &Document::readOnlyChanged, this, &MainWindow::updateReadOnlyBanner);
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateWindowTitle);
   updateWindowTitle();
   updateStatus();
@@ -133,7 +142,31 @@ void MainWindow::createCentralWidgets() {
   splitter->setStretchFactor(0, 2);
   splitter->setStretchFactor(1, 1);
   splitter->setChildrenCollapsible(false);
-  setCentralWidget(splitter);
+
+  read_only_banner_ = new QLabel(this);
+  read_only_banner_->setObjectName("ReadOnlyBanner");
+  read_only_banner_->setWordWrap(true);
+  read_only_banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  read_only_banner_->setStyleSheet(
+      "QLabel { background: #fdecea; color: #7a1a10; border: 1px solid #e3a59d; padding: 6px; }");
+  read_only_banner_->hide();
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(read_only_banner_);
+  layout->addWidget(splitter, 1);
+  setCentralWidget(central);
+}
+
+void MainWindow::updateReadOnlyBanner() {
+  const Error* mismatch = document_->rigMismatch();
+  read_only_banner_->setVisible(mismatch != nullptr);
+  if (!mismatch) return;
+  read_only_banner_->setText(
+      tr("Read-only, because the calibration does not fit the images (%1). Open a calibration "
+         "that fits (File > Open Calibration) to edit, import or run.")
+          .arg(ToQString(mismatch->what())));
 }
 
 void MainWindow::createDocks() {
@@ -414,6 +447,7 @@ bool MainWindow::tryLoad(const QString& what, const QString& path,
 CalibrationWizard* MainWindow::showCalibrationWizard() {
   auto* wizard = new CalibrationWizard(this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
+  wizard->setProject(document_, projectFolder());
   connect(wizard, &CalibrationWizard::rigSaved, this,
           [this](const QString& path, bool use_in_project) {
             statusBar()->showMessage(tr("Saved the rig to %1.").arg(path), 5000);
@@ -423,17 +457,107 @@ CalibrationWizard* MainWindow::showCalibrationWizard() {
   return wizard;
 }
 
-bool MainWindow::openCalibration(const QString& path) {
-  const bool ok = tryLoad(tr("open the calibration"), path, [&] {
-    StereoRig rig = ReadRig(LocalPath(path));
-    document_->setRig(std::move(rig), path);
-    scene_view_->setUnits(ToQString(document_->rig()->units));
-  });
+QString MainWindow::projectFolder() const {
+  if (!project_actions_->projectPath().isEmpty()) {
+    return QFileInfo(project_actions_->projectPath()).absolutePath();
+  }
+  // Beside the images (a video's folder, or the folder that holds the image folder).
+  for (View view : {View::kLeft, View::kRight}) {
+    if (FrameSource* source = document_->frameSource(view)) {
+      if (dynamic_cast<MemoryFrameSource*>(source)) continue;
+      return QFileInfo(QDir::cleanPath(ToQString(source->path()))).absolutePath();
+    }
+  }
+  return {};
+}
+
+bool MainWindow::openCalibration(const QString& path, RigTracks tracks) {
+  StereoRig rig;
+  if (!tryLoad(tr("open the calibration"), path, [&] { rig = ReadRig(LocalPath(path)); })) {
+    return false;
+  }
+  const bool ok = applyRig(std::move(rig), path, tracks);
   if (ok) addRecentFile("calibration", path);
   return ok;
 }
 
+void MainWindow::showRigMismatch(const QString& rig_path, const Error& mismatch) {
+  statusBar()->showMessage(tr("The calibration does not fit the images; nothing was changed."),
+                           5000);
+  showError(tr("The calibration does not fit the images"),
+            tr("%1 does not fit the images of the project:\n\n%2\n\nNothing was changed.")
+                .arg(QFileInfo(rig_path).fileName(), ToQString(mismatch.what())));
+}
+
+bool MainWindow::applyRig(StereoRig rig, const QString& path, RigTracks tracks) {
+  if (const std::optional<Error> mismatch = document_->rigMismatchFor(rig, path)) {
+    showRigMismatch(path, *mismatch);
+    return false;
+  }
+  // A run reconstructs with the rig it started with: its tracks would not fit the new one.
+  if (run_actions_->isRunning()) {
+    showError(tr("A run is going"),
+              tr("The calibration cannot change while a run goes. Cancel it first."));
+    return false;
+  }
+  const int count = static_cast<int>(document_->tracks().size());
+  if (count > 0 && tracks == RigTracks::kAsk) {
+    QMessageBox box(
+        QMessageBox::Question, tr("Tracks of the Previous Calibration"),
+        tr("The project has %n track(s), made with the previous calibration.", nullptr, count),
+        QMessageBox::NoButton, this);
+    box.setObjectName("RigTracksDialog");
+    box.setInformativeText(
+        tr("Keep them and re-triangulate their 3D positions from their image positions with "
+           "the new calibration, or clear them? Either way, Undo brings back the previous "
+           "calibration and tracks."));
+    QPushButton* keep = box.addButton(tr("&Keep and Re-triangulate"), QMessageBox::AcceptRole);
+    keep->setObjectName("RetriangulateButton");
+    QPushButton* clear = box.addButton(tr("C&lear the Tracks"), QMessageBox::DestructiveRole);
+    clear->setObjectName("ClearTracksButton");
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(keep);
+    box.exec();
+    if (box.clickedButton() == keep) {
+      tracks = RigTracks::kRetriangulate;
+    } else if (box.clickedButton() == clear) {
+      tracks = RigTracks::kClear;
+    } else {
+      statusBar()->showMessage(tr("The calibration was not changed."), 5000);
+      return false;
+    }
+  }
+  std::optional<TrackSet> new_tracks;
+  QString message = tr("Calibration %1 in use.").arg(QFileInfo(path).fileName());
+  if (count > 0 && tracks == RigTracks::kRetriangulate) {
+    Retriangulation moved = RetriangulateTracks(document_->tracks(), rig);
+    message +=
+        ' ' + tr("%n point(s) re-triangulated", nullptr, static_cast<int>(moved.triangulated));
+    if (moved.failed > 0) {
+      message += tr(", %n without a 3D position now", nullptr, static_cast<int>(moved.failed));
+    }
+    if (moved.kept > 0) {
+      message += tr(", %n without image positions kept as they were", nullptr,
+                    static_cast<int>(moved.kept));
+    }
+    message += '.';
+    new_tracks = std::move(moved.tracks);
+  } else if (count > 0) {
+    new_tracks = TrackSet();
+    message += ' ' + tr("%n track(s) cleared.", nullptr, count);
+  }
+  document_->undoStack()->push(
+      new SetRigCommand(document_, std::move(rig), path, std::move(new_tracks),
+                        tr("Use Calibration %1").arg(QFileInfo(path).fileName())));
+  statusBar()->showMessage(message, 8000);
+  return true;
+}
+
 bool MainWindow::openTracks(const QString& path) {
+  if (document_->isReadOnly()) {
+    showError(tr("Could not open the tracks"), document_->readOnlyText());
+    return false;
+  }
   const bool ok = tryLoad(tr("open the tracks"), path,
                           [&] { document_->loadTracks(ReadTracksCsv(LocalPath(path))); });
   if (ok) {
@@ -454,6 +578,10 @@ bool MainWindow::openGroundTruth(const QString& path) {
 }
 
 bool MainWindow::openDetections(View view, const QString& path) {
+  if (document_->isReadOnly()) {
+    showError(tr("Could not open the detections"), document_->readOnlyText());
+    return false;
+  }
   const bool ok = tryLoad(tr("open the detections"), path, [&] {
     document_->loadDetections(view, ReadDetectionsCsv(LocalPath(path)), path);
   });
@@ -478,30 +606,17 @@ bool MainWindow::openProject(const QString& left_source, const QString& right_so
                [&] { right = OpenFrameSource(LocalPath(right_source)); })) {
     return false;
   }
-  for (View view : {View::kLeft, View::kRight}) {
-    const FrameSource& source = view == View::kLeft ? *left : *right;
-    const Camera& camera = CameraOf(rig, view);
-    const cv::Size size = source.FrameSize();
-    if (size.width != camera.width || size.height != camera.height) {
-      showError(tr("Images do not match the calibration"),
-                tr("%1 has %2x%3 images, but the calibration %4 expects %5x%6 for the %7 "
-                   "camera.\n\nNothing was changed.")
-                    .arg(ToQString(source.path()))
-                    .arg(size.width)
-                    .arg(size.height)
-                    .arg(calibration)
-                    .arg(camera.width)
-                    .arg(camera.height)
-                    .arg(view == View::kLeft ? tr("left") : tr("right")));
-      return false;
-    }
+  if (const std::optional<Error> mismatch =
+          RigImageMismatch(rig, LocalPath(calibration), left.get(), right.get())) {
+    showRigMismatch(calibration, *mismatch);
+    return false;
   }
-  document_->setRig(std::move(rig), calibration);
-  scene_view_->setUnits(ToQString(document_->rig()->units));
-  document_->setFrameSources(std::move(left), std::move(right));
-  project_name_ = QFileInfo(left_source).fileName();
-  truth_folder_.clear();
-  project_actions_->detachFromProjectFile();
+  DocumentContents contents;
+  contents.rig = std::move(rig);
+  contents.rig_path = calibration;
+  contents.left = std::move(left);
+  contents.right = std::move(right);
+  project_actions_->replaceProject(std::move(contents), {}, QFileInfo(left_source).fileName());
   return true;
 }
 
@@ -523,17 +638,25 @@ bool MainWindow::openSimulationFolder(const QString& dir) {
     truth = ReadTracksCsv(LocalPath(folder.filePath("truth.csv")));
   });
   if (!ok) return false;
-  document_->setRig(std::move(rig), folder.filePath("rig.yml"));
-  scene_view_->setUnits(ToQString(document_->rig()->units));
-  document_->setFrameSources(std::move(left), std::move(right));
-  document_->loadDetections(View::kLeft, std::move(left_detections), folder.filePath("left.csv"));
-  document_->loadDetections(View::kRight, std::move(right_detections),
-                            folder.filePath("right.csv"));
-  document_->loadGroundTruth(truth, folder.filePath("truth.csv"));
-  document_->loadTracks(std::move(truth));
-  project_name_ = tr("%1 (ground truth shown as tracks)").arg(folder.dirName());
+  const QString rig_path = folder.filePath("rig.yml");
+  if (const std::optional<Error> mismatch =
+          RigImageMismatch(rig, LocalPath(rig_path), left.get(), right.get())) {
+    showRigMismatch(rig_path, *mismatch);
+    return false;
+  }
+  DocumentContents contents;
+  contents.rig = std::move(rig);
+  contents.rig_path = rig_path;
+  contents.left = std::move(left);
+  contents.right = std::move(right);
+  contents.detections = {std::move(left_detections), std::move(right_detections)};
+  contents.detections_paths = {folder.filePath("left.csv"), folder.filePath("right.csv")};
+  contents.ground_truth = truth;
+  contents.ground_truth_path = folder.filePath("truth.csv");
+  contents.tracks = std::move(truth);
+  project_actions_->replaceProject(std::move(contents), {},
+                                   tr("%1 (ground truth shown as tracks)").arg(folder.dirName()));
   truth_folder_ = folder.dirName();
-  project_actions_->detachFromProjectFile();
   addRecentFile("simulation", dir);
   return true;
 }
@@ -593,10 +716,13 @@ void MainWindow::demoFinished(RunStatus status, const QString& error) {
 void MainWindow::newProjectDialog() {
   if (!project_actions_->maybeSaveChanges()) return;
   QDialog dialog(this);
+  dialog.setObjectName("NewProjectDialog");
   dialog.setWindowTitle(tr("New Project"));
   auto* form = new QFormLayout(&dialog);
-  auto add_row = [&](const QString& label, bool folder_or_file, const QString& filter) {
+  auto add_row = [&](const QString& label, bool folder_or_file, const QString& filter,
+                     const char* name) {
     auto* edit = new QLineEdit(&dialog);
+    edit->setObjectName(name);
     edit->setMinimumWidth(380);
     auto* browse = new QPushButton(tr("Browse..."), &dialog);
     auto* row = new QHBoxLayout;
@@ -620,10 +746,11 @@ void MainWindow::newProjectDialog() {
     return edit;
   };
   const QString videos = tr("Videos (*.avi *.mp4 *.mkv *.mov)");
-  QLineEdit* left = add_row(tr("Left video or image folder:"), true, videos);
-  QLineEdit* right = add_row(tr("Right video or image folder:"), true, videos);
+  QLineEdit* left = add_row(tr("Left video or image folder:"), true, videos, "NewProjectLeft");
+  QLineEdit* right = add_row(tr("Right video or image folder:"), true, videos, "NewProjectRight");
   QLineEdit* calibration =
-      add_row(tr("Calibration:"), false, tr("Calibration (*.yml *.yaml *.xml *.json);;All (*)"));
+      add_row(tr("Calibration:"), false, tr("Calibration (*.yml *.yaml *.xml *.json);;All (*)"),
+              "NewProjectCalibration");
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
   form->addRow(buttons);
   connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
@@ -665,7 +792,7 @@ void MainWindow::rebuildRecentMenu() {
       } else if (kind == "calibration") {
         openCalibration(path);
       } else if (kind == "simulation") {
-        openSimulationFolder(path);
+        if (project_actions_->maybeSaveChanges()) openSimulationFolder(path);
       } else if (kind == "tracks") {
         openTracks(path);
       } else if (kind == "truth") {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/geometry/stereo_rig.h"
+#include "core/io/error.h"
 #include "core/io/progress.h"
 
 #include <QMainWindow>
@@ -12,6 +13,7 @@
 class QAction;
 class QActionGroup;
 class QDockWidget;
+class QLabel;
 class QMenu;
 class QUndoStack;
 
@@ -62,11 +64,27 @@ class MainWindow : public QMainWindow {
   // "SwarmTrack 0.1.0" plus the Qt, VTK and OpenCV versions in use.
   static QString versionReport();
 
+  // What Open Calibration does with the tracks there are, made with the
+  // previous rig.
+  enum class RigTracks {
+    kAsk,            // a question with both choices and Cancel
+    kRetriangulate,  // keep them, their 3D positions made again from their pixels
+    kClear,          // remove them
+  };
+
   // Loaders: on bad input they show an error dialog naming the file and the
   // problem, leave the document as it was and return false.
-  bool openCalibration(const QString& path);
-  // Tools > Calibrate Cameras...: a modeless wizard; a rig it saves can be
-  // loaded into the project at once.
+  // Open Calibration (and the wizard's "Use it"): reads the rig, then applyRig().
+  bool openCalibration(const QString& path, RigTracks tracks = RigTracks::kAsk);
+  // A rig for the current project. One that does not fit the images (size
+  // per camera) is refused with the CLI's message and nothing changes. One
+  // that fits is one undoable step (the project is modified), with the
+  // tracks re-triangulated or cleared as `tracks` says or the user answers;
+  // false when cancelled.
+  bool applyRig(StereoRig rig, const QString& path, RigTracks tracks = RigTracks::kAsk);
+  // Tools > Calibrate Cameras...: a modeless wizard that knows the project (its
+  // images, its folder as the default place of the rig); a rig it saves can
+  // be loaded into the project at once (applyRig).
   CalibrationWizard* showCalibrationWizard();
   bool openTracks(const QString& path);
   bool openGroundTruth(const QString& path);
@@ -82,6 +100,10 @@ class MainWindow : public QMainWindow {
   // progress dialog and Cancel), then opens it. demoOpened() tells the end.
   void openDemo();
   static QString demoDirectory();
+
+  // Shown above the views while the project is read-only (its rig does not
+  // fit its images).
+  QLabel* readOnlyBanner() const { return read_only_banner_; }
 
   // The name in the title ("Untitled" when empty); the [*] mark follows
   // ProjectActions::isModified().
@@ -108,6 +130,11 @@ class MainWindow : public QMainWindow {
   void saveSettings() const;
   void updateVolume();
   void updateStatus();
+  void updateReadOnlyBanner();
+  // The refusal of a rig that does not fit (error dialog, nothing changed).
+  void showRigMismatch(const QString& rig_path, const Error& mismatch);
+  // The folder a new rig is best saved in: the project's, else its images'.
+  QString projectFolder() const;
   // Runs a loader; on an exception shows the error and returns false.
   bool tryLoad(const QString& what, const QString& path, const std::function<void()>& load);
   void showError(const QString& title, const QString& message);
@@ -118,6 +145,7 @@ class MainWindow : public QMainWindow {
   Document* document_ = nullptr;
   SceneView* scene_view_ = nullptr;
   StereoViewPanel* stereo_views_ = nullptr;
+  QLabel* read_only_banner_ = nullptr;
   TrackDisplay* track_display_ = nullptr;
   RigDisplay* rig_display_ = nullptr;
   TimelinePanel* timeline_ = nullptr;

@@ -81,6 +81,12 @@ void ProjectActions::createActions(QMenu* file_menu, QAction* insert_before,
   open_action_->setToolTip(tr("Open a SwarmTrack project (.swarmproj)"));
   connect(open_action_, &QAction::triggered, this, &ProjectActions::openDialog);
 
+  close_action_ = new QAction(tr("Close Pro&ject"), this);
+  close_action_->setObjectName("CloseProjectAction");
+  close_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_W));
+  close_action_->setToolTip(tr("Close the project and start from an empty one"));
+  connect(close_action_, &QAction::triggered, this, [this] { closeProject(); });
+
   save_action_ = new QAction(QIcon(":/icons/save.svg"), tr("&Save Project"), this);
   save_action_->setObjectName("SaveProjectAction");
   save_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_S));
@@ -114,6 +120,7 @@ void ProjectActions::createActions(QMenu* file_menu, QAction* insert_before,
   file_menu->insertAction(insert_before, open_action_);
   file_menu->insertAction(insert_before, save_action_);
   file_menu->insertAction(insert_before, save_as_action_);
+  file_menu->insertAction(insert_before, close_action_);
   file_menu->insertSeparator(insert_before);
   file_menu->insertAction(export_before, export_action_);
   file_menu->insertAction(export_before, import_action_);
@@ -162,16 +169,17 @@ bool ProjectActions::openProjectFile(const QString& path) {
                   .arg(QFileInfo(path).fileName(), ErrorMessage(error)));
     return false;
   }
-  if (!applyProject(project, path)) return false;
-  project_path_ = QFileInfo(path).absoluteFilePath();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  if (!applyProject(project, path, absolute, QFileInfo(path).fileName())) return false;
   window_->addRecentFile("project", project_path_);
-  window_->setProjectName(QFileInfo(path).fileName());
-  window_->statusBar()->showMessage(tr("Opened %1.").arg(project_path_), 5000);
-  emit projectFileChanged(project_path_);
+  if (!document_->isReadOnly()) {
+    window_->statusBar()->showMessage(tr("Opened %1.").arg(project_path_), 5000);
+  }
   return true;
 }
 
-bool ProjectActions::applyProject(const Project& project, const QString& file) {
+bool ProjectActions::applyProject(const Project& project, const QString& file, const QString& path,
+                                  const QString& name) {
   // Everything is read before anything is replaced.
   ProjectData data;
   try {
@@ -183,40 +191,55 @@ bool ProjectActions::applyProject(const Project& project, const QString& file) {
                   .arg(QFileInfo(file).fileName(), ErrorMessage(error)));
     return false;
   }
-  {
-    QScopedValueRollback<bool> guard(loading_, true);
-    if (data.rig) {
-      document_->setRig(std::move(*data.rig), FromPath(project.rig));
-      window_->sceneView()->setUnits(QString::fromStdString(document_->rig()->units));
-    }
-    document_->setFrameSources(std::move(data.left), std::move(data.right));
-    document_->loadDetections(View::kLeft, data.left_detections.value_or(DetectionSequence()),
-                              FromPath(project.left_detections));
-    document_->loadDetections(View::kRight, data.right_detections.value_or(DetectionSequence()),
-                              FromPath(project.right_detections));
-    document_->loadGroundTruth(data.ground_truth.value_or(TrackSet()),
-                               FromPath(project.ground_truth));
-    document_->loadTracks(data.tracks.value_or(TrackSet()));
-    document_->setDetectionOptions(project.detection);
-    document_->setReconstructionOptions(project.reconstruction);
-    document_->setCurrentFrame(project.current_frame);
-    document_->setSelection(QSet<TrackId>(project.selection.begin(), project.selection.end()));
-    document_->undoStack()->setClean();
-  }
-  opened_ = project;
-  changed_outside_undo_ = false;
-  removeRecoveryFiles();
-  ++change_count_;
-  window_->updateWindowTitle();
+  DocumentContents contents;
+  contents.rig = std::move(data.rig);
+  if (contents.rig) contents.rig_path = FromPath(project.rig);
+  contents.left = std::move(data.left);
+  contents.right = std::move(data.right);
+  contents.detections = {data.left_detections.value_or(DetectionSequence()),
+                         data.right_detections.value_or(DetectionSequence())};
+  contents.detections_paths = {FromPath(project.left_detections),
+                               FromPath(project.right_detections)};
+  contents.ground_truth = data.ground_truth.value_or(TrackSet());
+  contents.ground_truth_path = FromPath(project.ground_truth);
+  contents.tracks = data.tracks.value_or(TrackSet());
+  contents.detection = project.detection;
+  contents.reconstruction = project.reconstruction;
+  contents.current_frame = project.current_frame;
+  contents.selection = QSet<TrackId>(project.selection.begin(), project.selection.end());
+  replaceProject(std::move(contents), path, name, project);
   return true;
 }
 
-void ProjectActions::detachFromProjectFile() {
-  project_path_.clear();
-  opened_ = Project();
+void ProjectActions::replaceProject(DocumentContents contents, const QString& path,
+                                    const QString& name, const Project& opened) {
+  {
+    QScopedValueRollback<bool> guard(loading_, true);
+    document_->replaceContents(std::move(contents));
+  }
+  // The previous project's unsaved work was saved or discarded before this.
+  removeRecoveryFiles();
+  project_path_ = path;
+  opened_ = opened;
   changed_outside_undo_ = false;
-  window_->updateWindowTitle();
-  emit projectFileChanged({});
+  ++change_count_;
+  window_->setProjectName(name);  // also updates the title
+  emit projectFileChanged(project_path_);
+  if (const Error* mismatch = document_->rigMismatch()) {
+    showError(tr("The rig does not fit the images"),
+              tr("%1 opens read-only: its calibration does not fit its images.\n\n%2\n\n"
+                 "Edits, imports and runs are refused until a calibration that fits replaces "
+                 "it (File > Open Calibration).")
+                  .arg(name.isEmpty() ? tr("The project") : name,
+                       QString::fromStdString(mismatch->what())));
+  }
+}
+
+bool ProjectActions::closeProject() {
+  if (!maybeSaveChanges()) return false;
+  replaceProject(DocumentContents(), {}, {});
+  window_->statusBar()->showMessage(tr("Closed the project."), 5000);
+  return true;
 }
 
 // --- save -------------------------------------------------------------------
@@ -437,6 +460,10 @@ void ProjectActions::importDialog() {
 }
 
 bool ProjectActions::importTracks(const QString& path, TracksFormat format) {
+  if (document_->isReadOnly()) {
+    showError(tr("Could not import the tracks"), document_->readOnlyText());
+    return false;
+  }
   TrackSet tracks;
   try {
     tracks = ImportTracks(LocalPath(path), format, document_->rig());
@@ -560,14 +587,15 @@ bool ProjectActions::offerRecovery(RecoveryChoice choice) {
     remove_all();
     return false;
   }
-  if (!applyProject(project, file)) return false;
+  if (!applyProject(project, file, original,
+                    original.isEmpty() ? QString() : QFileInfo(original).fileName())) {
+    return false;
+  }
   remove_all();
   // The restored state differs from the project file until it is saved.
-  project_path_ = original;
   changed_outside_undo_ = true;
-  window_->setProjectName(original.isEmpty() ? QString() : QFileInfo(original).fileName());
+  window_->updateWindowTitle();
   window_->statusBar()->showMessage(tr("Restored the unsaved work from %1.").arg(file), 5000);
-  emit projectFileChanged(project_path_);
   autosave();  // keep a recovery copy of what is now only in memory
   return true;
 }

@@ -3,6 +3,7 @@
 #include "core/io/atomic_file.h"
 #include "core/project/project.h"
 #include "core/tracks/track_export.h"
+#include "widgets/document.h"
 
 #include <QObject>
 #include <QString>
@@ -16,7 +17,6 @@ class QTimer;
 
 namespace swarmtrack {
 
-class Document;
 class MainWindow;
 
 // File > Open Project / Save Project / Save Project As / Export / Import
@@ -43,6 +43,7 @@ class ProjectActions : public QObject {
   ~ProjectActions() override;
 
   QAction* openAction() const { return open_action_; }
+  QAction* closeAction() const { return close_action_; }
   QAction* saveAction() const { return save_action_; }
   QAction* saveAsAction() const { return save_as_action_; }
   QAction* exportAction() const { return export_action_; }
@@ -60,9 +61,21 @@ class ProjectActions : public QObject {
   // cancelled or failed (after an error dialog).
   bool save();
   bool saveAs(const QString& path);
-  // The data now in the window is no project file's (New Project, demo,
-  // simulation folder): Save asks for a path.
-  void detachFromProjectFile();
+  // The one way the window's project is replaced: New Project, Open
+  // Project, Close Project, Open Demo, a simulation folder, a restored
+  // recovery file and --project all come here. Work on the previous project
+  // stops (Document::aboutToReplaceContents), the document takes `contents`
+  // with an empty undo history, the previous project's recovery files go,
+  // and the window names the project `name`, saved as `path` (empty:
+  // untitled, Save asks for a path). `opened` is the project file as read
+  // (the frame offsets of its sources). A rig that does not fit the images
+  // (only a project file can bring one) is shown in an error dialog, and
+  // the project is read-only until a rig that fits replaces it.
+  void replaceProject(DocumentContents contents, const QString& path, const QString& name,
+                      const Project& opened = Project());
+  // File > Close Project: asks about unsaved changes, then leaves an empty,
+  // untitled project. False when cancelled.
+  bool closeProject();
 
   // Asks Save / Discard / Cancel when modified; true when the caller may go
   // on (saved or discarded). Asks nothing while prompts are off.
@@ -112,7 +125,10 @@ class ProjectActions : public QObject {
   // first so that a failed save can put them back.
   Project currentProject(const QString& path, bool recovery, FileGroupReplacement* files,
                          QString* error);
-  bool applyProject(const Project& project, const QString& file);
+  // Reads the files of `project` (read from `file`), then replaceProject()
+  // with `path` and `name`; on error shows it, changes nothing, returns false.
+  bool applyProject(const Project& project, const QString& file, const QString& path,
+                    const QString& name);
   void removeRecoveryFiles();
   void markChanged();
   void showError(const QString& title, const QString& message);
@@ -120,6 +136,7 @@ class ProjectActions : public QObject {
   MainWindow* window_;
   Document* document_;
   QAction* open_action_ = nullptr;
+  QAction* close_action_ = nullptr;
   QAction* save_action_ = nullptr;
   QAction* save_as_action_ = nullptr;
   QAction* export_action_ = nullptr;

@@ -76,8 +76,6 @@ struct RunActions::Result {
 RunActions::RunActions(QMainWindow* window, Document* document)
     : QObject(window), window_(window), document_(document) {
   InitResources();  // the icons below
-  task_ = new BackgroundTask(this);
-  connect(task_, &BackgroundTask::finished, this, &RunActions::finished);
 
   detect_action_ = new QAction(QIcon(":/icons/detect.svg"), tr("&Detect..."), this);
   detect_action_->setObjectName("DetectAction");
@@ -124,13 +122,35 @@ RunActions::RunActions(QMainWindow* window, Document* document)
   }
   progress_ = new RunProgressWidget(cancel_action_, window->statusBar());
   window->statusBar()->addPermanentWidget(progress_);
+  createTask();
+  connect(document_, &Document::frameSourcesChanged, this, &RunActions::updateActions);
+  // A run of the previous project must not put its result into the next one.
+  connect(document_, &Document::aboutToReplaceContents, this, &RunActions::discardRun);
+  updateActions();
+}
+
+void RunActions::createTask() {
+  task_ = new BackgroundTask(this);
+  connect(task_, &BackgroundTask::finished, this, &RunActions::finished);
   connect(task_, &BackgroundTask::progress, progress_, &RunProgressWidget::report);
   connect(task_, &BackgroundTask::progress, this,
           [this](const QString& stage, qint64 done, qint64 total) {
             emit progress(stage, done, total);
           });
-  connect(document_, &Document::frameSourcesChanged, this, &RunActions::updateActions);
+}
+
+void RunActions::discardRun() {
+  if (!task_->isRunning()) return;
+  // Deleting the task cancels and waits, and drops its end still queued for
+  // the GUI thread, so the stopped run's result never arrives.
+  delete task_;
+  createTask();
+  result_.reset();
+  progress_->end();
   updateActions();
+  window_->statusBar()->showMessage(tr("%1 stopped: another project was opened.").arg(title_),
+                                    8000);
+  emit runFinished(RunStatus::kCancelled);
 }
 
 RunActions::~RunActions() {
@@ -203,6 +223,10 @@ bool RunActions::startTask(
   if (task_->isRunning()) {
     showError(tr("A run is going"),
               tr("%1 cannot start while another run goes. Cancel it first.").arg(title));
+    return false;
+  }
+  if (document_->isReadOnly()) {
+    showError(tr("Cannot run %1").arg(title), document_->readOnlyText());
     return false;
   }
   result_ = std::move(result);

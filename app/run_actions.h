@@ -64,6 +64,9 @@ class RunActions : public QObject {
 
  public slots:
   void cancel();
+  // Stops a running run and drops its result, at once (the project is being
+  // replaced); runFinished(kCancelled) follows.
+  void discardRun();
 
  signals:
   void runStarted();
@@ -76,6 +79,8 @@ class RunActions : public QObject {
 
  private:
   struct Result;
+  // A fresh task_, connected to this and the progress widget.
+  void createTask();
   bool startTask(const QString& title, std::shared_ptr<Result> result,
                  std::function<RunStatus(const ProgressCallback&, const StopToken&)> work);
   void finished(RunStatus status, const QString& error);

@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+635"/>
+        <location filename="../app/calibration_wizard.cc" line="+648"/>
         <source>Report</source>
         <translation>Bericht</translation>
     </message>
@@ -50,12 +50,12 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+182"/>
+        <location line="+196"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location line="-170"/>
+        <location line="-184"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
@@ -65,7 +65,7 @@
         <translation>Im aktuellen Projekt &amp;verwenden</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+9"/>
         <source>Chec&amp;k Scale...</source>
         <translation>&amp;Maßstab prüfen...</translation>
     </message>
@@ -80,7 +80,7 @@
         <translation>Kamera-Rig speichern unter:</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Save Rig</source>
         <translation>Kamera-Rig speichern</translation>
     </message>
@@ -95,7 +95,7 @@
         <translation>Kalibrierung läuft...</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+40"/>
         <source>The calibration was cancelled. Go back to change the views or the options, and come here again to calibrate.</source>
         <translation>Die Kalibrierung wurde abgebrochen. Gehen Sie zurück, um die Ansichten oder die Optionen zu ändern, und kommen Sie dann wieder hierher, um zu kalibrieren.</translation>
     </message>
@@ -165,11 +165,16 @@
         <source>RMS error (px)</source>
         <translation>RMS-Fehler (px)</translation>
     </message>
+    <message>
+        <location line="+20"/>
+        <source>This rig does not fit the images of the open project, so it will not be used there: %1</source>
+        <translation>Dieses Rig passt nicht zu den Bildern des geöffneten Projekts und wird dort deshalb nicht verwendet: %1</translation>
+    </message>
 </context>
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-637"/>
+        <location line="-671"/>
         <source>Recordings and board</source>
         <translation>Aufnahmen und Kalibriermuster</translation>
     </message>
@@ -451,7 +456,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-546"/>
+        <location line="-557"/>
         <source>used</source>
         <translation>verwendet</translation>
     </message>
@@ -511,7 +516,7 @@
         <translation>Kamera-Rig &amp;speichern</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+61"/>
         <source>Could not save the rig</source>
         <translation>Kamera-Rig konnte nicht gespeichert werden</translation>
     </message>
@@ -729,6 +734,22 @@
     </message>
 </context>
 <context>
+    <name>swarmtrack::Document</name>
+    <message>
+        <location filename="../widgets/document.cc" line="+83"/>
+        <source>The project is read-only: its calibration does not fit its images.
+
+%1
+
+Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
+        <translation>Das Projekt ist schreibgeschützt: Seine Kalibrierung passt nicht zu seinen Bildern.
+
+%1
+
+Öffnen Sie eine passende Kalibrierung (Datei &gt; Kalibrierung öffnen), um zu bearbeiten, zu importieren oder zu rechnen.</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::EditActions</name>
     <message>
         <location filename="../app/edit_actions.cc" line="+114"/>
@@ -930,7 +951,7 @@
         </translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+50"/>
         <source>Edit refused</source>
         <translation>Bearbeitung abgelehnt</translation>
     </message>
@@ -1347,7 +1368,7 @@ Wo beide einen Punkt haben:</translation>
         <translation>Bewertung nicht möglich: %1</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+31"/>
         <source>CT</source>
         <translation>CT</translation>
     </message>
@@ -1645,7 +1666,12 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+141"/>
+        <location filename="../app/main_window.cc" line="+167"/>
+        <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
+        <translation>Schreibgeschützt, weil die Kalibrierung nicht zu den Bildern passt (%1). Öffnen Sie eine passende Kalibrierung (Datei &gt; Kalibrierung öffnen), um zu bearbeiten, zu importieren oder zu rechnen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -1681,12 +1707,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+455"/>
+        <location line="+550"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-452"/>
+        <location line="-547"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2009,18 +2035,131 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Saved the rig to %1.</source>
         <translation>Kamera-Rig unter %1 gespeichert.</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <location line="+42"/>
+        <location line="+23"/>
+        <location line="+122"/>
         <source>open the calibration</source>
         <translation>Öffnen der Kalibrierung</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-113"/>
+        <source>The calibration does not fit the images; nothing was changed.</source>
+        <translation>Die Kalibrierung passt nicht zu den Bildern; es wurde nichts geändert.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The calibration does not fit the images</source>
+        <translation>Die Kalibrierung passt nicht zu den Bildern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 does not fit the images of the project:
+
+%2
+
+Nothing was changed.</source>
+        <translation>%1 passt nicht zu den Bildern des Projekts:
+
+%2
+
+Es wurde nichts geändert.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>A run is going</source>
+        <translation>Ein Lauf ist aktiv</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The calibration cannot change while a run goes. Cancel it first.</source>
+        <translation>Die Kalibrierung kann während eines Laufs nicht geändert werden. Brechen Sie ihn zuerst ab.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Tracks of the Previous Calibration</source>
+        <translation>Spuren der vorigen Kalibrierung</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>The project has %n track(s), made with the previous calibration.</source>
+        <translation>
+            <numerusform>Das Projekt hat %n Spur, erstellt mit der vorigen Kalibrierung.</numerusform>
+            <numerusform>Das Projekt hat %n Spuren, erstellt mit der vorigen Kalibrierung.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Keep them and re-triangulate their 3D positions from their image positions with the new calibration, or clear them? Either way, Undo brings back the previous calibration and tracks.</source>
+        <translation>Sollen sie behalten und ihre 3D-Positionen aus ihren Bildpositionen mit der neuen Kalibrierung neu trianguliert werden, oder sollen sie entfernt werden? In beiden Fällen stellt Rückgängig die vorige Kalibrierung und die Spuren wieder her.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Keep and Re-triangulate</source>
+        <translation>&amp;Behalten und neu triangulieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>C&amp;lear the Tracks</source>
+        <translation>Spuren &amp;entfernen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The calibration was not changed.</source>
+        <translation>Die Kalibrierung wurde nicht geändert.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Calibration %1 in use.</source>
+        <translation>Kalibrierung %1 wird verwendet.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n point(s) re-triangulated</source>
+        <translation>
+            <numerusform>%n Punkt neu trianguliert</numerusform>
+            <numerusform>%n Punkte neu trianguliert</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>, %n without a 3D position now</source>
+        <translation>
+            <numerusform>, %n jetzt ohne 3D-Position</numerusform>
+            <numerusform>, %n jetzt ohne 3D-Position</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>, %n without image positions kept as they were</source>
+        <translation>
+            <numerusform>, %n ohne Bildpositionen unverändert</numerusform>
+            <numerusform>, %n ohne Bildpositionen unverändert</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>%n track(s) cleared.</source>
+        <translation>
+            <numerusform>%n Spur entfernt.</numerusform>
+            <numerusform>%n Spuren entfernt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Use Calibration %1</source>
+        <translation>Kalibrierung %1 verwenden</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Could not open the tracks</source>
+        <translation>Die Spuren konnten nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>open the tracks</source>
         <translation>Öffnen der Spuren</translation>
     </message>
@@ -2030,7 +2169,12 @@ Es wurde nichts geändert.</translation>
         <translation>Öffnen der Ground Truth</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
+        <source>Could not open the detections</source>
+        <translation>Die Detektionen konnten nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>open the detections</source>
         <translation>Öffnen der Detektionen</translation>
     </message>
@@ -2045,41 +2189,17 @@ Es wurde nichts geändert.</translation>
         <translation>Öffnen der rechten Bilder</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>Images do not match the calibration</source>
-        <translation>Bilder passen nicht zur Kalibrierung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 has %2x%3 images, but the calibration %4 expects %5x%6 for the %7 camera.
-
-Nothing was changed.</source>
-        <translation>%1 enthält Bilder mit %2×%3 Pixeln, die Kalibrierung %4 erwartet für die %7 Kamera aber %5×%6.
-
-Es wurde nichts geändert.</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>left</source>
-        <translation>linke</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>right</source>
-        <translation>rechte</translation>
-    </message>
-    <message>
-        <location line="+20"/>
+        <location line="+25"/>
         <source>open the simulation folder</source>
         <translation>Öffnen des Simulationsordners</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1 (Ground Truth als Spuren angezeigt)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+18"/>
         <source>Preparing the demo...</source>
         <translation>Demo wird vorbereitet...</translation>
     </message>
@@ -2130,12 +2250,12 @@ Es wurde nichts geändert.</translation>
         <translation>Erzeugen der Demo abgebrochen.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>New Project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
@@ -2165,7 +2285,7 @@ Es wurde nichts geändert.</translation>
         <translation>Linkes Video oder Bildordner:</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Right video or image folder:</source>
         <translation>Rechtes Video oder Bildordner:</translation>
     </message>
@@ -2175,7 +2295,7 @@ Es wurde nichts geändert.</translation>
         <translation>Kalibrierung:</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>calibration</source>
         <translation>Kalibrierung</translation>
     </message>
@@ -2252,7 +2372,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+182"/>
+        <location line="+188"/>
         <source>&amp;Defaults</source>
         <translation>&amp;Standardwerte</translation>
     </message>
@@ -2292,7 +2412,7 @@ OpenCV %5</translation>
         <translation>%1 / %2 px</translation>
     </message>
     <message>
-        <location line="+161"/>
+        <location line="+170"/>
         <source>Open a calibration first: points are moved in both views.</source>
         <translation>Öffnen Sie zuerst eine Kalibrierung: Punkte werden in beiden Ansichten verschoben.</translation>
     </message>
@@ -2347,7 +2467,7 @@ OpenCV %5</translation>
         <translation>Punkt für %1: in der rechten Ansicht auf der Epipolarkurve anklicken (Rechtsklick: linken Klick wiederholen)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <source>Adding points needs a metric calibration.</source>
         <translation>Zum Hinzufügen von Punkten ist eine metrische Kalibrierung nötig.</translation>
     </message>
@@ -2414,6 +2534,16 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Close Pro&amp;ject</source>
+        <translation>Projekt s&amp;chließen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Close the project and start from an empty one</source>
+        <translation>Das Projekt schließen und mit einem leeren beginnen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
@@ -2434,12 +2564,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+132"/>
+        <location line="+149"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack-Projekte (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-126"/>
+        <location line="-143"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -2459,7 +2589,7 @@ OpenCV %5</translation>
         <translation>Die Spuren durch eine Spuren-CSV oder DLTdv8-xyzpts/xypts-Datei ersetzen (rückgängig machbar)</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
@@ -2470,12 +2600,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Could not open the project</source>
         <translation>Projekt konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-19"/>
+        <location line="-20"/>
         <source>Could not open the project %1:
 
 %2
@@ -2493,7 +2623,7 @@ Es wurde nichts geändert.</translation>
         <translation>%1 geöffnet.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Could not open the project %1: a file it refers to is not usable.
 
 %2
@@ -2506,7 +2636,35 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+40"/>
+        <source>The rig does not fit the images</source>
+        <translation>Das Rig passt nicht zu den Bildern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 opens read-only: its calibration does not fit its images.
+
+%2
+
+Edits, imports and runs are refused until a calibration that fits replaces it (File &gt; Open Calibration).</source>
+        <translation>%1 wird schreibgeschützt geöffnet: Seine Kalibrierung passt nicht zu seinen Bildern.
+
+%2
+
+Bearbeiten, Importieren und Rechnen sind gesperrt, bis eine passende Kalibrierung sie ersetzt (Datei &gt; Kalibrierung öffnen).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The project</source>
+        <translation>Das Projekt</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Closed the project.</source>
+        <translation>Projekt geschlossen.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Save Project</source>
         <translation>Projekt speichern</translation>
     </message>
@@ -2584,23 +2742,24 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
     </message>
     <message>
         <location line="+19"/>
-        <location line="+25"/>
+        <location line="+29"/>
         <source>Import Tracks</source>
         <translation>Spuren importieren</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-28"/>
         <source>Tracks CSV or DLTdv8 xyzpts/xypts (*.csv);;JSON tracks (*.json);;All files (*)</source>
         <translation>Spuren-CSV oder DLTdv8 xyzpts/xypts (*.csv);;JSON-Spuren (*.json);;Alle Dateien (*)</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+14"/>
+        <location line="+11"/>
+        <location line="+7"/>
         <source>Could not import the tracks</source>
         <translation>Spuren konnten nicht importiert werden</translation>
     </message>
     <message>
-        <location line="-13"/>
+        <location line="-17"/>
         <source>%1 is neither a tracks CSV (header track_id,frame,...) nor a DLTdv8 file (pt1_X,... or pt1_cam1_X,...).
 
 Nothing was changed.</source>
@@ -2609,7 +2768,7 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>Could not import the tracks from %1:
 
 %2
@@ -2679,7 +2838,7 @@ Es wurde nichts geändert.</translation>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Restored the unsaved work from %1.</source>
         <translation>Ungespeicherte Arbeit aus %1 wiederhergestellt.</translation>
     </message>
@@ -3342,7 +3501,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Liste konnte nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+37"/>
         <source>Smooth motion</source>
         <translation>Glatte Bewegung</translation>
     </message>
@@ -3476,7 +3635,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+82"/>
+        <location filename="../app/run_actions.cc" line="+80"/>
         <source>&amp;Detect...</source>
         <translation>&amp;Detektieren...</translation>
     </message>
@@ -3507,19 +3666,24 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+147"/>
+        <location line="+173"/>
         <source>Detect</source>
         <translation>Detektion</translation>
     </message>
     <message>
-        <location line="-143"/>
-        <location line="+185"/>
+        <location line="-169"/>
+        <location line="+211"/>
         <location line="+50"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-188"/>
+        <location line="-209"/>
+        <source>%1 stopped: another project was opened.</source>
+        <translation>%1 angehalten: Ein anderes Projekt wurde geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Stopping the run...</source>
         <translation>Lauf wird angehalten...</translation>
     </message>
@@ -3532,6 +3696,11 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <location line="+1"/>
         <source>%1 cannot start while another run goes. Cancel it first.</source>
         <translation>%1 kann nicht starten, solange ein anderer Lauf aktiv ist. Brechen Sie ihn zuerst ab.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot run %1</source>
+        <translation>%1 kann nicht ausgeführt werden</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -3687,7 +3856,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+674"/>
+        <location filename="../app/calibration_wizard.cc" line="+706"/>
         <source>Check Scale</source>
         <translation>Maßstab prüfen</translation>
     </message>
@@ -3921,7 +4090,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="-489"/>
+        <location filename="../widgets/evaluation_panel.cc" line="-495"/>
         <source>Complete</source>
         <translation>Vollständig</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message numerus="yes">
-        <location filename="../app/calibration_wizard.cc" line="+575"/>
+        <location filename="../app/calibration_wizard.cc" line="+588"/>
         <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
             <numerusform>%n frame looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</numerusform>
@@ -23,7 +23,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+94"/>
+        <location line="+98"/>
         <source>Delete %n tracks</source>
         <translation>
             <numerusform>Delete %n track</numerusform>
@@ -42,7 +42,7 @@
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/evaluation_panel.cc" line="+496"/>
+        <location filename="../widgets/evaluation_panel.cc" line="+502"/>
         <source>Ground truth: %n track(s)</source>
         <translation>
             <numerusform>Ground truth: %n track</numerusform>
@@ -69,7 +69,7 @@
 <context>
     <name>swarmtrack::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/main_window.cc" line="+286"/>
+        <location filename="../app/main_window.cc" line="+319"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n frame</numerusform>
@@ -100,11 +100,51 @@
             <numerusform>  |  %n selected</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location line="+102"/>
+        <source>The project has %n track(s), made with the previous calibration.</source>
+        <translation>
+            <numerusform>The project has %n track, made with the previous calibration.</numerusform>
+            <numerusform>The project has %n tracks, made with the previous calibration.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+28"/>
+        <source>%n point(s) re-triangulated</source>
+        <translation>
+            <numerusform>%n point re-triangulated</numerusform>
+            <numerusform>%n points re-triangulated</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>, %n without a 3D position now</source>
+        <translation>
+            <numerusform>, %n without a 3D position now</numerusform>
+            <numerusform>, %n without a 3D position now</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>, %n without image positions kept as they were</source>
+        <translation>
+            <numerusform>, %n without image positions kept as they were</numerusform>
+            <numerusform>, %n without image positions kept as they were</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>%n track(s) cleared.</source>
+        <translation>
+            <numerusform>%n track cleared.</numerusform>
+            <numerusform>%n tracks cleared.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message numerus="yes">
-        <location filename="../app/project_actions.cc" line="+452"/>
+        <location filename="../app/project_actions.cc" line="+479"/>
         <source>Imported %n track(s) from %1.</source>
         <translation>
             <numerusform>Imported %n track from %1.</numerusform>
@@ -115,7 +155,7 @@
 <context>
     <name>swarmtrack::ReviewQueuePanel</name>
     <message numerus="yes">
-        <location filename="../widgets/review_queue_panel.cc" line="+306"/>
+        <location filename="../widgets/review_queue_panel.cc" line="+311"/>
         <source>Verified %1 of %n track(s)  ·  %2 of %3 place(s) left</source>
         <translation>
             <numerusform>Verified %1 of %n track  ·  %2 of %3 place(s) left</numerusform>
@@ -134,7 +174,7 @@
 <context>
     <name>swarmtrack::RunActions</name>
     <message numerus="yes">
-        <location filename="../app/run_actions.cc" line="+337"/>
+        <location filename="../app/run_actions.cc" line="+361"/>
         <source>Reconstructed: %n track(s).</source>
         <translation>
             <numerusform>Reconstructed: %n track.</numerusform>

@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+635"/>
+        <location filename="../app/calibration_wizard.cc" line="+648"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
@@ -50,12 +50,12 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+182"/>
+        <location line="+196"/>
         <source>View</source>
         <translation>视图</translation>
     </message>
     <message>
-        <location line="-170"/>
+        <location line="-184"/>
         <source>Browse...</source>
         <translation>浏览...</translation>
     </message>
@@ -65,7 +65,7 @@
         <translation>在当前项目中使用(&amp;U)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+9"/>
         <source>Chec&amp;k Scale...</source>
         <translation>检查尺度(&amp;K)...</translation>
     </message>
@@ -80,7 +80,7 @@
         <translation>相机组保存为：</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Save Rig</source>
         <translation>保存相机组</translation>
     </message>
@@ -95,7 +95,7 @@
         <translation>正在标定...</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+40"/>
         <source>The calibration was cancelled. Go back to change the views or the options, and come here again to calibrate.</source>
         <translation>标定已取消。请返回修改视图或选项，然后再回到此页进行标定。</translation>
     </message>
@@ -165,11 +165,16 @@
         <source>RMS error (px)</source>
         <translation>RMS 误差（像素）</translation>
     </message>
+    <message>
+        <location line="+20"/>
+        <source>This rig does not fit the images of the open project, so it will not be used there: %1</source>
+        <translation>此相机组与当前项目的图像不匹配，因此不会在项目中使用：%1</translation>
+    </message>
 </context>
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-637"/>
+        <location line="-671"/>
         <source>Recordings and board</source>
         <translation>录像与标定板</translation>
     </message>
@@ -450,7 +455,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-546"/>
+        <location line="-557"/>
         <source>used</source>
         <translation>已使用</translation>
     </message>
@@ -510,7 +515,7 @@
         <translation>保存相机组(&amp;S)</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+61"/>
         <source>Could not save the rig</source>
         <translation>无法保存相机组</translation>
     </message>
@@ -728,6 +733,22 @@
     </message>
 </context>
 <context>
+    <name>swarmtrack::Document</name>
+    <message>
+        <location filename="../widgets/document.cc" line="+83"/>
+        <source>The project is read-only: its calibration does not fit its images.
+
+%1
+
+Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
+        <translation>项目为只读：其标定与图像不匹配。
+
+%1
+
+请打开一个匹配的标定（文件 &gt; 打开标定）后再编辑、导入或运行。</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::EditActions</name>
     <message>
         <location filename="../app/edit_actions.cc" line="+114"/>
@@ -928,7 +949,7 @@
         </translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+50"/>
         <source>Edit refused</source>
         <translation>编辑被拒绝</translation>
     </message>
@@ -1343,7 +1364,7 @@ Where both have a point:</source>
         <translation>无法评估：%1</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+31"/>
         <source>CT</source>
         <translation>CT</translation>
     </message>
@@ -1638,7 +1659,12 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+141"/>
+        <location filename="../app/main_window.cc" line="+167"/>
+        <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
+        <translation>只读：标定与图像不匹配（%1）。请打开一个匹配的标定（文件 &gt; 打开标定）后再编辑、导入或运行。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Timeline</source>
         <translation>时间轴</translation>
     </message>
@@ -1674,12 +1700,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+455"/>
+        <location line="+550"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-452"/>
+        <location line="-547"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -1998,18 +2024,126 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Saved the rig to %1.</source>
         <translation>已将相机组保存到 %1。</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <location line="+42"/>
+        <location line="+23"/>
+        <location line="+122"/>
         <source>open the calibration</source>
         <translation>打开标定</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-113"/>
+        <source>The calibration does not fit the images; nothing was changed.</source>
+        <translation>标定与图像不匹配；未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The calibration does not fit the images</source>
+        <translation>标定与图像不匹配</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 does not fit the images of the project:
+
+%2
+
+Nothing was changed.</source>
+        <translation>%1 与项目的图像不匹配：
+
+%2
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>A run is going</source>
+        <translation>有任务正在运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The calibration cannot change while a run goes. Cancel it first.</source>
+        <translation>运行期间不能更改标定。请先取消运行。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Tracks of the Previous Calibration</source>
+        <translation>之前标定的轨迹</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>The project has %n track(s), made with the previous calibration.</source>
+        <translation>
+            <numerusform>项目有 %n 条用之前的标定得到的轨迹。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Keep them and re-triangulate their 3D positions from their image positions with the new calibration, or clear them? Either way, Undo brings back the previous calibration and tracks.</source>
+        <translation>保留这些轨迹并用新的标定根据其图像位置重新三角化三维位置，还是清除它们？无论哪种方式，撤销都会恢复之前的标定和轨迹。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Keep and Re-triangulate</source>
+        <translation>保留并重新三角化(&amp;K)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>C&amp;lear the Tracks</source>
+        <translation>清除轨迹(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The calibration was not changed.</source>
+        <translation>标定未更改。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Calibration %1 in use.</source>
+        <translation>正在使用标定 %1。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n point(s) re-triangulated</source>
+        <translation>
+            <numerusform>重新三角化了 %n 个点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>, %n without a 3D position now</source>
+        <translation>
+            <numerusform>，%n 个现在没有三维位置</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>, %n without image positions kept as they were</source>
+        <translation>
+            <numerusform>，%n 个没有图像位置的点保持不变</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>%n track(s) cleared.</source>
+        <translation>
+            <numerusform>已清除 %n 条轨迹。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Use Calibration %1</source>
+        <translation>使用标定 %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Could not open the tracks</source>
+        <translation>无法打开轨迹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>open the tracks</source>
         <translation>打开轨迹</translation>
     </message>
@@ -2019,7 +2153,12 @@ Nothing was changed.</source>
         <translation>打开真值</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
+        <source>Could not open the detections</source>
+        <translation>无法打开检测结果</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>open the detections</source>
         <translation>打开检测结果</translation>
     </message>
@@ -2034,41 +2173,17 @@ Nothing was changed.</source>
         <translation>打开右图像</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>Images do not match the calibration</source>
-        <translation>图像与标定不匹配</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 has %2x%3 images, but the calibration %4 expects %5x%6 for the %7 camera.
-
-Nothing was changed.</source>
-        <translation>%1 的图像尺寸为 %2x%3，但标定 %4 要求%7相机的图像为 %5x%6。
-
-未做任何更改。</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>left</source>
-        <translation>左</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>right</source>
-        <translation>右</translation>
-    </message>
-    <message>
-        <location line="+20"/>
+        <location line="+25"/>
         <source>open the simulation folder</source>
         <translation>打开模拟文件夹</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1（真值显示为轨迹）</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+18"/>
         <source>Preparing the demo...</source>
         <translation>正在准备演示...</translation>
     </message>
@@ -2119,12 +2234,12 @@ Nothing was changed.</source>
         <translation>已取消生成演示。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>New Project</source>
         <translation>新建项目</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>Browse...</source>
         <translation>浏览...</translation>
     </message>
@@ -2154,7 +2269,7 @@ Nothing was changed.</source>
         <translation>左视频或图像文件夹：</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Right video or image folder:</source>
         <translation>右视频或图像文件夹：</translation>
     </message>
@@ -2164,7 +2279,7 @@ Nothing was changed.</source>
         <translation>标定：</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>calibration</source>
         <translation>标定</translation>
     </message>
@@ -2241,7 +2356,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+182"/>
+        <location line="+188"/>
         <source>&amp;Defaults</source>
         <translation>默认值(&amp;D)</translation>
     </message>
@@ -2281,7 +2396,7 @@ OpenCV %5</translation>
         <translation>%1 / %2 像素</translation>
     </message>
     <message>
-        <location line="+161"/>
+        <location line="+170"/>
         <source>Open a calibration first: points are moved in both views.</source>
         <translation>请先打开标定：点会在两个视图中同时移动。</translation>
     </message>
@@ -2336,7 +2451,7 @@ OpenCV %5</translation>
         <translation>添加到%1：在右视图的极线上点击该目标（右键：重新在左视图点击）</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <source>Adding points needs a metric calibration.</source>
         <translation>添加点需要度量标定。</translation>
     </message>
@@ -2403,6 +2518,16 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Close Pro&amp;ject</source>
+        <translation>关闭项目(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Close the project and start from an empty one</source>
+        <translation>关闭项目并从空项目开始</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
@@ -2423,12 +2548,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+132"/>
+        <location line="+149"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack 项目 (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-126"/>
+        <location line="-143"/>
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
@@ -2448,7 +2573,7 @@ OpenCV %5</translation>
         <translation>用轨迹 CSV 或 DLTdv8 xyzpts/xypts 文件替换当前轨迹（可撤销）</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Open Project</source>
         <translation>打开项目</translation>
     </message>
@@ -2459,12 +2584,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Could not open the project</source>
         <translation>无法打开项目</translation>
     </message>
     <message>
-        <location line="-19"/>
+        <location line="-20"/>
         <source>Could not open the project %1:
 
 %2
@@ -2482,7 +2607,7 @@ Nothing was changed.</source>
         <translation>已打开 %1。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Could not open the project %1: a file it refers to is not usable.
 
 %2
@@ -2495,7 +2620,35 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+40"/>
+        <source>The rig does not fit the images</source>
+        <translation>相机组与图像不匹配</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 opens read-only: its calibration does not fit its images.
+
+%2
+
+Edits, imports and runs are refused until a calibration that fits replaces it (File &gt; Open Calibration).</source>
+        <translation>%1 以只读方式打开：其标定与图像不匹配。
+
+%2
+
+在用匹配的标定替换它之前（文件 &gt; 打开标定），编辑、导入和运行均被拒绝。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The project</source>
+        <translation>该项目</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Closed the project.</source>
+        <translation>已关闭项目。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Save Project</source>
         <translation>保存项目</translation>
     </message>
@@ -2573,23 +2726,24 @@ The files on disk were not replaced.</source>
     </message>
     <message>
         <location line="+19"/>
-        <location line="+25"/>
+        <location line="+29"/>
         <source>Import Tracks</source>
         <translation>导入轨迹</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-28"/>
         <source>Tracks CSV or DLTdv8 xyzpts/xypts (*.csv);;JSON tracks (*.json);;All files (*)</source>
         <translation>轨迹 CSV 或 DLTdv8 xyzpts/xypts (*.csv);;JSON 轨迹 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+14"/>
+        <location line="+11"/>
+        <location line="+7"/>
         <source>Could not import the tracks</source>
         <translation>无法导入轨迹</translation>
     </message>
     <message>
-        <location line="-13"/>
+        <location line="-17"/>
         <source>%1 is neither a tracks CSV (header track_id,frame,...) nor a DLTdv8 file (pt1_X,... or pt1_cam1_X,...).
 
 Nothing was changed.</source>
@@ -2598,7 +2752,7 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>Could not import the tracks from %1:
 
 %2
@@ -2667,7 +2821,7 @@ Nothing was changed.</source>
         <translation>丢弃(&amp;D)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Restored the unsaved work from %1.</source>
         <translation>已从 %1 恢复未保存的工作。</translation>
     </message>
@@ -3330,7 +3484,7 @@ Reviewed: every track involved is verified.</source>
         <translation>无法构建队列：%1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+37"/>
         <source>Smooth motion</source>
         <translation>平滑运动</translation>
     </message>
@@ -3462,7 +3616,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+82"/>
+        <location filename="../app/run_actions.cc" line="+80"/>
         <source>&amp;Detect...</source>
         <translation>检测(&amp;D)...</translation>
     </message>
@@ -3493,19 +3647,24 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+147"/>
+        <location line="+173"/>
         <source>Detect</source>
         <translation>检测</translation>
     </message>
     <message>
-        <location line="-143"/>
-        <location line="+185"/>
+        <location line="-169"/>
+        <location line="+211"/>
         <location line="+50"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-188"/>
+        <location line="-209"/>
+        <source>%1 stopped: another project was opened.</source>
+        <translation>%1 已停止：打开了另一个项目。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Stopping the run...</source>
         <translation>正在停止运行...</translation>
     </message>
@@ -3518,6 +3677,11 @@ Reviewed: every track involved is verified.</source>
         <location line="+1"/>
         <source>%1 cannot start while another run goes. Cancel it first.</source>
         <translation>另一个任务正在运行，无法开始%1。请先取消它。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot run %1</source>
+        <translation>无法运行%1</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -3670,7 +3834,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+674"/>
+        <location filename="../app/calibration_wizard.cc" line="+706"/>
         <source>Check Scale</source>
         <translation>检查尺度</translation>
     </message>
@@ -3904,7 +4068,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="-489"/>
+        <location filename="../widgets/evaluation_panel.cc" line="-495"/>
         <source>Complete</source>
         <translation>完整</translation>
     </message>

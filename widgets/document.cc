@@ -1,7 +1,9 @@
 #include "widgets/document.h"
 
+#include "core/project/rig_fit.h"
 #include "widgets/document_commands.h"
 #include "widgets/gray_image.h"
+#include "widgets/local_path.h"
 
 #include <QScopedValueRollback>
 #include <QUndoStack>
@@ -14,10 +16,79 @@ Document::Document(QObject* parent) : QObject(parent), undo_stack_(new QUndoStac
 
 Document::~Document() = default;
 
+void Document::replaceContents(DocumentContents contents) {
+  emit aboutToReplaceContents();
+  // Everything is in place before the first signal, so no view sees a mix of
+  // two projects.
+  undo_stack_->clear();
+  prefetcher_.Reset();
+  frame_error_.clear();
+  rig_ = contents.rig ? std::make_shared<const StereoRig>(std::move(*contents.rig)) : nullptr;
+  rig_path_ = contents.rig_path;
+  sources_ = {std::move(contents.left), std::move(contents.right)};
+  detections_ = std::move(contents.detections);
+  detections_paths_ = contents.detections_paths;
+  tracks_ = std::move(contents.tracks);
+  ground_truth_ = std::move(contents.ground_truth);
+  ground_truth_path_ = contents.ground_truth_path;
+  detection_options_ = contents.detection;
+  reconstruction_options_ = contents.reconstruction;
+  hover_ = {};
+  selection_.clear();
+  for (TrackId id : contents.selection) {
+    if (tracks_.Find(id)) selection_.insert(id);
+  }
+  frame_count_ = computeFrameCount();
+  current_frame_ = std::clamp(contents.current_frame, 0, frame_count_ - 1);
+  const bool was_read_only = isReadOnly();
+  rig_mismatch_ = rig_ ? rigMismatchFor(*rig_, rig_path_) : std::nullopt;
+
+  // The parameters first: panels that push their own parameters when the
+  // data changes must hold the new ones by then.
+  emit parametersChanged();
+  emit rigChanged();
+  emit frameSourcesChanged();
+  emit detectionsChanged();
+  emit groundTruthChanged();
+  emit tracksChanged();
+  emit frameCountChanged(frame_count_);
+  emit currentFrameChanged(current_frame_);
+  emit selectionChanged();
+  emit hoverChanged();
+  if (was_read_only || isReadOnly()) emit readOnlyChanged(isReadOnly());
+  emit contentsReplaced();
+}
+
 void Document::setRig(StereoRig rig, const QString& path) {
   rig_ = std::make_shared<const StereoRig>(std::move(rig));
   rig_path_ = path;
+  updateRigMismatch();
   emit rigChanged();
+}
+
+void Document::swapRig(std::shared_ptr<const StereoRig>& rig, QString& path) {
+  std::swap(rig_, rig);
+  std::swap(rig_path_, path);
+  updateRigMismatch();
+  emit rigChanged();
+}
+
+std::optional<Error> Document::rigMismatchFor(const StereoRig& rig, const QString& path) const {
+  return RigImageMismatch(rig, LocalPath(path), frameSource(View::kLeft),
+                          frameSource(View::kRight));
+}
+
+QString Document::readOnlyText() const {
+  if (!rig_mismatch_) return {};
+  return tr("The project is read-only: its calibration does not fit its images.\n\n%1\n\n"
+            "Open a calibration that fits (File > Open Calibration) to edit, import or run.")
+      .arg(QString::fromStdString(rig_mismatch_->what()));
+}
+
+void Document::updateRigMismatch() {
+  const bool was_read_only = isReadOnly();
+  rig_mismatch_ = rig_ ? rigMismatchFor(*rig_, rig_path_) : std::nullopt;
+  if (was_read_only || isReadOnly()) emit readOnlyChanged(isReadOnly());
 }
 
 void Document::setFrameSources(std::shared_ptr<FrameSource> left,
@@ -26,6 +97,7 @@ void Document::setFrameSources(std::shared_ptr<FrameSource> left,
   sources_ = {std::move(left), std::move(right)};
   frame_error_.clear();
   updateFrameCount();
+  updateRigMismatch();
   emit frameSourcesChanged();
 }
 
@@ -113,7 +185,7 @@ void Document::applyTrackEdit(const TrackEdit& edit, bool revert) {
 
 int Document::frameCount() const { return frame_count_; }
 
-void Document::updateFrameCount() {
+int Document::computeFrameCount() const {
   int count = 1;
   count = std::max(count, static_cast<int>(tracks_.MaxFrame()) + 1);
   count = std::max(count, static_cast<int>(ground_truth_.MaxFrame()) + 1);
@@ -123,6 +195,11 @@ void Document::updateFrameCount() {
   for (const DetectionSequence& detections : detections_) {
     count = std::max(count, static_cast<int>(detections.frames.size()));
   }
+  return count;
+}
+
+void Document::updateFrameCount() {
+  const int count = computeFrameCount();
   if (count == frame_count_) return;
   frame_count_ = count;
   emit frameCountChanged(count);

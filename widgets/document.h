@@ -4,6 +4,7 @@
 #include "core/evaluation/reconstruction_method.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
+#include "core/io/error.h"
 #include "core/io/video_source.h"
 #include "core/tracks/track_edits.h"
 #include "core/tracks/track_set.h"
@@ -17,6 +18,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 class QUndoStack;
 
@@ -42,6 +44,23 @@ struct HoverTarget {
   bool operator!=(const HoverTarget& other) const { return !(*this == other); }
 };
 
+// Everything a project puts into the Document. A default-constructed one is
+// the empty project (File > Close Project).
+struct DocumentContents {
+  std::optional<StereoRig> rig;              // none before a calibration is loaded
+  QString rig_path;                          // the rig's file; empty when only in memory
+  std::shared_ptr<FrameSource> left, right;  // null where a camera has no images
+  std::array<DetectionSequence, 2> detections;
+  std::array<QString, 2> detections_paths;  // empty when only in memory
+  TrackSet tracks;
+  TrackSet ground_truth;
+  QString ground_truth_path;  // empty when only in memory
+  DetectionOptions detection;
+  ReconstructionRunOptions reconstruction;
+  FrameIndex current_frame = 0;  // clamped to the frames there are
+  QSet<TrackId> selection;       // ids that are not tracks are dropped
+};
+
 // The one document of the workspace (Tiled/Slicer style): it owns the data,
 // the undo stack, the selection, the current frame and the hover. Views
 // watch its signals and never talk to each other. Edits go through
@@ -55,11 +74,36 @@ class Document : public QObject {
 
   QUndoStack* undoStack() const { return undo_stack_; }
 
+  // --- the whole project ----------------------------------------------------
+  // Another project replaces this one: every piece of data, the parameters,
+  // the current frame and the selection come from `contents`; the hover, the
+  // undo history and the prefetched frames of the previous project go. Emits
+  // aboutToReplaceContents() first (stop work that reads the old data), then
+  // every change signal, then contentsReplaced().
+  void replaceContents(DocumentContents contents);
+
   // --- data ---------------------------------------------------------------
   // The calibration, or nullptr before one is loaded.
   const StereoRig* rig() const { return rig_.get(); }
   const QString& rigPath() const { return rig_path_; }
+  // Not undoable, does not check the images: loaders and tests. The GUI's
+  // Open Calibration checks with rigMismatchFor() and pushes SetRigCommand.
   void setRig(StereoRig rig, const QString& path);
+  // For SetRigCommand only: swaps the rig and its path and announces it.
+  void swapRig(std::shared_ptr<const StereoRig>& rig, QString& path);
+
+  // How `rig` (from the file `path`) fails to fit the document's images
+  // (RigImageMismatch); nullopt when it fits or there are no images.
+  std::optional<Error> rigMismatchFor(const StereoRig& rig, const QString& path) const;
+  // The document's own rig does not fit its images (a project file written
+  // so, or images replaced under a rig): nullptr when it fits. While there
+  // is a mismatch the data is read-only: edits, imports and runs are refused
+  // until a rig that fits replaces it.
+  const Error* rigMismatch() const { return rig_mismatch_ ? &*rig_mismatch_ : nullptr; }
+  bool isReadOnly() const { return rig_mismatch_.has_value(); }
+  // Why the data is read-only and how to fix it, translated, for refusals;
+  // empty while it is not.
+  QString readOnlyText() const;
 
   // The image sources; nullptr when a camera has none.
   FrameSource* frameSource(View view) const { return sources_[ViewIndex(view)].get(); }
@@ -152,14 +196,25 @@ class Document : public QObject {
   void focusRequested(const QSet<TrackId>& ids);
   void epipolarToleranceChanged(double pixels);
   void parametersChanged();
+  // replaceContents(): before anything is replaced, and after every change
+  // signal of the new contents.
+  void aboutToReplaceContents();
+  void contentsReplaced();
+  // isReadOnly() or rigMismatch() changed.
+  void readOnlyChanged(bool read_only);
 
  private:
+  // The frame count of the current data (>= 1).
+  int computeFrameCount() const;
   void updateFrameCount();
+  // Recomputes rigMismatch() after the rig or the images changed.
+  void updateRigMismatch();
   void pruneSelection();
 
   QUndoStack* undo_stack_ = nullptr;
   std::shared_ptr<const StereoRig> rig_;
   QString rig_path_;
+  std::optional<Error> rig_mismatch_;
   std::array<std::shared_ptr<FrameSource>, 2> sources_;
   mutable FramePrefetcher prefetcher_;  // the next frame in the stepping direction
   mutable QString frame_error_;

@@ -12,6 +12,25 @@ void ReplaceTracksCommand::redo() { document_->swapTracks(other_); }
 
 void ReplaceTracksCommand::undo() { document_->swapTracks(other_); }
 
+SetRigCommand::SetRigCommand(Document* document, StereoRig rig, const QString& path,
+                             std::optional<TrackSet> tracks, const QString& text,
+                             QUndoCommand* parent)
+    : QUndoCommand(text, parent),
+      document_(document),
+      rig_(std::make_shared<const StereoRig>(std::move(rig))),
+      path_(path),
+      tracks_(std::move(tracks)) {}
+
+void SetRigCommand::redo() { swap(); }
+
+void SetRigCommand::undo() { swap(); }
+
+void SetRigCommand::swap() {
+  // The rig first: views that redraw the tracks read it.
+  document_->swapRig(rig_, path_);
+  if (tracks_) document_->swapTracks(*tracks_);
+}
+
 TrackEditCommand::TrackEditCommand(Document* document, TrackEdit edit, const QString& text,
                                    std::optional<QSet<TrackId>> selection_after,
                                    QUndoCommand* parent)

@@ -1,11 +1,14 @@
 #pragma once
 
+#include "core/geometry/stereo_rig.h"
 #include "core/tracks/track_edits.h"
 #include "core/tracks/track_set.h"
 
 #include <QSet>
+#include <QString>
 #include <QUndoCommand>
 
+#include <memory>
 #include <optional>
 
 namespace swarmtrack {
@@ -31,6 +34,28 @@ class ReplaceTracksCommand : public QUndoCommand {
  private:
   Document* document_;
   TrackSet other_;
+};
+
+// Another rig for the project (Open Calibration, the calibration wizard's
+// "Use it in the current project"): the rig and its file and, when given,
+// the tracks made for it (re-triangulated, or none), as one undo step.
+// Redo and undo swap them with the document's.
+class SetRigCommand : public QUndoCommand {
+ public:
+  SetRigCommand(Document* document, StereoRig rig, const QString& path,
+                std::optional<TrackSet> tracks, const QString& text,
+                QUndoCommand* parent = nullptr);
+
+  void redo() override;
+  void undo() override;
+
+ private:
+  void swap();
+
+  Document* document_;
+  std::shared_ptr<const StereoRig> rig_;
+  QString path_;
+  std::optional<TrackSet> tracks_;
 };
 
 // One user edit of the tracks (split, merge, swap, move a point, ...): the

@@ -349,6 +349,12 @@ EvaluationPanel::EvaluationPanel(Document* document, QWidget* parent)
     changed();
   });
   connect(document_, &Document::rigChanged, this, &EvaluationPanel::updateTruthLabel);
+  // Another project: the previous one's scores go at once, not only once the
+  // panel evaluates again.
+  connect(document_, &Document::contentsReplaced, this, [this] {
+    clearResult(QString());
+    changed();
+  });
   updateTruthLabel();
   clearResult(QString());
 }

@@ -116,6 +116,11 @@ PointEditTool::PointEditTool(Document* document, StereoViewPanel* views, QObject
   connect(document_, &Document::tracksChanged, this, [this] {
     if (drag_.pressed) endDrag();
   });
+  // Clicks and drags belong to the project they were made in.
+  connect(document_, &Document::contentsReplaced, this, [this] {
+    setGroundTruthMode(false);
+    setAdding(false);
+  });
 }
 
 double PointEditTool::snapRadius(const ImageView* view) const {
@@ -169,6 +174,10 @@ bool PointEditTool::mousePress(ImageView* view, QMouseEvent* event) {
   const TrackId id =
       view->markerLayer()->trackAt(point, kPickScreenPixels / std::max(view->zoom(), 1e-6));
   if (id < 0) return false;  // not on a marker: the view pans or selects
+  if (document_->isReadOnly()) {
+    emit message(document_->readOnlyText());
+    return false;  // the press selects, as on a read-only project it should
+  }
   const std::optional<QPointF> marker = view->markerLayer()->markerOf(id);
   drag_ = Drag();
   drag_.pressed = true;
@@ -347,6 +356,10 @@ void PointEditTool::promptForClick() {
 
 void PointEditTool::clickToAdd(View which, const QPointF& pixel, bool snap) {
   if (!isAdding()) return;
+  if (document_->isReadOnly()) {
+    emit message(document_->readOnlyText());
+    return;
+  }
   ImageView* view = views_->imageView(which);
   const StereoRig* rig = document_->rig();
   if (!rig || !rig->HasMetric()) {

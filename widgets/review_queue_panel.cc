@@ -161,6 +161,11 @@ ReviewQueuePanel::ReviewQueuePanel(Document* document, QWidget* parent)
     optionsToEditors();  // the units of the world thresholds
     recompute_->schedule();
   });
+  // Another project: the previous one's places go at once.
+  connect(document_, &Document::contentsReplaced, this, [this] {
+    model_->setItems({}, verified_);
+    updateProgress();
+  });
   recountVerified();
   recompute_->schedule();
 }

@@ -4,6 +4,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/error.h"
 #include "core/project/options_json.h"
+#include "core/project/rig_fit.h"
 #include "core/tracks/tracks_csv.h"
 
 #include <nlohmann/json.hpp>
@@ -322,20 +323,7 @@ ProjectData LoadProjectData(const Project& project) {
     if (source.path.empty()) continue;
     FrameSourceOptions options;
     options.frame_offset = source.frame_offset;
-    std::shared_ptr<FrameSource> frames = OpenFrameSource(source.path, options);
-    if (data.rig) {
-      const Camera& camera = CameraOf(*data.rig, view);
-      const cv::Size size = frames->FrameSize();
-      if (size.width != camera.width || size.height != camera.height) {
-        throw Error(ErrorCode::kValidation,
-                    "has " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-                        " images, but the calibration " + project.rig + " expects " +
-                        std::to_string(camera.width) + "x" + std::to_string(camera.height) +
-                        " for the " + (view == View::kLeft ? "left" : "right") + " camera",
-                    {source.path, 0, ""});
-      }
-    }
-    (view == View::kLeft ? data.left : data.right) = std::move(frames);
+    (view == View::kLeft ? data.left : data.right) = OpenFrameSource(source.path, options);
   }
   if (!project.left_detections.empty()) {
     data.left_detections = ReadDetectionsCsv(project.left_detections);
@@ -345,6 +333,9 @@ ProjectData LoadProjectData(const Project& project) {
   }
   if (!project.tracks.empty()) data.tracks = ReadTracksCsv(project.tracks);
   if (!project.ground_truth.empty()) data.ground_truth = ReadTracksCsv(project.ground_truth);
+  if (data.rig) {
+    data.rig_mismatch = RigImageMismatch(*data.rig, project.rig, data.left.get(), data.right.get());
+  }
   return data;
 }
 

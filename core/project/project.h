@@ -4,6 +4,7 @@
 #include "core/evaluation/reconstruction_method.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
+#include "core/io/error.h"
 #include "core/io/video_source.h"
 #include "core/tracks/track_set.h"
 
@@ -68,11 +69,14 @@ struct ProjectData {
   std::optional<DetectionSequence> left_detections, right_detections;
   std::optional<TrackSet> tracks;
   std::optional<TrackSet> ground_truth;
+  // The rig does not fit the sources (RigImageMismatch): the data is read
+  // all the same, so the GUI can show it read-only until the rig is replaced.
+  std::optional<Error> rig_mismatch;
 };
 
 // Reads everything the project names, all or nothing: throws the readers'
-// located errors, and Error(kValidation) naming the source and the rig file
-// when a source's image size differs from the rig's camera.
+// located errors. A source whose image size differs from the rig's camera
+// is not an error here: it is reported in rig_mismatch.
 ProjectData LoadProjectData(const Project& project);
 
 }  // namespace swarmtrack

@@ -432,19 +432,21 @@ TEST_F(ProjectTest, LoadProjectDataReadsEverythingOrNothing) {
     EXPECT_NE(std::string(error.what()).find("missing.csv"), std::string::npos) << error.what();
   }
 
-  // Images that do not match the rig are refused, naming the source.
+  // Images that do not match the rig are read all the same, with the
+  // mismatch reported (the GUI opens such a project read-only).
   project.ground_truth.clear();
   fs::create_directories(dir_ / "data" / "left");
   cv::imwrite(Path("data/left/000000.png"), cv::Mat(16, 24, CV_8U, cv::Scalar(200)));
   project.left.path = Path("data/left");
-  try {
-    LoadProjectData(project);
-    FAIL();
-  } catch (const Error& error) {
-    EXPECT_EQ(error.code(), ErrorCode::kValidation);
-    EXPECT_EQ(error.location().file, Path("data/left"));
-    EXPECT_NE(error.message().find("24x16"), std::string::npos) << error.message();
-  }
+  const ProjectData mismatched = LoadProjectData(project);
+  ASSERT_TRUE(mismatched.left && mismatched.tracks);
+  ASSERT_TRUE(mismatched.rig_mismatch.has_value());
+  EXPECT_EQ(mismatched.rig_mismatch->code(), ErrorCode::kValidation);
+  EXPECT_EQ(mismatched.rig_mismatch->location().file, Path("data/rig.yml"));
+  const std::string& message = mismatched.rig_mismatch->message();
+  EXPECT_NE(message.find("24x16"), std::string::npos) << message;
+  EXPECT_NE(message.find(Path("data/left")), std::string::npos) << message;
+  EXPECT_FALSE(data.rig_mismatch.has_value()) << "no sources, nothing to mismatch";
 }
 
 }  // namespace

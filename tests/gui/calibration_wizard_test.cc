@@ -1,11 +1,14 @@
 #include "app/calibration_wizard.h"
 
 #include "core/calibration/rig_io.h"
+#include "core/io/video_source.h"
 #include "core/simulation/board_images.h"
 #include "widgets/annotated_image_widget.h"
+#include "widgets/document.h"
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -17,6 +20,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <vector>
 
 namespace swarmtrack {
 namespace {
@@ -128,6 +134,59 @@ TEST_F(CalibrationWizardTest, CalibratesShowsTheReportAndSavesTheRig) {
   const StereoRig rig = ReadRig(rig_path.toStdString());
   EXPECT_NEAR(rig.left.K(0, 0) / rig_.left.K(0, 0), 1.0, 0.01);
   EXPECT_NEAR(rig.Baseline() / rig_.Baseline(), 1.0, 0.01);
+}
+
+// Frames of one size, named like a user's video.
+std::shared_ptr<FrameSource> Frames(const char* name, int width, int height) {
+  return std::make_shared<MemoryFrameSource>(
+      name, std::vector<cv::Mat>{cv::Mat(height, width, CV_8U, cv::Scalar(0))});
+}
+
+// Issue 25: "Use it in the current project" is checked only for a rig that
+// fits the project's images, and the rig goes to the project's folder.
+TEST_F(CalibrationWizardTest, UsesTheRigInTheProjectOnlyWhenItFitsItsImages) {
+  Document project;
+  project.setFrameSources(Frames("/data/left.avi", 640, 480), Frames("/data/right.avi", 640, 480));
+  const QString folder = QString::fromStdString((dir_ / "project").string());
+  fs::create_directories(dir_ / "project");
+  // The project's own rig is rig.yml there: the new one does not replace it.
+  std::ofstream(dir_ / "project" / "rig.yml") << "%YAML:1.0\n";
+  CalibrationWizard wizard;
+  wizard.setProject(&project, folder);
+  SearchViews(&wizard);
+  QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+  wizard.next();
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+  ASSERT_TRUE(wizard.state().result.has_value());
+  CalibrationReportPage* report = wizard.reportPage();
+  EXPECT_EQ(report->pathEdit()->text(), QDir(folder).filePath("rig-2.yml"));
+
+  // The board recordings are 480x360: the rig does not fit 640x480 videos.
+  QCheckBox* use = report->useInProjectCheck();
+  EXPECT_FALSE(use->isChecked());
+  EXPECT_FALSE(use->isEnabled());
+  EXPECT_FALSE(report->projectFitLabel()->isHidden());
+  const QString note = report->projectFitLabel()->text();
+  EXPECT_TRUE(
+      note.contains("the left images '/data/left.avi' are 640x480 pixels but the rig expects "
+                    "480x360"))
+      << note.toStdString();
+
+  // Images of the rig's size (the project changed while the wizard was open).
+  project.setFrameSources(Frames("/data/left.avi", 480, 360), Frames("/data/right.avi", 480, 360));
+  EXPECT_TRUE(use->isChecked());
+  EXPECT_TRUE(use->isEnabled());
+  EXPECT_TRUE(report->projectFitLabel()->isHidden());
+
+  // Back to images it does not fit: saved, but not offered to the project.
+  project.setFrameSources(Frames("/data/left.avi", 640, 480), Frames("/data/right.avi", 640, 480));
+  EXPECT_FALSE(use->isChecked());
+  QSignalSpy saved(&wizard, &CalibrationWizard::rigSaved);
+  wizard.accept();
+  ASSERT_EQ(saved.count(), 1);
+  EXPECT_EQ(saved.at(0).at(0).toString(), QDir(folder).filePath("rig-2.yml"));
+  EXPECT_FALSE(saved.at(0).at(1).toBool());
+  EXPECT_TRUE(fs::exists(dir_ / "project" / "rig-2.yml"));
 }
 
 TEST_F(CalibrationWizardTest, ChecksTheScaleWithPickedPoints) {

@@ -3,14 +3,23 @@
 // dialogs, and the real swarmtrack binary for the killed-process test).
 #include "core/project/project.h"
 
+#include "app/calibration_wizard.h"
+#include "app/edit_actions.h"
 #include "app/export_dialog.h"
 #include "app/main_window.h"
 #include "app/project_actions.h"
+#include "app/run_actions.h"
 #include "core/calibration/rig_io.h"
+#include "core/io/detections.h"
 #include "core/project/options_json.h"
+#include "core/project/rig_fit.h"
 #include "core/tracks/tracks_csv.h"
 #include "tests/gui/gui_fixture.h"
 #include "widgets/document.h"
+#include "widgets/evaluation_panel.h"
+#include "widgets/review_actions.h"
+#include "widgets/review_queue_model.h"
+#include "widgets/review_queue_panel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -19,6 +28,7 @@
 #include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProcess>
@@ -33,6 +43,7 @@
 #include <QUndoStack>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <csignal>
@@ -62,6 +73,44 @@ void AnswerNextModal(const std::function<void(QWidget*)>& answer) {
     }
   });
   timer->start();
+}
+
+// A fixture as files, the way a user has them: folder/left and folder/right
+// (PNG frames), folder/rig.yml, folder/left.csv and folder/right.csv
+// (detections) and folder/truth.csv (the fixture's tracks as ground truth).
+void WriteFixtureFiles(const GuiFixture& fixture, const QString& folder) {
+  for (const char* camera : {"left", "right"}) {
+    ASSERT_TRUE(QDir().mkpath(folder + "/" + camera));
+    const auto& images = QString(camera) == "left" ? fixture.left_images : fixture.right_images;
+    for (size_t f = 0; f < images.size(); ++f) {
+      const QString file = QString("%1/%2/%3.png").arg(folder, camera).arg(f, 6, 10, QChar('0'));
+      ASSERT_TRUE(cv::imwrite(ToPath(file), images[f]));
+    }
+  }
+  WriteRig(ToPath(folder + "/rig.yml"), fixture.rig);
+  WriteDetectionsCsv(ToPath(folder + "/left.csv"), fixture.left);
+  WriteDetectionsCsv(ToPath(folder + "/right.csv"), fixture.right);
+  WriteTracksCsv(ToPath(folder + "/truth.csv"), fixture.tracks);
+}
+
+// The fixture's rig with 640x480 cameras: it does not fit the fixture's 800x800 images.
+StereoRig SmallRig(const GuiFixture& fixture) {
+  StereoRig rig = fixture.rig;
+  for (int camera = 0; camera < 2; ++camera) {
+    rig.camera(camera).width = 640;
+    rig.camera(camera).height = 480;
+  }
+  return rig;
+}
+
+// The fixture's rig in a world 1.1 times larger: it fits, and the same
+// pixels triangulate to 1.1 times the positions.
+StereoRig ScaledRig(const GuiFixture& fixture) {
+  StereoRig rig = fixture.rig;
+  rig.left.t *= 1.1;
+  rig.right.t *= 1.1;
+  rig.UpdateFundamental();
+  return rig;
 }
 
 // The text of the error dialog the window shows (non-blocking), then closes it.
@@ -453,6 +502,297 @@ TEST_F(ProjectGuiTest, SaveAndExportOnAFullDiskKeepThePreviousFiles) {
   // With room again, the same save goes through.
   ASSERT_TRUE(actions->saveAs(Path("p.swarmproj")));
   EXPECT_EQ(ReadTracksCsv(ToPath(Path("p.tracks.csv"))), edited);
+}
+
+// Issue 25: New Project after work on another project starts clean. Nothing
+// of project A (tracks, ground truth, detections, evaluation, review queue,
+// selection, frame, parameters, undo history, recovery files) is reachable
+// in project B, Undo included, and the saved B refers to none of A's files.
+TEST_F(ProjectGuiTest, NewProjectLeavesNothingOfThePreviousProject) {
+  const GuiFixture a = MakeHelixFixture(6, 20, true);
+  WriteFixtureFiles(a, Path("a"));
+  GuiFixture b = MakeHelixFixture(2, 8, true);
+  b.rig.left.K(0, 0) = b.rig.right.K(0, 0) = 1500;
+  WriteFixtureFiles(b, Path("b"));
+
+  auto window = NewWindow();
+  window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  Document* document = window->document();
+  ProjectActions* actions = window->projectActions();
+  ASSERT_TRUE(window->openProject(Path("a/left"), Path("a/right"), Path("a/rig.yml")));
+  ASSERT_TRUE(window->openDetections(View::kLeft, Path("a/left.csv")));
+  ASSERT_TRUE(window->openDetections(View::kRight, Path("a/right.csv")));
+  ASSERT_TRUE(window->openGroundTruth(Path("a/truth.csv")));
+  document->replaceTracks(a.tracks, "Reconstruct");
+  TrackSet edited = a.tracks;
+  edited.Remove(2);
+  document->replaceTracks(edited, "edit");
+  document->setSelection({1, 3});
+  document->setCurrentFrame(9);
+  DetectionOptions detection;
+  detection.min_area = 7;
+  document->setDetectionOptions(detection);
+  window->reviewActions()->showEvaluation();
+  EvaluationPanel* evaluation = window->reviewActions()->evaluationPanel();
+  QTRY_VERIFY_WITH_TIMEOUT(evaluation->result() != nullptr, 20000);
+  ReviewQueuePanel* review = window->reviewActions()->reviewPanel();
+  QTRY_VERIFY_WITH_TIMEOUT(review->model()->rowCount() > 0, 20000);
+  QSignalSpy autosaved(actions, &ProjectActions::autosaved);
+  actions->setAutosaveInterval(50);
+  ASSERT_TRUE(autosaved.wait(5000));
+  const QString recovery_a = actions->recoveryFolder();
+  ASSERT_TRUE(QFileInfo::exists(recovery_a));
+  ASSERT_EQ(document->undoStack()->count(), 2);
+
+  // File > New Project, as a user makes it.
+  bool filled = false;
+  AnswerNextModal([&](QWidget* modal) {
+    ASSERT_EQ(modal->objectName(), "NewProjectDialog");
+    modal->findChild<QLineEdit*>("NewProjectLeft")->setText(Path("b/left"));
+    modal->findChild<QLineEdit*>("NewProjectRight")->setText(Path("b/right"));
+    modal->findChild<QLineEdit*>("NewProjectCalibration")->setText(Path("b/rig.yml"));
+    filled = true;
+    qobject_cast<QDialog*>(modal)->accept();
+  });
+  window->findChild<QAction*>("NewProjectAction")->trigger();
+  ASSERT_TRUE(filled);
+  EXPECT_TRUE(TakeErrorText(window.get()).isEmpty());
+
+  ASSERT_NE(document->rig(), nullptr);
+  EXPECT_EQ(document->rig()->left.K(0, 0), 1500);
+  EXPECT_EQ(document->rigPath(), Path("b/rig.yml"));
+  EXPECT_EQ(document->frameCount(), 8);
+  EXPECT_TRUE(document->tracks().empty());
+  EXPECT_TRUE(document->groundTruth().empty());
+  EXPECT_TRUE(document->groundTruthPath().isEmpty());
+  for (View view : {View::kLeft, View::kRight}) {
+    EXPECT_TRUE(document->detections(view).frames.empty());
+    EXPECT_TRUE(document->detectionsPath(view).isEmpty());
+  }
+  EXPECT_TRUE(document->selection().isEmpty());
+  EXPECT_EQ(document->currentFrame(), 0);
+  EXPECT_EQ(DetectionOptionsTable().ToJson(document->detectionOptions()),
+            DetectionOptionsTable().ToJson(DetectionOptions()));
+  EXPECT_EQ(evaluation->result(), nullptr);
+  EXPECT_EQ(evaluation->metricText("CT"), QString::fromUtf8("\u2013"));
+  EXPECT_EQ(review->model()->rowCount(), 0);
+  EXPECT_FALSE(QFileInfo::exists(recovery_a)) << "A's recovery files outlived it";
+  EXPECT_TRUE(actions->recoveryFolder().isEmpty());
+  EXPECT_TRUE(actions->projectPath().isEmpty());
+  EXPECT_FALSE(actions->isModified());
+  EXPECT_TRUE(window->windowTitle().startsWith("left[*]")) << window->windowTitle().toStdString();
+  // Undo reaches nothing of A.
+  EXPECT_EQ(document->undoStack()->count(), 0);
+  EXPECT_FALSE(document->undoStack()->canUndo());
+  window->findChild<QAction*>("UndoAction")->trigger();
+  EXPECT_TRUE(document->tracks().empty());
+  // The evaluation stays empty once it has looked again.
+  QTest::qWait(600);
+  EXPECT_EQ(evaluation->result(), nullptr);
+  EXPECT_EQ(review->model()->rowCount(), 0);
+
+  // The saved B refers to B's files only.
+  ASSERT_TRUE(actions->saveAs(Path("b.swarmproj")));
+  std::ifstream in(ToPath(Path("b.swarmproj")));
+  const nlohmann::json root = nlohmann::json::parse(in);
+  EXPECT_TRUE(root["ground_truth"].is_null()) << root.dump();
+  EXPECT_TRUE(root["inputs"]["left_detections"].is_null()) << root.dump();
+  EXPECT_TRUE(root["inputs"]["right_detections"].is_null()) << root.dump();
+  EXPECT_EQ(root["inputs"]["rig"], "b/rig.yml");
+  EXPECT_EQ(root["inputs"]["left"]["path"], "b/left");
+  EXPECT_EQ(root["detection"],
+            nlohmann::json::parse(DetectionOptionsTable().ToJson(DetectionOptions()).dump()));
+  EXPECT_TRUE(ReadTracksCsv(ToPath(Path("b.tracks.csv"))).empty());
+}
+
+// A run of the previous project still going when the project is replaced
+// (Close, Open, New) is stopped, and its result never arrives.
+TEST_F(ProjectGuiTest, ARunOfThePreviousProjectNeverLandsInTheNextOne) {
+  GuiFixture a = MakeHelixFixture(6, 20, true);
+  WriteFixtureFiles(a, Path("a"));
+  auto window = NewWindow();
+  Document* document = window->document();
+  ASSERT_TRUE(window->openProject(Path("a/left"), Path("a/right"), Path("a/rig.yml")));
+  ASSERT_TRUE(window->openDetections(View::kLeft, Path("a/left.csv")));
+  ASSERT_TRUE(window->openDetections(View::kRight, Path("a/right.csv")));
+  QSignalSpy finished(window->runActions(), &RunActions::runFinished);
+  ASSERT_TRUE(window->runActions()->reconstructWithDefaults());
+  ASSERT_TRUE(window->runActions()->isRunning());
+  ASSERT_TRUE(window->projectActions()->closeProject());
+  EXPECT_FALSE(window->runActions()->isRunning());
+  ASSERT_EQ(finished.count(), 1);
+  EXPECT_EQ(finished.at(0).at(0).value<RunStatus>(), RunStatus::kCancelled);
+  QTest::qWait(1500);
+  EXPECT_EQ(finished.count(), 1);
+  EXPECT_TRUE(document->tracks().empty());
+  EXPECT_EQ(document->undoStack()->count(), 0);
+  EXPECT_EQ(document->rig(), nullptr);
+  EXPECT_EQ(document->frameSource(View::kLeft), nullptr);
+  EXPECT_EQ(document->frameCount(), 1);
+  // A new run can start at once on the next project.
+  ASSERT_TRUE(window->openProject(Path("a/left"), Path("a/right"), Path("a/rig.yml")));
+  ASSERT_TRUE(window->runActions()->startDetection(DetectionOptions()));
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 60000);
+  EXPECT_EQ(finished.at(1).at(0).value<RunStatus>(), RunStatus::kSuccess);
+  EXPECT_GT(document->detections(View::kLeft).TotalCount(), 0);
+}
+
+// Issue 25: Open Calibration and the calibration wizard's "Use it" refuse a
+// rig whose image sizes differ from the images, with the CLI's message, and
+// change nothing; a rig that fits is one undoable step.
+TEST_F(ProjectGuiTest, ARigThatDoesNotFitTheImagesIsRefused) {
+  const GuiFixture a = MakeHelixFixture(6, 10, true);
+  WriteFixtureFiles(a, Path("a"));
+  WriteRig(ToPath(Path("small.yml")), SmallRig(a));
+  WriteRig(ToPath(Path("scaled.yml")), ScaledRig(a));
+  auto window = NewWindow();
+  window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  Document* document = window->document();
+  ProjectActions* actions = window->projectActions();
+  ASSERT_TRUE(window->openProject(Path("a/left"), Path("a/right"), Path("a/rig.yml")));
+  document->replaceTracks(a.tracks, "Reconstruct");
+  ASSERT_TRUE(actions->saveAs(Path("a.swarmproj")));
+  const int steps = document->undoStack()->index();
+
+  // The message of the CLI (swarmtrack detect/reconstruct --rig): one core check.
+  const std::optional<Error> expected =
+      RigImageMismatch(SmallRig(a), ToPath(Path("small.yml")), document->frameSource(View::kLeft),
+                       document->frameSource(View::kRight));
+  ASSERT_TRUE(expected.has_value());
+  const QString cli_message = QString::fromStdString(expected->what());
+  EXPECT_TRUE(cli_message.contains("the left images '" + Path("a/left") +
+                                   "' are 800x800 pixels but the rig expects 640x480"))
+      << cli_message.toStdString();
+  auto expect_unchanged = [&] {
+    EXPECT_EQ(document->rigPath(), Path("a/rig.yml"));
+    EXPECT_EQ(document->rig()->left.width, 800);
+    EXPECT_EQ(document->tracks(), a.tracks);
+    EXPECT_EQ(document->undoStack()->index(), steps);
+    EXPECT_FALSE(actions->isModified());
+    EXPECT_FALSE(document->isReadOnly());
+  };
+
+  // File > Open Calibration.
+  EXPECT_FALSE(window->openCalibration(Path("small.yml")));
+  QString text = TakeErrorText(window.get());
+  EXPECT_TRUE(text.contains(cli_message)) << text.toStdString();
+  EXPECT_TRUE(text.contains("Nothing was changed")) << text.toStdString();
+  expect_unchanged();
+
+  // The wizard's "Use it in the current project" (forced on: the wizard
+  // leaves it unchecked for a rig that does not fit, calibration_wizard_test).
+  CalibrationWizard* wizard = window->showCalibrationWizard();
+  emit wizard->rigSaved(Path("small.yml"), true);
+  text = TakeErrorText(window.get());
+  EXPECT_TRUE(text.contains(cli_message)) << text.toStdString();
+  expect_unchanged();
+  wizard->close();
+
+  // New Project with that rig is refused too.
+  EXPECT_FALSE(window->openProject(Path("a/left"), Path("a/right"), Path("small.yml")));
+  EXPECT_TRUE(TakeErrorText(window.get()).contains(cli_message));
+  expect_unchanged();
+
+  // A rig that fits: asked about the tracks, re-triangulated, one undo step.
+  QString asked;
+  AnswerNextModal([&asked](QWidget* modal) {
+    asked = modal->objectName();
+    modal->findChild<QPushButton*>("RetriangulateButton")->click();
+  });
+  ASSERT_TRUE(window->openCalibration(Path("scaled.yml")));
+  EXPECT_EQ(asked, "RigTracksDialog");
+  EXPECT_EQ(document->rigPath(), Path("scaled.yml"));
+  EXPECT_EQ(document->undoStack()->index(), steps + 1);
+  EXPECT_TRUE(actions->isModified());
+  EXPECT_TRUE(window->isWindowModified());
+  ASSERT_EQ(document->tracks().size(), a.tracks.size());
+  for (const Track& track : a.tracks.tracks()) {
+    const Track& moved = *document->tracks().Find(track.id);
+    ASSERT_EQ(moved.points.size(), track.points.size());
+    for (size_t i = 0; i < track.points.size(); ++i) {
+      EXPECT_LT((moved.points[i].position - 1.1 * track.points[i].position).norm(), 1e-5);
+      EXPECT_EQ(moved.points[i].left, track.points[i].left);
+    }
+  }
+  document->undoStack()->undo();
+  expect_unchanged();
+  document->undoStack()->redo();
+  EXPECT_EQ(document->rigPath(), Path("scaled.yml"));
+
+  // Or cleared.
+  ASSERT_TRUE(window->openCalibration(Path("a/rig.yml"), MainWindow::RigTracks::kClear));
+  EXPECT_TRUE(document->tracks().empty());
+  EXPECT_EQ(document->undoStack()->index(), steps + 2);
+  document->undoStack()->undo();
+  EXPECT_EQ(document->rigPath(), Path("scaled.yml"));
+  EXPECT_EQ(document->tracks().size(), a.tracks.size());
+}
+
+// Issue 25, bad input: a project file whose rig does not fit its images
+// opens with the error shown, read-only (edits, imports and runs refused)
+// until a rig that fits replaces it.
+TEST_F(ProjectGuiTest, AProjectWhoseRigDoesNotFitOpensReadOnly) {
+  const GuiFixture a = MakeHelixFixture(6, 10, true);
+  WriteFixtureFiles(a, Path("a"));
+  WriteRig(ToPath(Path("small.yml")), SmallRig(a));
+  Project project;
+  project.left.path = ToPath(Path("a/left"));
+  project.right.path = ToPath(Path("a/right"));
+  project.rig = ToPath(Path("small.yml"));
+  project.tracks = ToPath(Path("a/truth.csv"));
+  project.left_detections = ToPath(Path("a/left.csv"));
+  project.right_detections = ToPath(Path("a/right.csv"));
+  WriteProject(ToPath(Path("bad.swarmproj")), project);
+
+  auto window = NewWindow();
+  window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  Document* document = window->document();
+  ASSERT_TRUE(window->projectActions()->openProjectFile(Path("bad.swarmproj")));
+  const QString mismatch =
+      "the left images '" + Path("a/left") + "' are 800x800 pixels but the rig expects 640x480";
+  QString text = TakeErrorText(window.get());
+  EXPECT_TRUE(text.contains("read-only")) << text.toStdString();
+  EXPECT_TRUE(text.contains(mismatch)) << text.toStdString();
+  EXPECT_TRUE(document->isReadOnly());
+  EXPECT_EQ(document->tracks(), a.tracks) << "the data is shown";
+  QLabel* banner = window->readOnlyBanner();
+  EXPECT_FALSE(banner->isHidden());
+  EXPECT_TRUE(banner->text().contains(mismatch)) << banner->text().toStdString();
+
+  // Runs, imports and edits are refused and change nothing.
+  EXPECT_FALSE(window->runActions()->reconstructWithDefaults());
+  EXPECT_TRUE(TakeErrorText(window.get()).contains(mismatch));
+  EXPECT_FALSE(window->runActions()->startDetection(DetectionOptions()));
+  EXPECT_TRUE(TakeErrorText(window.get()).contains("read-only"));
+  EXPECT_FALSE(window->runActions()->isRunning());
+  WriteTracksCsv(ToPath(Path("other.csv")), TrackSet());
+  EXPECT_FALSE(window->projectActions()->importTracks(Path("other.csv"), TracksFormat::kCsv));
+  EXPECT_TRUE(TakeErrorText(window.get()).contains("read-only"));
+  EXPECT_FALSE(window->openTracks(Path("other.csv")));
+  EXPECT_TRUE(TakeErrorText(window.get()).contains("read-only"));
+  document->setSelection({1});
+  EXPECT_FALSE(window->editActions()->deleteSelected());
+  for (QMessageBox* box : window->findChildren<QMessageBox*>("EditRefusedDialog")) {
+    EXPECT_TRUE(box->text().contains("read-only")) << box->text().toStdString();
+    box->close();
+  }
+  EXPECT_EQ(document->tracks(), a.tracks);
+  EXPECT_EQ(document->undoStack()->count(), 0);
+
+  // A rig that fits replaces it: writable again, in one undoable step.
+  ASSERT_TRUE(window->openCalibration(Path("a/rig.yml"), MainWindow::RigTracks::kRetriangulate));
+  EXPECT_FALSE(document->isReadOnly());
+  EXPECT_TRUE(banner->isHidden());
+  EXPECT_TRUE(window->editActions()->deleteSelected());
+  EXPECT_EQ(document->tracks().size(), a.tracks.size() - 1);
+  // Undo goes back to the rig that does not fit, and to read-only.
+  document->undoStack()->undo();
+  document->undoStack()->undo();
+  EXPECT_TRUE(document->isReadOnly());
+  EXPECT_FALSE(banner->isHidden());
 }
 
 // The real program: edit, autosave, SIGKILL, restart, restore.
