@@ -410,8 +410,12 @@ AutomaticThreshold EstimateAutomaticThreshold(const std::vector<cv::Mat>& frames
       result.artefact_count = static_cast<int>(split);
       result.artefact_peak = peaks[static_cast<size_t>(0.99 * (split - 1))];
       result.object_peak = high_median;
+      // Halfway, in log contrast, between the artefacts' top and the typical
+      // object: H.264 leaves faint ghosts of moving objects above the bulk of
+      // its artefacts, which the 99th percentile alone lets through.
       result.threshold =
-          std::max(result.noise_threshold, std::min(result.artefact_peak, 0.5 * high_median));
+          std::max(result.noise_threshold,
+                   std::min(std::sqrt(result.artefact_peak * high_median), 0.5 * high_median));
     }
   }
   if (n > 0 && result.object_peak == 0) result.object_peak = peaks[n / 2];
@@ -429,7 +433,7 @@ AutomaticThreshold EstimateAutomaticThreshold(const std::vector<cv::Mat>& frames
         " = " + Grey(result.noise_threshold) + " would pass " + counts +
         " blobs per frame as faint as compression artefacts (peak contrast up to " +
         Grey(result.artefact_peak) + ", objects " + Grey(result.object_peak) +
-        "): threshold raised to " + Grey(result.threshold) + " grey levels";
+        "): threshold raised halfway between them, to " + Grey(result.threshold) + " grey levels";
   }
   return result;
 }

@@ -115,9 +115,11 @@ std::vector<double> BlobPeakContrasts(const std::vector<cv::Mat>& frames, const 
 // H.264) smooth the sensor noise, so noise_factor x sigma falls below their
 // block and ringing artefacts. Blobs found at that noise threshold then form
 // two groups of peak contrast, artefacts a few grey levels deep and objects
-// far deeper; the threshold is raised to the top of the artefacts' group
-// (its 99th percentile), at most half the objects' median peak. With one
-// group (lossless video) the noise threshold stands unchanged.
+// far deeper; the threshold is raised halfway, in log contrast, between the
+// top of the artefacts' group (its 99th percentile) and the objects' median
+// peak, to at most half that median. Objects fainter than the threshold are
+// then lost: set an absolute threshold for such recordings. With one group
+// (lossless video) the noise threshold stands unchanged.
 struct AutomaticThreshold {
   double noise_sigma = 0;      // robust temporal noise sigma, grey levels
   double noise_threshold = 0;  // max(1, noise_factor x noise_sigma)

@@ -265,5 +265,65 @@ TEST(DetectionOptionsTest, ValidateNamesEachProblem) {
             1u);
 }
 
+TEST(FrameLevelTest, IsTheInterpolatedMedianOfTheGrid) {
+  EXPECT_DOUBLE_EQ(FrameLevel(cv::Mat(40, 60, CV_8U, cv::Scalar(200))), 200.0);
+  EXPECT_DOUBLE_EQ(FrameLevel(cv::Mat(40, 60, CV_16U, cv::Scalar(4000))), 4000.0);
+  // Half the grid rows at 100, half at 101: the level lies between them.
+  cv::Mat split(40, 60, CV_8U, cv::Scalar(100));
+  split.rowRange(20, 40).setTo(101);
+  EXPECT_NEAR(FrameLevel(split), 100.5, 1e-9);
+}
+
+TEST(NormalizeFrameLevelsTest, BringsFlickeringFramesToTheMedianLevel) {
+  std::vector<cv::Mat> steady(3, cv::Mat(20, 20, CV_8U, cv::Scalar(200)));
+  EXPECT_EQ(NormalizeFrameLevels(&steady), 0);
+  std::vector<cv::Mat> frames = {
+      cv::Mat(20, 20, CV_8U, cv::Scalar(200)), cv::Mat(20, 20, CV_8U, cv::Scalar(180)),
+      cv::Mat(20, 20, CV_8U, cv::Scalar(201)), cv::Mat(20, 20, CV_8U, cv::Scalar(220))};
+  // The median level is the upper one, 201; 180 is the farthest from it.
+  EXPECT_NEAR(NormalizeFrameLevels(&frames), 1 - 180.0 / 201, 1e-9);
+  for (const cv::Mat& frame : frames) EXPECT_EQ(frame.at<uint8_t>(5, 5), 201);
+}
+
+// Faint blobs (peak 20) in their hundreds and deep ones (peak 150): the
+// threshold rises between them; the deep ones alone keep the noise threshold.
+TEST(AutomaticThresholdTest, RisesAboveAFaintGroupOfBlobsOnly) {
+  const auto frames_with = [](bool faint) {
+    std::vector<cv::Mat> frames;
+    for (int k = 0; k < 4; ++k) {
+      cv::Mat frame(200, 200, CV_8U, cv::Scalar(200));
+      // The +-1 texture changes every frame: noise sigma about 0.5.
+      for (int y = 0; y < 200; ++y) {
+        for (int x = 0; x < 200; ++x) frame.at<uint8_t>(y, x) += ((x * 7 + y * 13 + k) % 3) - 1;
+      }
+      for (int i = 0; i < 10; ++i) {
+        const int x = 10 + 18 * i;
+        cv::rectangle(frame, {x, 20 + 3 * k}, {x + 2, 22 + 3 * k}, cv::Scalar(50), cv::FILLED);
+        if (!faint) continue;
+        for (int j = 0; j < 10; ++j) {
+          const int y = 60 + 13 * j;
+          cv::rectangle(frame, {x + k, y}, {x + k + 1, y + 1}, cv::Scalar(180), cv::FILLED);
+        }
+      }
+      frames.push_back(frame);
+    }
+    return frames;
+  };
+  const DetectionOptions options;
+  const std::vector<cv::Mat> deep_only = frames_with(false);
+  const AutomaticThreshold plain =
+      EstimateAutomaticThreshold(deep_only, MedianBackground(deep_only), options);
+  EXPECT_EQ(plain.artefact_count, 0);
+  EXPECT_DOUBLE_EQ(plain.threshold, plain.noise_threshold);
+  const std::vector<cv::Mat> both = frames_with(true);
+  const AutomaticThreshold raised =
+      EstimateAutomaticThreshold(both, MedianBackground(both), options);
+  EXPECT_EQ(raised.artefact_count, 400);
+  EXPECT_NEAR(raised.artefact_peak, 20, 2);
+  EXPECT_NEAR(raised.object_peak, 150, 2);
+  EXPECT_NEAR(raised.threshold, std::sqrt(raised.artefact_peak * raised.object_peak), 1e-9);
+  EXPECT_NE(raised.explanation.find("compression artefacts"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace swarmtrack
