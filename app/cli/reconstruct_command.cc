@@ -6,6 +6,8 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/error.h"
+#include "core/io/process_memory.h"
+#include "core/pipeline/run_checks.h"
 #include "core/project/rig_fit.h"
 #include "core/reconstruction/reconstruction_controller.h"
 #include "core/reconstruction/stereo_detection_source.h"
@@ -17,23 +19,10 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <sys/resource.h>
 #include <unistd.h>
 
 namespace swarmtrack::cli {
 namespace {
-
-// Peak resident memory in MiB: VmHWM from /proc, else getrusage.
-double PeakMemoryMiB() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
 
 void WriteGroup(CsvWriter& csv, const double* values, int count) {
   for (int i = 0; i < count; ++i) {
@@ -77,7 +66,8 @@ int RunReconstructCommand(int argc, char** argv) {
   std::string kinetic = KineticModelName(options.kinetic_model);
   std::string sharing = BlobSharingName(options.blob_sharing);
   std::string method = "joint";
-  bool progress = false, stats = false;
+  bool progress = false, stats = false, no_checks = false;
+  RunCheckOptions checks;
   ArgParser args("reconstruct",
                  "Reconstruct trajectories from two cameras' detections by joint stereo "
                  "matching and tracking (Zou & Chen). Tracks are written as they finish.");
@@ -154,6 +144,11 @@ int RunReconstructCommand(int argc, char** argv) {
   args.Add("--threads", &options.num_threads, "N", "worker threads, 0 = all cores");
   args.AddFlag("--progress", &progress, "show progress on the terminal (stderr)");
   args.AddFlag("--stats", &stats, "print time per frame and peak memory");
+  args.Add("--expected-objects", &checks.expected_objects, "N",
+           "objects you expect in view, for the checks after the run; 0 = unknown (the tracks "
+           "stand in)");
+  args.AddFlag("--no-checks", &no_checks,
+               "do not check the run for signs that it went wrong (warnings on stderr)");
   detection.Bind(&args);
   args.SetEpilog(
       "Input: --left and --right detection CSVs, or --left-video and --right-video to\n"
@@ -202,7 +197,22 @@ int RunReconstructCommand(int argc, char** argv) {
     }
     return kExitUsage;
   }
+  const std::vector<std::string> check_problems = checks.Validate();
+  if (!check_problems.empty()) {
+    const auto validate_checks = [&] { return checks.Validate(); };
+    for (const std::string& problem : args.NameOptions(check_problems, validate_checks)) {
+      std::cerr << "swarmtrack reconstruct: " << problem << "\n";
+    }
+    return kExitUsage;
+  }
   const StereoRig rig = ReadRig(rig_path);
+  // Signs that the run went wrong, printed after it (issue 25, docs/user-guide.md).
+  const auto print_warnings = [&](const std::vector<RunWarning>& warnings) {
+    if (no_checks) return;
+    for (const RunWarning& warning : warnings) {
+      std::cerr << "swarmtrack reconstruct: warning: " << warning.message << "\n";
+    }
+  };
   if (IsMetricModel(options.kinetic_model) && !rig.HasMetric()) {
     std::cerr << "swarmtrack reconstruct: " << rig_path
               << " holds only F (weak calibration); --kinetic " << kinetic
@@ -233,6 +243,8 @@ int RunReconstructCommand(int argc, char** argv) {
     WriteTracksCsv(out_path, tracks);
     std::cout << "reconstructed " << tracks.size() << " tracks (" << method << ") -> " << out_path
               << "\n";
+    print_warnings(CheckReconstruction(left, right, tracks, rig, options.epipolar_threshold_px,
+                                       checks));
     return kExitSuccess;
   }
   std::unique_ptr<StereoDetectionSource> source;
@@ -241,7 +253,9 @@ int RunReconstructCommand(int argc, char** argv) {
   } else {
     source = std::make_unique<DetectionCsvSource>(left_path, right_path);
   }
-  ReconstructionController controller(rig, options, source.get());
+  RunChecker checker(&rig, options.epipolar_threshold_px, checks, source->FrameCount());
+  CheckedDetectionSource checked(source.get(), &checker);
+  ReconstructionController controller(rig, options, &checked);
   const bool terminal = isatty(STDERR_FILENO);
   if (progress) {
     controller.SetProgressCallback([terminal](const ReconstructionProgress& report) {
@@ -257,7 +271,10 @@ int RunReconstructCommand(int argc, char** argv) {
       csv.Field(name);
     }
     csv.EndRow();
-    controller.SetTrackCallback([&csv](Track&& track) { WriteTrackRows(csv, track); });
+    controller.SetTrackCallback([&csv, &checker](Track&& track) {
+      checker.AddTrack(track);
+      WriteTrackRows(csv, track);
+    });
     status = controller.Run();
     // A failed or stopped run leaves no output file behind.
     if (status == RunStatus::kFailed) {
@@ -267,20 +284,8 @@ int RunReconstructCommand(int argc, char** argv) {
   });
   if (progress && terminal) std::cerr << "\n";
   const ReconstructionStats& figures = controller.stats();
-  // Candidate pairings per blob (two per blob pair): about 4 at 200 objects
-  // in the protocol cube (CT 0.83), 16 at 1000 (CT 0.15), 33 at 2000 blobs
-  // per view (CT 0.03); docs/benchmarks.md, "Stress".
-  constexpr double kDensePairingsPerBlob = 10;
   const double pairings_per_blob =
       2.0 * static_cast<double>(figures.pairings) / std::max<double>(1.0, figures.blobs);
-  if (pairings_per_blob > kDensePairingsPerBlob) {
-    std::cerr << "swarmtrack reconstruct: warning: " << pairings_per_blob
-              << " candidate pairings per blob (epipolar threshold "
-              << options.epipolar_threshold_px
-              << " px): the views are too dense for reliable matching; expect many identity "
-                 "switches and false tracks (a smaller --epipolar-threshold or fewer objects per "
-                 "view help)\n";
-  }
   std::cout << "reconstructed " << figures.tracks << " tracks from " << figures.frames
             << " frames -> " << out_path << "\n";
   if (stats) {
@@ -303,8 +308,9 @@ int RunReconstructCommand(int argc, char** argv) {
               << "refine_moves " << figures.refine_moves << "\n"
               << "bridges " << figures.bridges << "\n"
               << "interpolated_points " << figures.interpolated_points << "\n"
-              << "peak_memory_mib " << PeakMemoryMiB() << "\n";
+              << "peak_memory_mib " << PeakResidentMiB() << "\n";
   }
+  print_warnings(checker.ReconstructionWarnings());
   return kExitSuccess;
 }
 

@@ -31,11 +31,59 @@ double Median(std::vector<double> values) {
   return values[middle];
 }
 
-std::vector<double> CountsPerFrame(const DetectionSequence& detections) {
-  std::vector<double> counts;
-  counts.reserve(detections.frames.size());
-  for (const auto& frame : detections.frames) counts.push_back(static_cast<double>(frame.size()));
-  return counts;
+std::vector<double> AsDoubles(const std::vector<int>& counts) {
+  return std::vector<double>(counts.begin(), counts.end());
+}
+
+constexpr double kErrorBinPx = 0.01;
+constexpr size_t kErrorBins = 10000;  // up to 100 px; larger errors fall in the last bin
+
+constexpr size_t kContrastBins = 1000;  // intensity 0..1
+
+// Blobs much fainter than the camera's bright ones: compression artefacts
+// and noise, which come in large numbers and low contrast.
+void CheckFaintBlobs(const std::vector<int64_t>& histogram, const char* camera, size_t frames,
+                     const RunCheckOptions& options, std::vector<RunWarning>* warnings) {
+  int64_t total = 0;
+  for (int64_t count : histogram) total += count;
+  if (total == 0 || frames == 0) return;
+  // The contrast that 90 % of the blobs stay under.
+  int64_t cumulative = 0;
+  size_t p90 = 0;
+  for (; p90 < histogram.size(); ++p90) {
+    cumulative += histogram[p90];
+    if (10 * cumulative >= 9 * total) break;
+  }
+  const size_t faint_below =
+      static_cast<size_t>(options.faint_contrast_fraction * static_cast<double>(p90 + 1));
+  int64_t faint = 0;
+  for (size_t bin = 0; bin < faint_below && bin < histogram.size(); ++bin) faint += histogram[bin];
+  const int64_t bright = total - faint;
+  if (bright == 0) return;
+  const double ratio = static_cast<double>(total) / static_cast<double>(bright);
+  if (ratio <= options.blob_excess_ratio) return;
+  const double per_frame = static_cast<double>(total) / static_cast<double>(frames);
+  const double bright_per_frame = static_cast<double>(bright) / static_cast<double>(frames);
+  warnings->push_back(
+      {"faint_blobs",
+       "about " + Fixed(ratio, 1) + "x more blobs per frame in the " + camera + " camera (" +
+           Fixed(per_frame, 0) + ") than bright ones (" + Fixed(bright_per_frame, 0) +
+           "), the others below " + Percent(options.faint_contrast_fraction) +
+           " of the bright blobs' contrast: compression artefacts or noise seen as objects? Raise "
+           "Noise factor or the threshold, or open the detection preview."});
+}
+
+// The median of a histogram of 0.01 px bins; negative when empty.
+double HistogramMedian(const std::vector<int64_t>& histogram) {
+  int64_t total = 0;
+  for (int64_t count : histogram) total += count;
+  if (total == 0) return -1.0;
+  int64_t cumulative = 0;
+  for (size_t bin = 0; bin < histogram.size(); ++bin) {
+    cumulative += histogram[bin];
+    if (2 * cumulative >= total) return (static_cast<double>(bin) + 0.5) * kErrorBinPx;
+  }
+  return static_cast<double>(histogram.size()) * kErrorBinPx;
 }
 
 void RequireFraction(double value, const char* name, std::vector<std::string>* problems) {
@@ -111,44 +159,9 @@ void CheckCountAgainst(const std::vector<double>& counts, const char* camera, do
   }
 }
 
-// Frames spread evenly over both cameras' common frames.
-std::vector<size_t> SampleFrames(size_t frames, int samples) {
-  std::vector<size_t> chosen;
-  if (frames == 0) return chosen;
-  const size_t count = std::min(frames, static_cast<size_t>(samples));
-  for (size_t i = 0; i < count; ++i) {
-    chosen.push_back(count == 1 ? 0 : i * (frames - 1) / (count - 1));
-  }
-  chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
-  return chosen;
-}
-
-void CheckEpipolar(const DetectionSequence& left, const DetectionSequence& right,
-                   const StereoRig& rig, double gate, const RunCheckOptions& options,
-                   std::vector<RunWarning>* warnings) {
-  const size_t frames = std::min(left.frames.size(), right.frames.size());
-  int64_t left_blobs = 0;
-  int64_t candidates = 0;
-  int64_t unpaired = 0;
-  for (const size_t f : SampleFrames(frames, options.sample_frames)) {
-    const auto& right_frame = right.frames[f];
-    if (right_frame.empty()) continue;
-    std::vector<Eigen::Vector2d> right_ideal;
-    right_ideal.reserve(right_frame.size());
-    for (const Detection& d : right_frame) {
-      right_ideal.push_back(rig.right.UndistortPixel({d.x, d.y}));
-    }
-    for (const Detection& d : left.frames[f]) {
-      const Eigen::Vector2d left_ideal = rig.left.UndistortPixel({d.x, d.y});
-      int within = 0;
-      for (const Eigen::Vector2d& r : right_ideal) {
-        if (PairingCostIdeal(rig.F, left_ideal, r) < gate) ++within;
-      }
-      ++left_blobs;
-      candidates += within;
-      if (within == 0) ++unpaired;
-    }
-  }
+// The epipolar findings from the sampled blobs.
+void EpipolarWarnings(int64_t left_blobs, int64_t candidates, int64_t unpaired, double gate,
+                      const RunCheckOptions& options, std::vector<RunWarning>* warnings) {
   if (left_blobs == 0) return;
   const double unpaired_fraction = static_cast<double>(unpaired) / left_blobs;
   if (unpaired_fraction > options.unpaired_blobs_fraction) {
@@ -189,6 +202,7 @@ std::vector<std::string> RunCheckOptions::Validate() const {
                        Fixed(count_jump_fraction, 3));
   }
   RequireFraction(jumping_frames_fraction, "jumping_frames_fraction", &problems);
+  RequireFraction(faint_contrast_fraction, "faint_contrast_fraction", &problems);
   if (short_track_points < 1 || short_track_points > 1000) {
     problems.push_back("short_track_points must be in [1, 1000], got " +
                        std::to_string(short_track_points));
@@ -206,82 +220,153 @@ std::vector<std::string> RunCheckOptions::Validate() const {
   return problems;
 }
 
+RunChecker::RunChecker(const StereoRig* rig, double epipolar_gate_px,
+                       const RunCheckOptions& options, int64_t frame_count)
+    : rig_(rig), gate_(epipolar_gate_px), options_(options) {
+  if (frame_count > options_.sample_frames) sample_stride_ = frame_count / options_.sample_frames;
+}
+
+void RunChecker::AddFrame(const std::vector<Detection>& left,
+                          const std::vector<Detection>& right) {
+  const int64_t frame = static_cast<int64_t>(counts_[0].size());
+  counts_[0].push_back(static_cast<int>(left.size()));
+  counts_[1].push_back(static_cast<int>(right.size()));
+  for (int camera = 0; camera < 2; ++camera) {
+    for (const Detection& d : camera == 0 ? left : right) {
+      if (!std::isfinite(d.intensity)) continue;  // detections files may leave it out
+      std::vector<int64_t>& histogram = contrast_histograms_[camera];
+      if (histogram.empty()) histogram.assign(kContrastBins, 0);
+      const double clamped = std::clamp(d.intensity, 0.0, 1.0);
+      ++histogram[std::min(kContrastBins - 1, static_cast<size_t>(clamped * kContrastBins))];
+    }
+  }
+  if (rig_ != nullptr && gate_ > 0.0 && sampled_frames_ < options_.sample_frames &&
+      frame % sample_stride_ == 0 && !left.empty() && !right.empty()) {
+    SampleEpipolar(left, right);
+  }
+}
+
+void RunChecker::SampleEpipolar(const std::vector<Detection>& left,
+                                const std::vector<Detection>& right) {
+  ++sampled_frames_;
+  std::vector<Eigen::Vector2d> right_ideal;
+  right_ideal.reserve(right.size());
+  for (const Detection& d : right) right_ideal.push_back(rig_->right.UndistortPixel({d.x, d.y}));
+  for (const Detection& d : left) {
+    const Eigen::Vector2d left_ideal = rig_->left.UndistortPixel({d.x, d.y});
+    int within = 0;
+    for (const Eigen::Vector2d& r : right_ideal) {
+      if (PairingCostIdeal(rig_->F, left_ideal, r) < gate_) ++within;
+    }
+    ++sampled_left_blobs_;
+    candidates_ += within;
+    if (within == 0) ++unpaired_;
+  }
+}
+
+void RunChecker::AddTrack(const Track& track) {
+  ++tracks_;
+  if (static_cast<int>(track.size()) < options_.short_track_points) {
+    ++short_tracks_;
+  } else {
+    long_track_points_ += static_cast<int64_t>(track.size());
+  }
+  if (rig_ == nullptr || !rig_->HasMetric()) return;
+  if (error_histogram_.empty()) error_histogram_.assign(kErrorBins, 0);
+  for (const TrackPoint& point : track.points) {
+    const double error = PointReprojectionError(point, *rig_);
+    if (!std::isfinite(error)) continue;
+    ++error_histogram_[std::min(kErrorBins - 1, static_cast<size_t>(error / kErrorBinPx))];
+  }
+}
+
+std::vector<RunWarning> RunChecker::DetectionWarnings() const {
+  std::vector<RunWarning> warnings;
+  if (options_.expected_objects > 0) {
+    CheckCountAgainst(AsDoubles(counts_[0]), "left", options_.expected_objects,
+                      "the objects expected", /*report_fewer=*/true, options_, &warnings);
+    CheckCountAgainst(AsDoubles(counts_[1]), "right", options_.expected_objects,
+                      "the objects expected", /*report_fewer=*/true, options_, &warnings);
+  }
+  CheckFaintBlobs(contrast_histograms_[0], "left", counts_[0].size(), options_, &warnings);
+  CheckFaintBlobs(contrast_histograms_[1], "right", counts_[1].size(), options_, &warnings);
+  CheckJumps(AsDoubles(counts_[0]), "left", options_, &warnings);
+  CheckJumps(AsDoubles(counts_[1]), "right", options_, &warnings);
+  EpipolarWarnings(sampled_left_blobs_, candidates_, unpaired_, gate_, options_, &warnings);
+  return warnings;
+}
+
+std::vector<RunWarning> RunChecker::ReconstructionWarnings() const {
+  std::vector<RunWarning> warnings = DetectionWarnings();
+  const size_t frames = counts_[0].size();
+  if (options_.expected_objects == 0 && frames > 0) {
+    // Objects followed per frame: points of the tracks that are not short.
+    const double followed = static_cast<double>(long_track_points_) / static_cast<double>(frames);
+    const std::string words = "objects followed for " +
+                              std::to_string(options_.short_track_points) + " frames or more";
+    CheckCountAgainst(AsDoubles(counts_[0]), "left", followed, words, /*report_fewer=*/false,
+                      options_, &warnings);
+    CheckCountAgainst(AsDoubles(counts_[1]), "right", followed, words, /*report_fewer=*/false,
+                      options_, &warnings);
+  }
+  if (tracks_ > 0) {
+    const double fraction = static_cast<double>(short_tracks_) / static_cast<double>(tracks_);
+    if (fraction > options_.short_tracks_fraction) {
+      warnings.push_back(
+          {"short_tracks",
+           Percent(fraction) + " of the " + std::to_string(tracks_) + " tracks are shorter than " +
+               std::to_string(options_.short_track_points) +
+               " frames: false blobs (raise Noise factor), or motion faster than the kinetic "
+               "gate (raise Kinetic threshold)?"});
+    }
+  }
+  const double median = HistogramMedian(error_histogram_);
+  if (gate_ > 0.0 && median > gate_) {
+    warnings.push_back(
+        {"reprojection", "the median reprojection error of the tracks' points is " +
+                             Fixed(median, 2) + " px, above the epipolar gate (" +
+                             Fixed(gate_, 1) +
+                             " px): the calibration does not fit well (lens distortion, or "
+                             "a rig from another session?). Recalibrate, or check the rig."});
+  }
+  return warnings;
+}
+
+bool CheckedDetectionSource::Next(StereoFrame* frame) {
+  if (!source_->Next(frame)) return false;
+  checker_->AddFrame(frame->left, frame->right);
+  return true;
+}
+
+namespace {
+
+RunChecker FedChecker(const DetectionSequence& left, const DetectionSequence& right,
+                      const StereoRig* rig, double gate, const RunCheckOptions& options) {
+  const size_t frames = std::max(left.frames.size(), right.frames.size());
+  RunChecker checker(rig, gate, options, static_cast<int64_t>(frames));
+  const std::vector<Detection> none;
+  for (size_t f = 0; f < frames; ++f) {
+    checker.AddFrame(f < left.frames.size() ? left.frames[f] : none,
+                     f < right.frames.size() ? right.frames[f] : none);
+  }
+  return checker;
+}
+
+}  // namespace
+
 std::vector<RunWarning> CheckDetections(const DetectionSequence& left,
                                         const DetectionSequence& right, const StereoRig* rig,
                                         double epipolar_gate_px, const RunCheckOptions& options) {
-  std::vector<RunWarning> warnings;
-  const std::vector<double> left_counts = CountsPerFrame(left);
-  const std::vector<double> right_counts = CountsPerFrame(right);
-  if (options.expected_objects > 0) {
-    CheckCountAgainst(left_counts, "left", options.expected_objects, "the objects expected",
-                      /*report_fewer=*/true, options, &warnings);
-    CheckCountAgainst(right_counts, "right", options.expected_objects, "the objects expected",
-                      /*report_fewer=*/true, options, &warnings);
-  }
-  CheckJumps(left_counts, "left", options, &warnings);
-  CheckJumps(right_counts, "right", options, &warnings);
-  if (rig != nullptr && epipolar_gate_px > 0.0) {
-    CheckEpipolar(left, right, *rig, epipolar_gate_px, options, &warnings);
-  }
-  return warnings;
+  return FedChecker(left, right, rig, epipolar_gate_px, options).DetectionWarnings();
 }
 
 std::vector<RunWarning> CheckReconstruction(const DetectionSequence& left,
                                             const DetectionSequence& right, const TrackSet& tracks,
                                             const StereoRig& rig, double epipolar_gate_px,
                                             const RunCheckOptions& options) {
-  std::vector<RunWarning> warnings =
-      CheckDetections(left, right, &rig, epipolar_gate_px, options);
-  // Objects followed per frame: points of tracks that are not short.
-  const size_t frames = std::max(left.frames.size(), right.frames.size());
-  int64_t long_track_points = 0;
-  int64_t short_tracks = 0;
-  for (const Track& track : tracks.tracks()) {
-    if (static_cast<int>(track.size()) < options.short_track_points) {
-      ++short_tracks;
-    } else {
-      long_track_points += static_cast<int64_t>(track.size());
-    }
-  }
-  if (options.expected_objects == 0 && frames > 0) {
-    const double followed = static_cast<double>(long_track_points) / static_cast<double>(frames);
-    const std::string words = "objects followed for " + std::to_string(options.short_track_points) +
-                              " frames or more";
-    CheckCountAgainst(CountsPerFrame(left), "left", followed, words, /*report_fewer=*/false,
-                      options, &warnings);
-    CheckCountAgainst(CountsPerFrame(right), "right", followed, words, /*report_fewer=*/false,
-                      options, &warnings);
-  }
-  if (!tracks.empty()) {
-    const double fraction = static_cast<double>(short_tracks) / static_cast<double>(tracks.size());
-    if (fraction > options.short_tracks_fraction) {
-      warnings.push_back(
-          {"short_tracks",
-           Percent(fraction) + " of the " + std::to_string(tracks.size()) +
-               " tracks are shorter than " + std::to_string(options.short_track_points) +
-               " frames: false blobs (raise Noise factor), or motion faster than the kinetic "
-               "gate (raise Kinetic threshold)?"});
-    }
-  }
-  if (rig.HasMetric() && epipolar_gate_px > 0.0) {
-    std::vector<double> errors;
-    for (const Track& track : tracks.tracks()) {
-      for (const TrackPoint& point : track.points) {
-        const double error = PointReprojectionError(point, rig);
-        if (std::isfinite(error)) errors.push_back(error);
-      }
-    }
-    const double median = Median(errors);
-    if (!errors.empty() && median > epipolar_gate_px) {
-      warnings.push_back(
-          {"reprojection", "the median reprojection error of the tracks' points is " +
-                               Fixed(median, 2) + " px, above the epipolar gate (" +
-                               Fixed(epipolar_gate_px, 1) +
-                               " px): the calibration does not fit well (lens distortion, or "
-                               "a rig from another session?). Recalibrate, or check the rig."});
-    }
-  }
-  return warnings;
+  RunChecker checker = FedChecker(left, right, &rig, epipolar_gate_px, options);
+  for (const Track& track : tracks.tracks()) checker.AddTrack(track);
+  return checker.ReconstructionWarnings();
 }
 
 std::string FormatRunWarnings(const std::vector<RunWarning>& warnings) {

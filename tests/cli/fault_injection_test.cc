@@ -287,12 +287,12 @@ TEST_F(FaultInjectionTest, DenseViewsAreWarnedAbout) {
   const std::string out = " --out " + Quote(out_dir_ / "tracks.csv") + " --stats";
   const Output normal = Run("reconstruct " + Inputs() + out);
   ASSERT_EQ(normal.exit_code, 0) << normal.err;
-  EXPECT_EQ(normal.err.find("too dense"), std::string::npos) << normal.err;
+  EXPECT_EQ(normal.err.find("warning:"), std::string::npos) << normal.err;
   EXPECT_NE(normal.out.find("pairings_per_blob "), std::string::npos);
   const Output dense = Run("reconstruct " + Inputs() + out + " --epipolar-threshold 2000");
   ASSERT_EQ(dense.exit_code, 0) << dense.err;
-  EXPECT_NE(dense.err.find("candidate pairings per blob (epipolar threshold 2000 px): the views "
-                           "are too dense for reliable matching"),
+  EXPECT_NE(dense.err.find("right blobs within the epipolar gate (2000.0 px) on average: the "
+                           "matching is ambiguous"),
             std::string::npos)
       << dense.err;
 }

@@ -6,7 +6,10 @@
 #include "tests/cli/cli_test_support.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -195,6 +198,65 @@ TEST(ReconstructVideoTest, DetectsFirstLikeTheDetectCommand) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir / "bad.csv"));
+}
+
+// Writes a folder of PNG frames as an MJPEG AVI at OpenCV's default quality,
+// as a lab's high-speed camera software would.
+void EncodeMjpeg(const fs::path& folder, const fs::path& video) {
+  std::vector<fs::path> frames;
+  for (const auto& entry : fs::directory_iterator(folder)) frames.push_back(entry.path());
+  std::sort(frames.begin(), frames.end());
+  ASSERT_FALSE(frames.empty());
+  const cv::Mat first = cv::imread(frames.front().string(), cv::IMREAD_COLOR);
+  cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 100.0,
+                         first.size(), /*isColor=*/true);
+  ASSERT_TRUE(writer.isOpened());
+  for (const fs::path& frame : frames) writer << cv::imread(frame.string(), cv::IMREAD_COLOR);
+}
+
+// Issue 25: MJPEG smooths the sensor noise, so a threshold from the noise
+// alone (here 3 grey levels, what 6 x sigma gave on this video before the
+// detector learnt to tell artefacts from objects) passes the compression
+// artefacts: several times more blobs than objects, mostly one-frame
+// tracks. The command says so, naming the likely cause and the option to try.
+TEST(ReconstructWarningsTest, MjpegArtefactsAsBlobsAreFlagged) {
+  const fs::path dir = ::swarmtrack::cli_test::ScratchDir("reconstruct", "mjpeg");
+  const auto run = [&dir](const std::string& arguments) {
+    return ::swarmtrack::cli_test::RunSwarmtrack(arguments, dir);
+  };
+  const auto quoted = [&dir](const std::string& name) {
+    return "\"" + (dir / name).string() + "\"";
+  };
+  const Output simulated =
+      run("simulate --objects 80 --frames 24 --seed 5 --render --out " + quoted("sim"));
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  EncodeMjpeg(dir / "sim/left", dir / "left.avi");
+  EncodeMjpeg(dir / "sim/right", dir / "right.avi");
+  const std::string rig = " --rig " + quoted("sim/rig.yml");
+
+  const Output lossless = run("reconstruct" + rig + " --left-video " + quoted("sim/left") +
+                              " --right-video " + quoted("sim/right") + " --out " +
+                              quoted("png_tracks.csv"));
+  ASSERT_EQ(lossless.exit_code, 0) << lossless.err;
+  EXPECT_EQ(lossless.err.find("warning:"), std::string::npos) << lossless.err;
+
+  const std::string noise_threshold = " --threshold 3";
+  const Output mjpeg = run("reconstruct" + rig + " --left-video " + quoted("left.avi") +
+                           " --right-video " + quoted("right.avi") + noise_threshold +
+                           " --out " + quoted("mjpeg_tracks.csv"));
+  ASSERT_EQ(mjpeg.exit_code, 0) << mjpeg.err;  // a warning is not a failure
+  EXPECT_NE(mjpeg.err.find("warning: about "), std::string::npos) << mjpeg.err;
+  EXPECT_NE(mjpeg.err.find("more blobs per frame in the left camera"), std::string::npos)
+      << mjpeg.err;
+  EXPECT_NE(mjpeg.err.find("compression artefacts"), std::string::npos) << mjpeg.err;
+  EXPECT_NE(mjpeg.err.find("Noise factor"), std::string::npos) << mjpeg.err;
+  EXPECT_TRUE(fs::exists(dir / "mjpeg_tracks.csv"));
+  // --no-checks keeps the output quiet for scripts that do not want it.
+  const Output quiet = run("reconstruct" + rig + " --left-video " + quoted("left.avi") +
+                           " --right-video " + quoted("right.avi") + noise_threshold +
+                           " --no-checks --out " + quoted("quiet_tracks.csv"));
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("warning:"), std::string::npos) << quiet.err;
 }
 
 }  // namespace
