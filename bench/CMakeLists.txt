@@ -36,3 +36,9 @@ if(SWARMTRACK_BUILD_GUI)
   target_link_libraries(bench_gui_stress PRIVATE swarmtrack_app Qt6::Test benchmark::benchmark)
   vtk_module_autoinit(TARGETS bench_gui_stress MODULES ${VTK_LIBRARIES})
 endif()
+
+# Encodes rendered frames as MJPEG, H.264 or FFV1 for the encoding table of
+# docs/benchmarks.md ("Detection on compressed video"); not a benchmark.
+add_executable(encode_frames encode_frames.cc)
+swarmtrack_set_compile_options(encode_frames)
+target_link_libraries(encode_frames PRIVATE SwarmTrack::core)
