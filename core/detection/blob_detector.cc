@@ -98,23 +98,27 @@ void CollectBlobs(const cv::Mat& difference, const DetectionOptions& options, do
   }
 }
 
-// Per component of the labelled runs: area and largest difference.
+// Per component of the labelled runs: area, largest difference and mean position.
 template <typename Pixel>
-void CollectPeaks(const cv::Mat& difference, int min_area, DetectionWorkspace* workspace,
-                  std::vector<double>* peaks) {
+void CollectPeaks(const cv::Mat& difference, int frame, int min_area, DetectionWorkspace* workspace,
+                  std::vector<BlobPeak>* peaks) {
   const std::vector<ForegroundRun>& runs = workspace->runs;
   std::vector<double>& sums = workspace->sums;
-  sums.assign(2 * runs.size(), 0.0);
+  sums.assign(4 * runs.size(), 0.0);
   for (size_t i = 0; i < runs.size(); ++i) {
     const ForegroundRun& run = runs[i];
     const Pixel* row = difference.ptr<Pixel>(run.y);
-    double* sum = &sums[2 * static_cast<size_t>(workspace->parents[i])];
-    sum[0] += run.x1 - run.x0 + 1;
+    double* sum = &sums[4 * static_cast<size_t>(workspace->parents[i])];
+    const int length = run.x1 - run.x0 + 1;
+    sum[0] += length;
     for (int x = run.x0; x <= run.x1; ++x) sum[1] = std::max<double>(sum[1], row[x]);
+    sum[2] += 0.5 * (run.x0 + run.x1) * length;
+    sum[3] += static_cast<double>(run.y) * length;
   }
   for (size_t i = 0; i < runs.size(); ++i) {
-    if (workspace->parents[i] == static_cast<int>(i) && sums[2 * i] >= min_area) {
-      peaks->push_back(sums[2 * i + 1]);
+    const double* sum = &sums[4 * i];
+    if (workspace->parents[i] == static_cast<int>(i) && sum[0] >= min_area) {
+      peaks->push_back({frame, sum[2] / sum[0], sum[3] / sum[0], sum[1]});
     }
   }
 }
@@ -347,11 +351,13 @@ double NormalizeFrameLevels(std::vector<cv::Mat>* frames) {
   return largest;
 }
 
-std::vector<double> BlobPeakContrasts(const std::vector<cv::Mat>& frames, const cv::Mat& background,
-                                      Polarity polarity, double threshold, int min_area) {
-  std::vector<double> peaks;
+std::vector<BlobPeak> BlobPeakContrasts(const std::vector<cv::Mat>& frames,
+                                        const cv::Mat& background, Polarity polarity,
+                                        double threshold, int min_area) {
+  std::vector<BlobPeak> peaks;
   DetectionWorkspace workspace;
-  for (const cv::Mat& frame : frames) {
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const cv::Mat& frame = frames[k];
     ST_CHECK(frame.size() == background.size() && frame.type() == background.type(),
              "a frame must match the background's size and type");
     if (polarity == Polarity::kDarkOnBright) {
@@ -362,9 +368,11 @@ std::vector<double> BlobPeakContrasts(const std::vector<cv::Mat>& frames, const 
     cv::compare(workspace.difference, std::floor(threshold), workspace.mask, cv::CMP_GT);
     LabelForegroundRuns(workspace.mask, &workspace);
     if (frame.depth() == CV_8U) {
-      CollectPeaks<uint8_t>(workspace.difference, min_area, &workspace, &peaks);
+      CollectPeaks<uint8_t>(workspace.difference, static_cast<int>(k), min_area, &workspace,
+                            &peaks);
     } else {
-      CollectPeaks<uint16_t>(workspace.difference, min_area, &workspace, &peaks);
+      CollectPeaks<uint16_t>(workspace.difference, static_cast<int>(k), min_area, &workspace,
+                             &peaks);
     }
   }
   return peaks;
@@ -377,8 +385,10 @@ AutomaticThreshold EstimateAutomaticThreshold(const std::vector<cv::Mat>& frames
   result.noise_sigma = EstimateNoiseSigma(frames);
   result.noise_threshold = std::max(1.0, options.noise_factor * result.noise_sigma);
   result.threshold = result.noise_threshold;
-  std::vector<double> peaks = BlobPeakContrasts(frames, background, options.polarity,
-                                                result.noise_threshold, options.min_area);
+  const std::vector<BlobPeak> blobs = BlobPeakContrasts(frames, background, options.polarity,
+                                                        result.noise_threshold, options.min_area);
+  std::vector<double> peaks;
+  for (const BlobPeak& blob : blobs) peaks.push_back(blob.peak);
   std::sort(peaks.begin(), peaks.end());
   const size_t n = peaks.size();
   result.blob_count = static_cast<int>(n);
@@ -407,33 +417,70 @@ AutomaticThreshold EstimateAutomaticThreshold(const std::vector<cv::Mat>& frames
     const double low_median = peaks[split / 2];
     const double high_median = peaks[split + (n - split) / 2];
     if (high_median >= kContrastGroupRatio * low_median) {
-      result.artefact_count = static_cast<int>(split);
+      result.faint_count = static_cast<int>(split);
       result.artefact_peak = peaks[static_cast<size_t>(0.99 * (split - 1))];
       result.object_peak = high_median;
-      // Halfway, in log contrast, between the artefacts' top and the typical
-      // object: H.264 leaves faint ghosts of moving objects above the bulk of
-      // its artefacts, which the 99th percentile alone lets through.
-      result.threshold =
-          std::max(result.noise_threshold,
-                   std::min(std::sqrt(result.artefact_peak * high_median), 0.5 * high_median));
+      // Artefacts surround objects; faint objects lie anywhere, so only by
+      // chance (Poisson coverage by discs of kArtefactRadius) near a deep one.
+      const double split_peak = peaks[split];
+      const double radius2 = kArtefactRadius * kArtefactRadius;
+      const double disc_fraction =
+          M_PI * radius2 / (static_cast<double>(background.rows) * background.cols);
+      int near = 0;
+      double expected = 0;
+      for (size_t a = 0, frame_begin = 0; a < blobs.size(); ++a) {
+        if (blobs[a].frame != blobs[frame_begin].frame) frame_begin = a;
+        if (blobs[a].peak >= split_peak) continue;
+        bool is_near = false;
+        int deep = 0;
+        for (size_t b = frame_begin; b < blobs.size() && blobs[b].frame == blobs[a].frame; ++b) {
+          if (blobs[b].peak < split_peak) continue;
+          ++deep;
+          const double dx = blobs[b].x - blobs[a].x;
+          const double dy = blobs[b].y - blobs[a].y;
+          is_near = is_near || dx * dx + dy * dy <= radius2;
+        }
+        near += is_near;
+        expected += 1 - std::exp(-deep * disc_fraction);
+      }
+      result.faint_near = static_cast<double>(near) / split;
+      result.faint_near_by_chance = expected / split;
+      if (result.faint_near >= kArtefactNearRatio * result.faint_near_by_chance) {
+        result.artefact_count = result.faint_count;
+        // Halfway, in log contrast, between the artefacts' top and the typical
+        // object: H.264 leaves faint ghosts of moving objects above the bulk of
+        // its artefacts, which the 99th percentile alone lets through.
+        result.threshold =
+            std::max(result.noise_threshold,
+                     std::min(std::sqrt(result.artefact_peak * high_median), 0.5 * high_median));
+      }
     }
   }
   if (n > 0 && result.object_peak == 0) result.object_peak = peaks[n / 2];
   const double frame_count = static_cast<double>(frames.size());
-  if (result.artefact_count == 0) {
-    result.explanation = "noise sigma " + Grey(result.noise_sigma) + " x " +
-                         FormatDouble(options.noise_factor) + " = threshold " +
-                         Grey(result.threshold) + " grey levels";
-  } else {
-    char counts[64];
-    std::snprintf(counts, sizeof(counts), "%.0f of %.0f", result.artefact_count / frame_count,
-                  n / frame_count);
+  char counts[64];
+  std::snprintf(counts, sizeof(counts), "%.0f of %.0f", result.faint_count / frame_count,
+                n / frame_count);
+  char near_text[64];
+  std::snprintf(near_text, sizeof(near_text), "%.0f %% (%.0f %% by chance)",
+                100 * result.faint_near, 100 * result.faint_near_by_chance);
+  result.explanation = "noise sigma " + Grey(result.noise_sigma) + " x " +
+                       FormatDouble(options.noise_factor) + " = threshold " +
+                       Grey(result.noise_threshold) + " grey levels";
+  if (result.artefact_count > 0) {
     result.explanation =
         "noise sigma " + Grey(result.noise_sigma) + " x " + FormatDouble(options.noise_factor) +
         " = " + Grey(result.noise_threshold) + " would pass " + counts +
         " blobs per frame as faint as compression artefacts (peak contrast up to " +
-        Grey(result.artefact_peak) + ", objects " + Grey(result.object_peak) +
+        Grey(result.artefact_peak) + ", " + near_text + " of them within " +
+        FormatDouble(kArtefactRadius) + " px of objects of " + Grey(result.object_peak) +
         "): threshold raised halfway between them, to " + Grey(result.threshold) + " grey levels";
+  } else if (result.faint_count > 0) {
+    result.explanation += " (" + std::string(counts) + " blobs per frame are faint, up to " +
+                          Grey(result.artefact_peak) + " against " + Grey(result.object_peak) +
+                          ", but only " + near_text + " lie within " +
+                          FormatDouble(kArtefactRadius) +
+                          " px of a deeper one: taken for faint objects, not artefacts)";
   }
   return result;
 }

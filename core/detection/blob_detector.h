@@ -105,34 +105,54 @@ double EstimateNoiseSigma(const std::vector<cv::Mat>& frames);
 // 255 for 8-bit images, 65535 for 16-bit: contrast is a fraction of it.
 double FullScale(int depth);
 
-// Peak contrast (largest polarity-signed difference to the background, grey
-// levels) of every blob of `min_area` pixels or more whose pixels exceed
-// `threshold`, over all `frames`, in no particular order.
-std::vector<double> BlobPeakContrasts(const std::vector<cv::Mat>& frames, const cv::Mat& background,
-                                      Polarity polarity, double threshold, int min_area);
+// One blob's peak contrast (largest polarity-signed difference to the
+// background, grey levels) and where it is.
+struct BlobPeak {
+  int frame = 0;    // index into the frames given
+  double x = 0;     // mean column of its pixels
+  double y = 0;     // mean row of its pixels
+  double peak = 0;  // grey levels
+};
+
+// Every blob of `min_area` pixels or more whose pixels exceed `threshold`,
+// over all `frames`, frame by frame in raster order.
+std::vector<BlobPeak> BlobPeakContrasts(const std::vector<cv::Mat>& frames,
+                                        const cv::Mat& background, Polarity polarity,
+                                        double threshold, int min_area);
 
 // How ThresholdMode::kAutomatic chose its threshold. Lossy codecs (MJPEG,
 // H.264) smooth the sensor noise, so noise_factor x sigma falls below their
 // block and ringing artefacts. Blobs found at that noise threshold then form
 // two groups of peak contrast, artefacts a few grey levels deep and objects
-// far deeper; the threshold is raised halfway, in log contrast, between the
-// top of the artefacts' group (its 99th percentile) and the objects' median
-// peak, to at most half that median. Objects fainter than the threshold are
-// then lost: set an absolute threshold for such recordings. With one group
-// (lossless video) the noise threshold stands unchanged.
+// far deeper, and the artefacts lie next to the objects (within
+// kArtefactRadius, the blocks and ringing around them, kArtefactNearRatio
+// times more often than chance). Only then is the
+// threshold raised, halfway in log contrast between the top of the
+// artefacts' group (its 99th percentile) and the objects' median peak, to at
+// most half that median. Faint objects of a real recording are a group of
+// their own but lie anywhere, and keep the noise threshold; so do lossless
+// frames, which have one group.
 struct AutomaticThreshold {
   double noise_sigma = 0;      // robust temporal noise sigma, grey levels
   double noise_threshold = 0;  // max(1, noise_factor x noise_sigma)
   int blob_count = 0;          // blobs of the sampled frames at the noise threshold
-  int artefact_count = 0;      // of them, in the low-contrast group (0: one group)
-  double artefact_peak = 0;    // 99th percentile peak of the low group (0: one group)
-  double object_peak = 0;      // median peak of the objects' group
-  double threshold = 0;        // what detection uses, grey levels
-  std::string explanation;     // the above in words, for the user
+  int faint_count = 0;         // of them, in the low-contrast group (0: one group)
+  double faint_near = 0;       // fraction of the faint group within kArtefactRadius of a deep blob
+  double faint_near_by_chance = 0;  // that fraction for blobs placed at random
+  int artefact_count = 0;           // faint blobs taken for artefacts (0: threshold not raised)
+  double artefact_peak = 0;         // 99th percentile peak of the low group (0: one group)
+  double object_peak = 0;           // median peak of the objects' group
+  double threshold = 0;             // what detection uses, grey levels
+  std::string explanation;          // the above in words, for the user
 };
 
 // Blobs whose median peak is at least this many times the low group's make two groups.
 constexpr double kContrastGroupRatio = 4;
+// Compression artefacts lie within this many pixels of an object (two 8x8 blocks).
+constexpr double kArtefactRadius = 16;
+// The faint group is artefacts when this many times more of it lies that
+// close than chance would put there.
+constexpr double kArtefactNearRatio = 1.5;
 
 // The automatic threshold from the frames sampled for the background
 // (>= 2 frames).

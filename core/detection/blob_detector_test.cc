@@ -285,24 +285,32 @@ TEST(NormalizeFrameLevelsTest, BringsFlickeringFramesToTheMedianLevel) {
   for (const cv::Mat& frame : frames) EXPECT_EQ(frame.at<uint8_t>(5, 5), 201);
 }
 
-// Faint blobs (peak 20) in their hundreds and deep ones (peak 150): the
-// threshold rises between them; the deep ones alone keep the noise threshold.
-TEST(AutomaticThresholdTest, RisesAboveAFaintGroupOfBlobsOnly) {
-  const auto frames_with = [](bool faint) {
+// Deep blobs (peak 150) alone, with hundreds of faint ones (peak 20) spread
+// over the frame (faint objects), or with faint ones around each deep one
+// (compression artefacts): only the last raises the threshold.
+TEST(AutomaticThresholdTest, RisesAboveFaintBlobsThatSurroundDeepOnes) {
+  enum class Faint { kNone, kSpread, kAround };
+  const auto frames_with = [](Faint faint) {
     std::vector<cv::Mat> frames;
     for (int k = 0; k < 4; ++k) {
       cv::Mat frame(200, 200, CV_8U, cv::Scalar(200));
-      // The +-1 texture changes every frame: noise sigma about 0.5.
+      // The +-1 texture changes every frame: noise sigma about 1.3.
       for (int y = 0; y < 200; ++y) {
         for (int x = 0; x < 200; ++x) frame.at<uint8_t>(y, x) += ((x * 7 + y * 13 + k) % 3) - 1;
       }
       for (int i = 0; i < 10; ++i) {
         const int x = 10 + 18 * i;
-        cv::rectangle(frame, {x, 20 + 3 * k}, {x + 2, 22 + 3 * k}, cv::Scalar(50), cv::FILLED);
-        if (!faint) continue;
+        const int y = 20 + 3 * k + 12 * (i % 2) * 5;
+        cv::rectangle(frame, {x, y}, {x + 2, y + 2}, cv::Scalar(50), cv::FILLED);
         for (int j = 0; j < 10; ++j) {
-          const int y = 60 + 13 * j;
-          cv::rectangle(frame, {x + k, y}, {x + k + 1, y + 1}, cv::Scalar(180), cv::FILLED);
+          if (faint == Faint::kSpread) {
+            const int fy = 130 + 6 * j;
+            cv::rectangle(frame, {x + k, fy}, {x + k + 1, fy + 1}, cv::Scalar(180), cv::FILLED);
+          } else if (faint == Faint::kAround && j < 4) {
+            const int fx = x + (j % 2 ? 7 : -6);
+            const int fy = y + (j < 2 ? -6 : 7);
+            cv::rectangle(frame, {fx, fy}, {fx + 1, fy + 1}, cv::Scalar(180), cv::FILLED);
+          }
         }
       }
       frames.push_back(frame);
@@ -310,19 +318,30 @@ TEST(AutomaticThresholdTest, RisesAboveAFaintGroupOfBlobsOnly) {
     return frames;
   };
   const DetectionOptions options;
-  const std::vector<cv::Mat> deep_only = frames_with(false);
-  const AutomaticThreshold plain =
-      EstimateAutomaticThreshold(deep_only, MedianBackground(deep_only), options);
-  EXPECT_EQ(plain.artefact_count, 0);
+  const auto estimate = [&](Faint faint) {
+    const std::vector<cv::Mat> frames = frames_with(faint);
+    return EstimateAutomaticThreshold(frames, MedianBackground(frames), options);
+  };
+  const AutomaticThreshold plain = estimate(Faint::kNone);
+  EXPECT_EQ(plain.faint_count, 0);
   EXPECT_DOUBLE_EQ(plain.threshold, plain.noise_threshold);
-  const std::vector<cv::Mat> both = frames_with(true);
-  const AutomaticThreshold raised =
-      EstimateAutomaticThreshold(both, MedianBackground(both), options);
-  EXPECT_EQ(raised.artefact_count, 400);
-  EXPECT_NEAR(raised.artefact_peak, 20, 2);
-  EXPECT_NEAR(raised.object_peak, 150, 2);
-  EXPECT_NEAR(raised.threshold, std::sqrt(raised.artefact_peak * raised.object_peak), 1e-9);
-  EXPECT_NE(raised.explanation.find("compression artefacts"), std::string::npos);
+
+  const AutomaticThreshold spread = estimate(Faint::kSpread);
+  EXPECT_EQ(spread.faint_count, 400);
+  EXPECT_EQ(spread.artefact_count, 0);
+  EXPECT_LT(spread.faint_near, 1.5 * spread.faint_near_by_chance);
+  EXPECT_DOUBLE_EQ(spread.threshold, spread.noise_threshold);
+  EXPECT_NE(spread.explanation.find("taken for faint objects"), std::string::npos)
+      << spread.explanation;
+
+  const AutomaticThreshold around = estimate(Faint::kAround);
+  EXPECT_EQ(around.artefact_count, 160);
+  EXPECT_DOUBLE_EQ(around.faint_near, 1.0);
+  EXPECT_NEAR(around.artefact_peak, 20, 2);
+  EXPECT_NEAR(around.object_peak, 150, 2);
+  EXPECT_NEAR(around.threshold, std::sqrt(around.artefact_peak * around.object_peak), 1e-9);
+  EXPECT_NE(around.explanation.find("compression artefacts"), std::string::npos)
+      << around.explanation;
 }
 
 }  // namespace
