@@ -8,6 +8,7 @@
 #include "app/run_actions.h"
 #include "app/version.h"
 #include "widgets/document.h"
+#include "widgets/file_read_task.h"
 #include "widgets/review_actions.h"
 #include "widgets/vtk_view_widget.h"
 
@@ -18,6 +19,7 @@
 #include <QDockWidget>
 #include <QTimer>
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -252,7 +254,14 @@ int RunGui(int argc, char** argv) {
     }
     QTimer::singleShot(ms, &window, &QWidget::close);
   }
-  return app.exec();
+  const int status = app.exec();
+  // A file read cancelled while blocked (a stalled share) may still be running:
+  // end without the static destructors it might still use, so the app quits.
+  if (FileReadTask::AnyReadStillRunning()) {
+    std::fflush(nullptr);
+    std::_Exit(status);
+  }
+  return status;
 }
 
 }  // namespace swarmtrack

@@ -76,6 +76,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   InitResources();
   setWindowIcon(QIcon(":/swarmtrack.svg"));
   document_ = new Document(this);
+  file_reads_ = new FileReadTask(statusBar(), this);
   createCentralWidgets();
   createDocks();
   createMenus();
@@ -438,10 +439,14 @@ bool MainWindow::tryLoad(const QString& what, const QString& path,
   } catch (const std::exception& error) {
     problem = tr("%1: %2").arg(path, ToQString(error.what()));
   }
+  showLoadError(what, path, problem);
+  return false;
+}
+
+void MainWindow::showLoadError(const QString& what, const QString& path, const QString& problem) {
   statusBar()->showMessage(tr("Could not %1.").arg(what), 5000);
   showError(tr("Could not %1").arg(what), tr("Could not %1 from\n%2\n\n%3\n\nNothing was changed.")
                                               .arg(what, QFileInfo(path).fileName(), problem));
-  return false;
 }
 
 CalibrationWizard* MainWindow::showCalibrationWizard() {
@@ -472,11 +477,10 @@ QString MainWindow::projectFolder() const {
 }
 
 bool MainWindow::openCalibration(const QString& path, RigTracks tracks) {
-  StereoRig rig;
-  if (!tryLoad(tr("open the calibration"), path, [&] { rig = ReadRig(LocalPath(path)); })) {
-    return false;
-  }
-  const bool ok = applyRig(std::move(rig), path, tracks);
+  std::optional<StereoRig> rig = readFile<StereoRig>(
+      tr("open the calibration"), path, [file = LocalPath(path)] { return ReadRig(file); });
+  if (!rig) return false;
+  const bool ok = applyRig(std::move(*rig), path, tracks);
   if (ok) addRecentFile("calibration", path);
   return ok;
 }
@@ -558,8 +562,10 @@ bool MainWindow::openTracks(const QString& path) {
     showError(tr("Could not open the tracks"), document_->readOnlyText());
     return false;
   }
-  const bool ok = tryLoad(tr("open the tracks"), path,
-                          [&] { document_->loadTracks(ReadTracksCsv(LocalPath(path))); });
+  std::optional<TrackSet> tracks = readFile<TrackSet>(
+      tr("open the tracks"), path, [file = LocalPath(path)] { return ReadTracksCsv(file); });
+  const bool ok = tracks && tryLoad(tr("open the tracks"), path,
+                                    [&] { document_->loadTracks(std::move(*tracks)); });
   if (ok) {
     addRecentFile("tracks", path);
     project_name_ = QFileInfo(path).fileName();
@@ -570,8 +576,10 @@ bool MainWindow::openTracks(const QString& path) {
 }
 
 bool MainWindow::openGroundTruth(const QString& path) {
-  const bool ok = tryLoad(tr("open the ground truth"), path, [&] {
-    document_->loadGroundTruth(ReadTracksCsv(LocalPath(path)), path);
+  std::optional<TrackSet> truth = readFile<TrackSet>(
+      tr("open the ground truth"), path, [file = LocalPath(path)] { return ReadTracksCsv(file); });
+  const bool ok = truth && tryLoad(tr("open the ground truth"), path, [&] {
+    document_->loadGroundTruth(std::move(*truth), path);
   });
   if (ok) addRecentFile("truth", path);
   return ok;
@@ -582,8 +590,10 @@ bool MainWindow::openDetections(View view, const QString& path) {
     showError(tr("Could not open the detections"), document_->readOnlyText());
     return false;
   }
-  const bool ok = tryLoad(tr("open the detections"), path, [&] {
-    document_->loadDetections(view, ReadDetectionsCsv(LocalPath(path)), path);
+  std::optional<DetectionSequence> detections = readFile<DetectionSequence>(
+      tr("open the detections"), path, [file = LocalPath(path)] { return ReadDetectionsCsv(file); });
+  const bool ok = detections && tryLoad(tr("open the detections"), path, [&] {
+    document_->loadDetections(view, std::move(*detections), path);
   });
   if (ok) addRecentFile(view == View::kLeft ? "left-detections" : "right-detections", path);
   return ok;

@@ -3,12 +3,15 @@
 #include "core/geometry/stereo_rig.h"
 #include "core/io/error.h"
 #include "core/io/progress.h"
+#include "widgets/file_read_task.h"
 
 #include <QMainWindow>
 #include <QPointer>
 #include <QProgressDialog>
+#include <QStatusBar>
 
 #include <functional>
+#include <optional>
 
 class QAction;
 class QActionGroup;
@@ -59,7 +62,16 @@ class MainWindow : public QMainWindow {
   EditActions* editActions() const { return edit_actions_; }
   // File > Open/Save Project, Export, Import Tracks, autosave and recovery.
   ProjectActions* projectActions() const { return project_actions_; }
+  // Reads files off the GUI thread, with the status bar's busy bar and Cancel.
+  FileReadTask* fileReads() const { return file_reads_; }
   QUndoStack* undoStack() const;
+
+  // Reads `path` with `reader` on a worker (FileReadTask::read): the window
+  // stays responsive and Cancel leaves everything as it was. On an error
+  // shows it ("Could not <what>") and returns nullopt; a cancelled read
+  // returns nullopt quietly.
+  template <typename T>
+  std::optional<T> readFile(const QString& what, const QString& path, std::function<T()> reader);
 
   // "SwarmTrack 0.1.0" plus the Qt, VTK and OpenCV versions in use.
   static QString versionReport();
@@ -137,6 +149,8 @@ class MainWindow : public QMainWindow {
   QString projectFolder() const;
   // Runs a loader; on an exception shows the error and returns false.
   bool tryLoad(const QString& what, const QString& path, const std::function<void()>& load);
+  // The error of a load that failed, in the status bar and a dialog.
+  void showLoadError(const QString& what, const QString& path, const QString& problem);
   void showError(const QString& title, const QString& message);
   void rebuildRecentMenu();
   void newProjectDialog();
@@ -165,6 +179,19 @@ class MainWindow : public QMainWindow {
   QString project_name_;
   BackgroundTask* demo_task_ = nullptr;
   QPointer<QProgressDialog> demo_dialog_;
+  FileReadTask* file_reads_ = nullptr;
 };
+
+template <typename T>
+std::optional<T> MainWindow::readFile(const QString& what, const QString& path,
+                                      std::function<T()> reader) {
+  QString problem;
+  std::optional<T> result = file_reads_->read<T>(path, std::move(reader), &problem);
+  if (!result && !problem.isEmpty()) showLoadError(what, path, problem);
+  if (!result && problem.isEmpty()) {
+    statusBar()->showMessage(tr("Stopped reading %1; nothing was changed.").arg(path), 5000);
+  }
+  return result;
+}
 
 }  // namespace swarmtrack

@@ -160,15 +160,23 @@ void ProjectActions::openDialog() {
 }
 
 bool ProjectActions::openProjectFile(const QString& path) {
-  Project project;
-  try {
-    project = ReadProject(LocalPath(path));
-  } catch (const std::exception& error) {
-    showError(tr("Could not open the project"),
-              tr("Could not open the project %1:\n\n%2\n\nNothing was changed.")
-                  .arg(QFileInfo(path).fileName(), ErrorMessage(error)));
+  // Read off the GUI thread: a project on a stalled share never freezes the window.
+  QString problem;
+  const std::optional<Project> read = window_->fileReads()->read<Project>(
+      QFileInfo(path).fileName(), [file = LocalPath(path)] { return ReadProject(file); },
+      &problem);
+  if (!read) {
+    if (problem.isEmpty()) {
+      window_->statusBar()->showMessage(
+          tr("Stopped opening %1; nothing was changed.").arg(QFileInfo(path).fileName()), 5000);
+    } else {
+      showError(tr("Could not open the project"),
+                tr("Could not open the project %1:\n\n%2\n\nNothing was changed.")
+                    .arg(QFileInfo(path).fileName(), problem));
+    }
     return false;
   }
+  const Project& project = *read;
   const QString absolute = QFileInfo(path).absoluteFilePath();
   if (!applyProject(project, path, absolute, QFileInfo(path).fileName())) return false;
   window_->addRecentFile("project", project_path_);
@@ -180,17 +188,23 @@ bool ProjectActions::openProjectFile(const QString& path) {
 
 bool ProjectActions::applyProject(const Project& project, const QString& file, const QString& path,
                                   const QString& name) {
-  // Everything is read before anything is replaced.
-  ProjectData data;
-  try {
-    data = LoadProjectData(project);
-  } catch (const std::exception& error) {
-    showError(tr("Could not open the project"),
-              tr("Could not open the project %1: a file it refers to is not usable.\n\n%2\n\n"
-                 "Nothing was changed.")
-                  .arg(QFileInfo(file).fileName(), ErrorMessage(error)));
+  // Everything is read before anything is replaced, off the GUI thread.
+  QString problem;
+  std::optional<ProjectData> loaded = window_->fileReads()->read<ProjectData>(
+      QFileInfo(file).fileName(), [project] { return LoadProjectData(project); }, &problem);
+  if (!loaded) {
+    if (problem.isEmpty()) {
+      window_->statusBar()->showMessage(
+          tr("Stopped opening %1; nothing was changed.").arg(QFileInfo(file).fileName()), 5000);
+    } else {
+      showError(tr("Could not open the project"),
+                tr("Could not open the project %1: a file it refers to is not usable.\n\n%2\n\n"
+                   "Nothing was changed.")
+                    .arg(QFileInfo(file).fileName(), problem));
+    }
     return false;
   }
+  ProjectData& data = *loaded;
   DocumentContents contents;
   contents.rig = std::move(data.rig);
   if (contents.rig) contents.rig_path = FromPath(project.rig);

@@ -18,6 +18,7 @@ add_library(swarmtrack_widgets STATIC
   stereo_view_panel.cc
   rig_display.cc
   background_task.cc
+  file_read_task.cc
   annotated_image_widget.cc
   frame_prefetcher.cc
   gray_image.cc
@@ -42,6 +43,7 @@ target_link_libraries(swarmtrack_widgets PUBLIC
 vtk_module_autoinit(TARGETS swarmtrack_widgets MODULES ${VTK_LIBRARIES})
 
 swarmtrack_add_test(error_text_test.cc QT LIBS swarmtrack_widgets)
+swarmtrack_add_test(file_read_task_test.cc QT LIBS swarmtrack_widgets)
 
 swarmtrack_add_test(frame_prefetcher_test.cc LIBS swarmtrack_widgets)
 swarmtrack_add_test(interactive_lod_test.cc LIBS swarmtrack_widgets)

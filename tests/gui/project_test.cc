@@ -17,6 +17,7 @@
 #include "tests/gui/gui_fixture.h"
 #include "widgets/document.h"
 #include "widgets/evaluation_panel.h"
+#include "widgets/file_read_task.h"
 #include "widgets/review_actions.h"
 #include "widgets/review_queue_model.h"
 #include "widgets/review_queue_panel.h"
@@ -26,6 +27,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDirIterator>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
@@ -40,6 +42,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QUndoStack>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -51,6 +54,9 @@
 #include <functional>
 #include <map>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace swarmtrack {
 namespace {
@@ -239,6 +245,60 @@ TEST_F(ProjectGuiTest, NewerVersionIsRefusedAndNothingChanges) {
   EXPECT_TRUE(TakeErrorText(window.get()).contains("broken.csv, line 3"))
       << "file and line number expected";
   EXPECT_EQ(window->document()->tracks(), before);
+}
+
+// Issue 23: a file whose read blocks (here a FIFO nobody writes, as a file on
+// a stalled network share behaves) never freezes the window: the read runs
+// on a worker, the status bar shows it with Cancel, and Cancel leaves the open
+// project exactly as it was, for a project, a rig and tracks alike.
+TEST_F(ProjectGuiTest, AReadThatBlocksNeverFreezesTheWindowAndCancelChangesNothing) {
+  auto window = NewWindow();
+  LoadFixture(fixture_, window->document());
+  Document* document = window->document();
+  const TrackSet tracks_before = document->tracks();
+  const int undo_before = document->undoStack()->count();
+  ASSERT_NE(document->rig(), nullptr);
+  const Eigen::Matrix3d F_before = document->rig()->F;
+  FileReadTask* reads = window->fileReads();
+
+  const auto open_blocked = [&](const QString& name, const std::function<bool(const QString&)>& open) {
+    SCOPED_TRACE(name.toStdString());
+    const QString fifo = Path(name);
+    ASSERT_EQ(::mkfifo(ToPath(fifo).c_str(), 0600), 0);
+    bool ticked = false;
+    bool saw_progress = false;
+    QTimer::singleShot(30, [&] { ticked = true; });  // events go on while the read blocks
+    QTimer::singleShot(150, [&] {
+      saw_progress = reads->isRunning() && !reads->progressWidget()->isHidden() &&
+                     reads->runningWhat().contains(name);
+      reads->progressWidget()->findChild<QToolButton*>("FileReadCancel")->click();
+    });
+    EXPECT_FALSE(open(fifo));
+    EXPECT_TRUE(ticked);
+    EXPECT_TRUE(saw_progress);
+    EXPECT_TRUE(reads->progressWidget()->isHidden());
+    // Release the worker: it reads an empty file and its result is dropped.
+    const int writer = ::open(ToPath(fifo).c_str(), O_WRONLY | O_NONBLOCK);
+    ASSERT_GE(writer, 0) << "the worker should be blocked opening the FIFO";
+    ::close(writer);
+    QElapsedTimer timer;
+    timer.start();
+    while (FileReadTask::AnyReadStillRunning() && timer.elapsed() < 5000) QTest::qWait(10);
+    EXPECT_FALSE(FileReadTask::AnyReadStillRunning());
+    QTest::qWait(50);
+    EXPECT_TRUE(TakeErrorText(window.get()).isEmpty()) << "a cancelled read shows no error";
+    EXPECT_EQ(document->tracks(), tracks_before);
+    EXPECT_EQ(document->undoStack()->count(), undo_before);
+    ASSERT_NE(document->rig(), nullptr);
+    EXPECT_EQ(document->rig()->F, F_before);
+    EXPECT_TRUE(window->projectActions()->projectPath().isEmpty());
+  };
+  open_blocked("stalled.swarmproj",
+               [&](const QString& path) { return window->projectActions()->openProjectFile(path); });
+  open_blocked("stalled_rig.yml", [&](const QString& path) { return window->openCalibration(path); });
+  open_blocked("stalled_tracks.csv", [&](const QString& path) { return window->openTracks(path); });
+  open_blocked("stalled_truth.csv",
+               [&](const QString& path) { return window->openGroundTruth(path); });
 }
 
 void ExpectSamePositions(const TrackSet& a, const TrackSet& b, double tolerance) {
