@@ -4,6 +4,7 @@
 #include "core/detection/detection_controller.h"
 #include "core/io/error.h"
 #include "core/io/video_source.h"
+#include "core/pipeline/run_checks.h"
 #include "core/project/options_json.h"
 #include "widgets/background_task.h"
 #include "widgets/detection_options_panel.h"
@@ -13,6 +14,8 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QLabel>
+#include <QVBoxLayout>
 #include <QIcon>
 #include <QKeySequence>
 #include <QMainWindow>
@@ -71,6 +74,7 @@ struct RunActions::Result {
   TrackSet tracks;
   int64_t excluded_detections = 0;  // left out because verified tracks use them
   std::vector<SkippedFrame> skipped;  // unreadable frames (BadFramePolicy::kSkip)
+  std::vector<RunWarning> warnings;   // signs that the run went wrong (run_checks.h)
 };
 
 RunActions::RunActions(QMainWindow* window, Document* document)
@@ -103,6 +107,24 @@ RunActions::RunActions(QMainWindow* window, Document* document)
     window->addDockWidget(Qt::RightDockWidgetArea, dock);
     dock->hide();
   }
+  // The checks after a run: shown until dismissed, not a passing status line.
+  warnings_dock_ = new QDockWidget(tr("Run Checks"), window);
+  warnings_dock_->setObjectName("RunChecksDock");
+  auto* warnings_widget = new QWidget(warnings_dock_);
+  auto* warnings_layout = new QVBoxLayout(warnings_widget);
+  warnings_label_ = new QLabel(warnings_widget);
+  warnings_label_->setObjectName("RunChecksText");
+  warnings_label_->setWordWrap(true);
+  warnings_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* dismiss = new QPushButton(tr("&Dismiss"), warnings_widget);
+  dismiss->setObjectName("RunChecksDismiss");
+  warnings_layout->addWidget(warnings_label_);
+  warnings_layout->addWidget(dismiss, 0, Qt::AlignRight);
+  warnings_layout->addStretch();
+  warnings_dock_->setWidget(warnings_widget);
+  window->addDockWidget(Qt::BottomDockWidgetArea, warnings_dock_);
+  warnings_dock_->hide();
+  connect(dismiss, &QPushButton::clicked, warnings_dock_, &QDockWidget::hide);
   connect(detect_action_, &QAction::triggered, this, [this] { showPanel(detection_dock_); });
   connect(reconstruct_action_, &QAction::triggered, this,
           [this] { showPanel(reconstruction_dock_); });
@@ -279,6 +301,8 @@ bool RunActions::startDetection(const DetectionOptions& options) {
         result->right = controller.detections()[1];
         result->skipped = controller.skipped_frames();
         result->detected = true;
+        result->warnings = CheckDetections(result->left, result->right, nullptr, 0.0,
+                                           RunCheckOptions());
         return status;
       });
 }
@@ -335,6 +359,10 @@ bool RunActions::startReconstruction(const ReconstructionRunOptions& options,
                      result->tracks = MergeRangeRerun(tracks, input, reconstructed);
                      result->excluded_detections = input.excluded_left + input.excluded_right;
                      result->reconstructed = true;
+                     result->warnings = CheckReconstruction(
+                         detect_first ? result->left : left, detect_first ? result->right : right,
+                         result->tracks, rig, options.joint.epipolar_threshold_px,
+                         RunCheckOptions());
                      return status;
                    });
 }
@@ -372,8 +400,29 @@ void RunActions::finished(RunStatus status, const QString& error) {
                                         8000);
     }
     if (!result->skipped.empty()) showSkippedFrames(result->skipped);
+    showWarnings(result->warnings);
   }
   emit runFinished(status);
+}
+
+void RunActions::showWarnings(const std::vector<RunWarning>& warnings) {
+  if (warnings.empty()) {
+    warnings_dock_->hide();  // the previous run's warnings no longer hold
+    return;
+  }
+  QString text = "<p>" +
+                 tr("%1 looks wrong in %n way(s); the result is in, but check it:", nullptr,
+                    static_cast<int>(warnings.size()))
+                     .arg(title_) +
+                 "</p><ul>";
+  for (const RunWarning& warning : warnings) {
+    text += "<li>" + QString::fromStdString(warning.message).toHtmlEscaped() + "</li>";
+  }
+  text += "</ul>";
+  warnings_label_->setText(text);
+  warnings_dock_->show();
+  warnings_dock_->raise();
+  window_->statusBar()->showMessage(tr("%1: see Run Checks.").arg(title_), 8000);
 }
 
 void RunActions::showSkippedFrames(const std::vector<SkippedFrame>& skipped) {

@@ -3,6 +3,7 @@
 #include "core/detection/blob_detector.h"
 #include "core/evaluation/reconstruction_method.h"
 #include "core/io/progress.h"
+#include "core/pipeline/run_checks.h"
 #include "core/tracks/range_rerun.h"
 
 #include <QObject>
@@ -14,6 +15,7 @@
 
 class QAction;
 class QDockWidget;
+class QLabel;
 class QMainWindow;
 
 namespace swarmtrack {
@@ -45,6 +47,8 @@ class RunActions : public QObject {
   ReconstructionOptionsPanel* reconstructionPanel() const { return reconstruction_panel_; }
   QDockWidget* detectionDock() const { return detection_dock_; }
   QDockWidget* reconstructionDock() const { return reconstruction_dock_; }
+  // The checks of the last run (core/pipeline/run_checks.h), until dismissed.
+  QDockWidget* runChecksDock() const { return warnings_dock_; }
   RunProgressWidget* progressWidget() const { return progress_; }
   bool isRunning() const;
 
@@ -85,6 +89,8 @@ class RunActions : public QObject {
                  std::function<RunStatus(const ProgressCallback&, const StopToken&)> work);
   void finished(RunStatus status, const QString& error);
   void showError(const QString& title, const QString& message);
+  // The run's warnings in the Run Checks dock; hides it when there are none.
+  void showWarnings(const std::vector<RunWarning>& warnings);
   // A non-blocking warning listing the frames a run skipped.
   void showSkippedFrames(const std::vector<SkippedFrame>& skipped);
   void showPanel(QDockWidget* dock);
@@ -105,6 +111,8 @@ class RunActions : public QObject {
   ReconstructionOptionsPanel* reconstruction_panel_ = nullptr;
   QDockWidget* detection_dock_ = nullptr;
   QDockWidget* reconstruction_dock_ = nullptr;
+  QDockWidget* warnings_dock_ = nullptr;
+  QLabel* warnings_label_ = nullptr;
   RunProgressWidget* progress_ = nullptr;
   std::shared_ptr<Result> result_;
   QString title_;

@@ -1642,6 +1642,24 @@ Es wurde nichts geändert.</translation>
     </message>
 </context>
 <context>
+    <name>swarmtrack::FileReadTask</name>
+    <message>
+        <location filename="../widgets/file_read_task.cc" line="+44"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop waiting for this file; the open project stays as it is</source>
+        <translation>Nicht länger auf diese Datei warten; das geöffnete Projekt bleibt, wie es ist</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Reading %1...</source>
+        <translation>Lese %1 …</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::ImageView</name>
     <message>
         <location filename="../widgets/image_view.cc" line="+44"/>
@@ -1666,7 +1684,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+167"/>
+        <location filename="../app/main_window.cc" line="+168"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>Schreibgeschützt, weil die Kalibrierung nicht zu den Bildern passt (%1). Öffnen Sie eine passende Kalibrierung (Datei &gt; Kalibrierung öffnen), um zu bearbeiten, zu importieren oder zu rechnen.</translation>
     </message>
@@ -1707,12 +1725,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+550"/>
+        <location line="+557"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-547"/>
+        <location line="-554"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2010,7 +2028,7 @@ Es wurde nichts geändert.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
         <source>Could not %1.</source>
         <translation>%1 fehlgeschlagen.</translation>
     </message>
@@ -2035,18 +2053,18 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Saved the rig to %1.</source>
         <translation>Kamera-Rig unter %1 gespeichert.</translation>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+122"/>
+        <location line="+126"/>
         <source>open the calibration</source>
         <translation>Öffnen der Kalibrierung</translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-118"/>
         <source>The calibration does not fit the images; nothing was changed.</source>
         <translation>Die Kalibrierung passt nicht zu den Bildern; es wurde nichts geändert.</translation>
     </message>
@@ -2079,7 +2097,7 @@ Es wurde nichts geändert.</translation>
         <translation>Die Kalibrierung kann während eines Laufs nicht geändert werden. Brechen Sie ihn zuerst ab.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Tracks of the Previous Calibration</source>
         <translation>Spuren der vorigen Kalibrierung</translation>
     </message>
@@ -2092,7 +2110,7 @@ Es wurde nichts geändert.</translation>
         </translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Keep them and re-triangulate their 3D positions from their image positions with the new calibration, or clear them? Either way, Undo brings back the previous calibration and tracks.</source>
         <translation>Sollen sie behalten und ihre 3D-Positionen aus ihren Bildpositionen mit der neuen Kalibrierung neu trianguliert werden, oder sollen sie entfernt werden? In beiden Fällen stellt Rückgängig die vorige Kalibrierung und die Spuren wieder her.</translation>
     </message>
@@ -2117,7 +2135,7 @@ Es wurde nichts geändert.</translation>
         <translation>Kalibrierung %1 wird verwendet.</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+4"/>
         <source>%n point(s) re-triangulated</source>
         <translation>
             <numerusform>%n Punkt neu trianguliert</numerusform>
@@ -2125,7 +2143,7 @@ Es wurde nichts geändert.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+2"/>
         <source>, %n without a 3D position now</source>
         <translation>
             <numerusform>, %n jetzt ohne 3D-Position</numerusform>
@@ -2154,17 +2172,19 @@ Es wurde nichts geändert.</translation>
         <translation>Kalibrierung %1 verwenden</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>Could not open the tracks</source>
         <translation>Die Spuren konnten nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <location line="+1"/>
         <source>open the tracks</source>
         <translation>Öffnen der Spuren</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
+        <location line="+1"/>
         <source>open the ground truth</source>
         <translation>Öffnen der Ground Truth</translation>
     </message>
@@ -2174,7 +2194,8 @@ Es wurde nichts geändert.</translation>
         <translation>Die Detektionen konnten nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <location line="+1"/>
         <source>open the detections</source>
         <translation>Öffnen der Detektionen</translation>
     </message>
@@ -2285,7 +2306,7 @@ Es wurde nichts geändert.</translation>
         <translation>Linkes Video oder Bildordner:</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Right video or image folder:</source>
         <translation>Rechtes Video oder Bildordner:</translation>
     </message>
@@ -2354,6 +2375,11 @@ OpenCV %5</translation>
         <location line="+3"/>
         <source>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;3D trajectories of swarms from two synchronized, calibrated cameras, by joint stereo matching and tracking.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;3D-Trajektorien von Schwärmen aus zwei synchronisierten, kalibrierten Kameras, durch gemeinsames Stereo-Matching und Tracking.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.h" line="+192"/>
+        <source>Stopped reading %1; nothing was changed.</source>
+        <translation>Lesen von %1 abgebrochen; nichts wurde geändert.</translation>
     </message>
 </context>
 <context>
@@ -2564,12 +2590,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+149"/>
+        <location line="+163"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack-Projekte (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-143"/>
+        <location line="-157"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -2599,13 +2625,19 @@ OpenCV %5</translation>
         <translation>SwarmTrack-Projekte (*.swarmproj);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <location line="+21"/>
+        <location line="+13"/>
+        <location line="+27"/>
+        <source>Stopped opening %1; nothing was changed.</source>
+        <translation>Öffnen von %1 abgebrochen; nichts wurde geändert.</translation>
+    </message>
+    <message>
+        <location line="-25"/>
+        <location line="+27"/>
         <source>Could not open the project</source>
         <translation>Projekt konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-20"/>
+        <location line="-26"/>
         <source>Could not open the project %1:
 
 %2
@@ -2618,12 +2650,12 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Opened %1.</source>
         <translation>%1 geöffnet.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+17"/>
         <source>Could not open the project %1: a file it refers to is not usable.
 
 %2
@@ -2636,7 +2668,7 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>The rig does not fit the images</source>
         <translation>Das Rig passt nicht zu den Bildern</translation>
     </message>
@@ -3635,7 +3667,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+80"/>
+        <location filename="../app/run_actions.cc" line="+84"/>
         <source>&amp;Detect...</source>
         <translation>&amp;Detektieren...</translation>
     </message>
@@ -3666,19 +3698,29 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+173"/>
+        <location line="+191"/>
         <source>Detect</source>
         <translation>Detektion</translation>
     </message>
     <message>
-        <location line="-169"/>
-        <location line="+211"/>
-        <location line="+50"/>
+        <location line="-187"/>
+        <location line="+231"/>
+        <location line="+54"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-209"/>
+        <location line="-277"/>
+        <source>Run Checks</source>
+        <translation>Laufprüfungen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Dismiss</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <location line="+54"/>
         <source>%1 stopped: another project was opened.</source>
         <translation>%1 angehalten: Ein anderes Projekt wurde geöffnet.</translation>
     </message>
@@ -3718,7 +3760,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Die Detektion braucht die linken und rechten Bilder: Öffnen Sie zuerst ein Projekt mit Bildern.</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+33"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>Die Rekonstruktion braucht eine Kalibrierung: Öffnen Sie zuerst ein Projekt oder eine Kalibrierung.</translation>
     </message>
@@ -3733,7 +3775,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Rekonstruktion nicht möglich</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+46"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1 fehlgeschlagen; es wurde nichts geändert.</translation>
     </message>
@@ -3781,8 +3823,21 @@ Es wurde nichts geändert.</translation>
         <source>Detected %1 blobs on the left, %2 on the right.</source>
         <translation>%1 Blobs links und %2 rechts detektiert.</translation>
     </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>%1 looks wrong in %n way(s); the result is in, but check it:</source>
+        <translation>
+            <numerusform>%1 sieht in %n Punkt falsch aus; das Ergebnis ist übernommen, aber bitte prüfen:</numerusform>
+            <numerusform>%1 sieht in %n Punkten falsch aus; das Ergebnis ist übernommen, aber bitte prüfen:</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+19"/>
+        <location line="+11"/>
+        <source>%1: see Run Checks.</source>
+        <translation>%1: siehe Laufprüfungen.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Unreadable frames skipped</source>
         <translation>Unlesbare Frames übersprungen</translation>
     </message>

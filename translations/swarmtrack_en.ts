@@ -69,7 +69,7 @@
 <context>
     <name>swarmtrack::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/main_window.cc" line="+319"/>
+        <location filename="../app/main_window.cc" line="+320"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n frame</numerusform>
@@ -101,7 +101,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+102"/>
+        <location line="+106"/>
         <source>The project has %n track(s), made with the previous calibration.</source>
         <translation>
             <numerusform>The project has %n track, made with the previous calibration.</numerusform>
@@ -117,7 +117,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+2"/>
         <source>, %n without a 3D position now</source>
         <translation>
             <numerusform>, %n without a 3D position now</numerusform>
@@ -144,7 +144,7 @@
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message numerus="yes">
-        <location filename="../app/project_actions.cc" line="+479"/>
+        <location filename="../app/project_actions.cc" line="+493"/>
         <source>Imported %n track(s) from %1.</source>
         <translation>
             <numerusform>Imported %n track from %1.</numerusform>
@@ -174,7 +174,7 @@
 <context>
     <name>swarmtrack::RunActions</name>
     <message numerus="yes">
-        <location filename="../app/run_actions.cc" line="+361"/>
+        <location filename="../app/run_actions.cc" line="+389"/>
         <source>Reconstructed: %n track(s).</source>
         <translation>
             <numerusform>Reconstructed: %n track.</numerusform>
@@ -190,7 +190,15 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+26"/>
+        <location line="+23"/>
+        <source>%1 looks wrong in %n way(s); the result is in, but check it:</source>
+        <translation>
+            <numerusform>%1 looks wrong in %n way; the result is in, but check it:</numerusform>
+            <numerusform>%1 looks wrong in %n ways; the result is in, but check it:</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+24"/>
         <source>%n frame(s) could not be read and have no detections:</source>
         <translation>
             <numerusform>%n frame could not be read and has no detections:</numerusform>

@@ -1635,6 +1635,24 @@ Nothing was changed.</source>
     </message>
 </context>
 <context>
+    <name>swarmtrack::FileReadTask</name>
+    <message>
+        <location filename="../widgets/file_read_task.cc" line="+44"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop waiting for this file; the open project stays as it is</source>
+        <translation>不再等待此文件；已打开的项目保持不变</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Reading %1...</source>
+        <translation>正在读取 %1…</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::ImageView</name>
     <message>
         <location filename="../widgets/image_view.cc" line="+44"/>
@@ -1659,7 +1677,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+167"/>
+        <location filename="../app/main_window.cc" line="+168"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>只读：标定与图像不匹配（%1）。请打开一个匹配的标定（文件 &gt; 打开标定）后再编辑、导入或运行。</translation>
     </message>
@@ -1700,12 +1718,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+550"/>
+        <location line="+557"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-547"/>
+        <location line="-554"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -1999,7 +2017,7 @@ Nothing was changed.</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
         <source>Could not %1.</source>
         <translation>无法%1。</translation>
     </message>
@@ -2024,18 +2042,18 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Saved the rig to %1.</source>
         <translation>已将相机组保存到 %1。</translation>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+122"/>
+        <location line="+126"/>
         <source>open the calibration</source>
         <translation>打开标定</translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-118"/>
         <source>The calibration does not fit the images; nothing was changed.</source>
         <translation>标定与图像不匹配；未做任何更改。</translation>
     </message>
@@ -2068,7 +2086,7 @@ Nothing was changed.</source>
         <translation>运行期间不能更改标定。请先取消运行。</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Tracks of the Previous Calibration</source>
         <translation>之前标定的轨迹</translation>
     </message>
@@ -2080,7 +2098,7 @@ Nothing was changed.</source>
         </translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Keep them and re-triangulate their 3D positions from their image positions with the new calibration, or clear them? Either way, Undo brings back the previous calibration and tracks.</source>
         <translation>保留这些轨迹并用新的标定根据其图像位置重新三角化三维位置，还是清除它们？无论哪种方式，撤销都会恢复之前的标定和轨迹。</translation>
     </message>
@@ -2105,14 +2123,14 @@ Nothing was changed.</source>
         <translation>正在使用标定 %1。</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+4"/>
         <source>%n point(s) re-triangulated</source>
         <translation>
             <numerusform>重新三角化了 %n 个点</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+2"/>
         <source>, %n without a 3D position now</source>
         <translation>
             <numerusform>，%n 个现在没有三维位置</numerusform>
@@ -2138,17 +2156,19 @@ Nothing was changed.</source>
         <translation>使用标定 %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>Could not open the tracks</source>
         <translation>无法打开轨迹</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <location line="+1"/>
         <source>open the tracks</source>
         <translation>打开轨迹</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
+        <location line="+1"/>
         <source>open the ground truth</source>
         <translation>打开真值</translation>
     </message>
@@ -2158,7 +2178,8 @@ Nothing was changed.</source>
         <translation>无法打开检测结果</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <location line="+1"/>
         <source>open the detections</source>
         <translation>打开检测结果</translation>
     </message>
@@ -2269,7 +2290,7 @@ Nothing was changed.</source>
         <translation>左视频或图像文件夹：</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Right video or image folder:</source>
         <translation>右视频或图像文件夹：</translation>
     </message>
@@ -2338,6 +2359,11 @@ OpenCV %5</translation>
         <location line="+3"/>
         <source>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;3D trajectories of swarms from two synchronized, calibrated cameras, by joint stereo matching and tracking.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;通过联合立体匹配与跟踪，从两台同步且已标定的相机重建群体的三维轨迹。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.h" line="+192"/>
+        <source>Stopped reading %1; nothing was changed.</source>
+        <translation>已停止读取 %1；未做任何更改。</translation>
     </message>
 </context>
 <context>
@@ -2548,12 +2574,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+149"/>
+        <location line="+163"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack 项目 (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-143"/>
+        <location line="-157"/>
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
@@ -2583,13 +2609,19 @@ OpenCV %5</translation>
         <translation>SwarmTrack 项目 (*.swarmproj);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <location line="+21"/>
+        <location line="+13"/>
+        <location line="+27"/>
+        <source>Stopped opening %1; nothing was changed.</source>
+        <translation>已停止打开 %1；未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="-25"/>
+        <location line="+27"/>
         <source>Could not open the project</source>
         <translation>无法打开项目</translation>
     </message>
     <message>
-        <location line="-20"/>
+        <location line="-26"/>
         <source>Could not open the project %1:
 
 %2
@@ -2602,12 +2634,12 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Opened %1.</source>
         <translation>已打开 %1。</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+17"/>
         <source>Could not open the project %1: a file it refers to is not usable.
 
 %2
@@ -2620,7 +2652,7 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>The rig does not fit the images</source>
         <translation>相机组与图像不匹配</translation>
     </message>
@@ -3616,7 +3648,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+80"/>
+        <location filename="../app/run_actions.cc" line="+84"/>
         <source>&amp;Detect...</source>
         <translation>检测(&amp;D)...</translation>
     </message>
@@ -3647,19 +3679,29 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+173"/>
+        <location line="+191"/>
         <source>Detect</source>
         <translation>检测</translation>
     </message>
     <message>
-        <location line="-169"/>
-        <location line="+211"/>
-        <location line="+50"/>
+        <location line="-187"/>
+        <location line="+231"/>
+        <location line="+54"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-209"/>
+        <location line="-277"/>
+        <source>Run Checks</source>
+        <translation>运行检查</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Dismiss</source>
+        <translation>关闭(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+54"/>
         <source>%1 stopped: another project was opened.</source>
         <translation>%1 已停止：打开了另一个项目。</translation>
     </message>
@@ -3699,7 +3741,7 @@ Reviewed: every track involved is verified.</source>
         <translation>检测需要左右图像：请先打开包含图像的项目。</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+33"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>重建需要标定：请先打开项目或标定文件。</translation>
     </message>
@@ -3714,7 +3756,7 @@ Reviewed: every track involved is verified.</source>
         <translation>无法重建</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+46"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1失败；未做任何更改。</translation>
     </message>
@@ -3760,8 +3802,20 @@ Nothing was changed.</source>
         <source>Detected %1 blobs on the left, %2 on the right.</source>
         <translation>检测到左侧 %1 个斑点，右侧 %2 个。</translation>
     </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>%1 looks wrong in %n way(s); the result is in, but check it:</source>
+        <translation>
+            <numerusform>%1 有 %n 处看起来不对；结果已载入，但请检查：</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+19"/>
+        <location line="+11"/>
+        <source>%1: see Run Checks.</source>
+        <translation>%1：请查看运行检查。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Unreadable frames skipped</source>
         <translation>已跳过无法读取的帧</translation>
     </message>

@@ -25,6 +25,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -39,6 +40,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace swarmtrack {
 namespace {
@@ -145,6 +147,40 @@ TEST_F(RunTest, ReconstructionCompletesAsOneUndoableStepWhileTheEventLoopAnswers
   EXPECT_EQ(model->rowCount(), kTracks);
   undo->redo();
   EXPECT_EQ(document()->tracks(), result);
+}
+
+// Issue 25: a run that clearly went wrong says so in a panel that stays until
+// dismissed. Faint false blobs (as compression artefacts give) outnumber the
+// objects: the Run Checks dock lists the warning with its likely cause.
+TEST_F(RunTest, ARunThatWentWrongShowsItsWarningsUntilDismissed) {
+  QDockWidget* checks = runs()->runChecksDock();
+  ASSERT_NE(checks, nullptr);
+  ASSERT_EQ(RunFromPanel(), RunStatus::kSuccess);
+  EXPECT_FALSE(checks->isVisible()) << "a clean run has nothing to warn about";
+
+  std::mt19937 rng(25);
+  std::uniform_real_distribution<double> position(10.0, 790.0);
+  for (View view : {View::kLeft, View::kRight}) {
+    DetectionSequence detections = document()->detections(view);
+    for (auto& frame : detections.frames) {
+      for (int i = 0; i < 3 * kTracks; ++i) {
+        frame.push_back({position(rng), position(rng), 4, 0.02, false});  // faint specks
+      }
+    }
+    document()->loadDetections(view, std::move(detections));
+  }
+  ASSERT_EQ(RunFromPanel(), RunStatus::kSuccess);
+  ASSERT_TRUE(checks->isVisible());
+  auto* text = checks->findChild<QLabel*>("RunChecksText");
+  ASSERT_NE(text, nullptr);
+  EXPECT_TRUE(text->text().contains("more blobs per frame in the left camera"))
+      << text->text().toStdString();
+  EXPECT_TRUE(text->text().contains("Noise factor")) << text->text().toStdString();
+  // It stays: a few seconds later, and after other work, until Dismiss.
+  QTest::qWait(200);
+  EXPECT_TRUE(checks->isVisible());
+  QTest::mouseClick(checks->findChild<QPushButton*>("RunChecksDismiss"), Qt::LeftButton);
+  EXPECT_FALSE(checks->isVisible());
 }
 
 TEST_F(RunTest, CancelledRunKeepsTheEarlierTracksAndStopsWithinASecond) {
