@@ -151,6 +151,17 @@ void ProjectActions::showError(const QString& title, const QString& message) {
 
 // --- open -------------------------------------------------------------------
 
+void ProjectActions::reportUnread(const QString& path, const QString& problem,
+                                  const QString& title, const QString& failure) {
+  const QString name = QFileInfo(path).fileName();
+  if (problem.isEmpty()) {  // cancelled
+    window_->statusBar()->showMessage(tr("Stopped opening %1; nothing was changed.").arg(name),
+                                      5000);
+  } else {
+    showError(title, failure.arg(name, problem));
+  }
+}
+
 void ProjectActions::openDialog() {
   if (!maybeSaveChanges()) return;
   const QString path =
@@ -166,14 +177,8 @@ bool ProjectActions::openProjectFile(const QString& path) {
       QFileInfo(path).fileName(), [file = LocalPath(path)] { return ReadProject(file); },
       &problem);
   if (!read) {
-    if (problem.isEmpty()) {
-      window_->statusBar()->showMessage(
-          tr("Stopped opening %1; nothing was changed.").arg(QFileInfo(path).fileName()), 5000);
-    } else {
-      showError(tr("Could not open the project"),
-                tr("Could not open the project %1:\n\n%2\n\nNothing was changed.")
-                    .arg(QFileInfo(path).fileName(), problem));
-    }
+    reportUnread(path, problem, tr("Could not open the project"),
+                 tr("Could not open the project %1:\n\n%2\n\nNothing was changed."));
     return false;
   }
   const Project& project = *read;
@@ -193,15 +198,9 @@ bool ProjectActions::applyProject(const Project& project, const QString& file, c
   std::optional<ProjectData> loaded = window_->fileReads()->read<ProjectData>(
       QFileInfo(file).fileName(), [project] { return LoadProjectData(project); }, &problem);
   if (!loaded) {
-    if (problem.isEmpty()) {
-      window_->statusBar()->showMessage(
-          tr("Stopped opening %1; nothing was changed.").arg(QFileInfo(file).fileName()), 5000);
-    } else {
-      showError(tr("Could not open the project"),
-                tr("Could not open the project %1: a file it refers to is not usable.\n\n%2\n\n"
-                   "Nothing was changed.")
-                    .arg(QFileInfo(file).fileName(), problem));
-    }
+    reportUnread(file, problem, tr("Could not open the project"),
+                 tr("Could not open the project %1: a file it refers to is not usable.\n\n%2\n\n"
+                    "Nothing was changed."));
     return false;
   }
   ProjectData& data = *loaded;
@@ -478,15 +477,22 @@ bool ProjectActions::importTracks(const QString& path, TracksFormat format) {
     showError(tr("Could not import the tracks"), document_->readOnlyText());
     return false;
   }
-  TrackSet tracks;
-  try {
-    tracks = ImportTracks(LocalPath(path), format, document_->rig());
-  } catch (const std::exception& error) {
-    showError(tr("Could not import the tracks"),
-              tr("Could not import the tracks from %1:\n\n%2\n\nNothing was changed.")
-                  .arg(QFileInfo(path).fileName(), ErrorMessage(error)));
+  // Read off the GUI thread, with the document's rig copied for the worker.
+  std::optional<StereoRig> rig;
+  if (document_->rig()) rig = *document_->rig();
+  QString problem;
+  std::optional<TrackSet> read = window_->fileReads()->read<TrackSet>(
+      QFileInfo(path).fileName(),
+      [file = LocalPath(path), format, rig] {
+        return ImportTracks(file, format, rig ? &*rig : nullptr);
+      },
+      &problem);
+  if (!read) {
+    reportUnread(path, problem, tr("Could not import the tracks"),
+                 tr("Could not import the tracks from %1:\n\n%2\n\nNothing was changed."));
     return false;
   }
+  TrackSet tracks = std::move(*read);
   const int count = static_cast<int>(tracks.size());
   document_->replaceTracks(std::move(tracks), tr("Import Tracks"));
   window_->statusBar()->showMessage(

@@ -127,6 +127,11 @@ class ProjectActions : public QObject {
                          QString* error);
   // Reads the files of `project` (read from `file`), then replaceProject()
   // with `path` and `name`; on error shows it, changes nothing, returns false.
+  // After FileReadTask::read gave nothing: a cancelled read is said in the
+  // status bar; a failed one in a dialog, `failure` with %1 = the file's name
+  // and %2 = the error.
+  void reportUnread(const QString& path, const QString& problem, const QString& title,
+                    const QString& failure);
   bool applyProject(const Project& project, const QString& file, const QString& path,
                     const QString& name);
   void removeRecoveryFiles();
