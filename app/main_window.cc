@@ -601,53 +601,69 @@ bool MainWindow::openDetections(View view, const QString& path) {
 
 bool MainWindow::openProject(const QString& left_source, const QString& right_source,
                              const QString& calibration) {
-  // Everything is read before anything is replaced.
-  StereoRig rig;
-  std::shared_ptr<FrameSource> left, right;
-  if (!tryLoad(tr("open the calibration"), calibration,
-               [&] { rig = ReadRig(LocalPath(calibration)); })) {
-    return false;
-  }
-  if (!tryLoad(tr("open the left images"), left_source,
-               [&] { left = OpenFrameSource(LocalPath(left_source)); })) {
-    return false;
-  }
-  if (!tryLoad(tr("open the right images"), right_source,
-               [&] { right = OpenFrameSource(LocalPath(right_source)); })) {
-    return false;
-  }
+  // Everything is read before anything is replaced, off the GUI thread.
+  std::optional<StereoRig> read_rig = readFile<StereoRig>(
+      tr("open the calibration"), calibration,
+      [file = LocalPath(calibration)] { return ReadRig(file); });
+  if (!read_rig) return false;
+  StereoRig rig = std::move(*read_rig);
+  using Source = std::shared_ptr<FrameSource>;
+  std::optional<Source> left = readFile<Source>(
+      tr("open the left images"), left_source,
+      [file = LocalPath(left_source)] { return Source(OpenFrameSource(file)); });
+  if (!left) return false;
+  std::optional<Source> right = readFile<Source>(
+      tr("open the right images"), right_source,
+      [file = LocalPath(right_source)] { return Source(OpenFrameSource(file)); });
+  if (!right) return false;
   if (const std::optional<Error> mismatch =
-          RigImageMismatch(rig, LocalPath(calibration), left.get(), right.get())) {
+          RigImageMismatch(rig, LocalPath(calibration), left->get(), right->get())) {
     showRigMismatch(calibration, *mismatch);
     return false;
   }
   DocumentContents contents;
   contents.rig = std::move(rig);
   contents.rig_path = calibration;
-  contents.left = std::move(left);
-  contents.right = std::move(right);
+  contents.left = std::move(*left);
+  contents.right = std::move(*right);
   project_actions_->replaceProject(std::move(contents), {}, QFileInfo(left_source).fileName());
   return true;
 }
 
 bool MainWindow::openSimulationFolder(const QString& dir) {
   const QDir folder(dir);
-  StereoRig rig;
-  std::shared_ptr<FrameSource> left, right;
-  DetectionSequence left_detections, right_detections;
-  TrackSet truth;
-  // Everything is read before anything is replaced.
-  const bool ok = tryLoad(tr("open the simulation folder"), dir, [&] {
-    rig = ReadRig(LocalPath(folder.filePath("rig.yml")));
-    if (folder.exists("left")) {
-      left = OpenFrameSource(LocalPath(folder.filePath("left")));
-      right = OpenFrameSource(LocalPath(folder.filePath("right")));
-    }
-    left_detections = ReadDetectionsCsv(LocalPath(folder.filePath("left.csv")));
-    right_detections = ReadDetectionsCsv(LocalPath(folder.filePath("right.csv")));
-    truth = ReadTracksCsv(LocalPath(folder.filePath("truth.csv")));
-  });
-  if (!ok) return false;
+  struct Folder {
+    StereoRig rig;
+    std::shared_ptr<FrameSource> left, right;
+    DetectionSequence left_detections, right_detections;
+    TrackSet truth;
+  };
+  // Everything is read before anything is replaced, off the GUI thread.
+  std::optional<Folder> read = readFile<Folder>(
+      tr("open the simulation folder"), dir,
+      [rig = LocalPath(folder.filePath("rig.yml")), has_frames = folder.exists("left"),
+       left = LocalPath(folder.filePath("left")), right = LocalPath(folder.filePath("right")),
+       left_csv = LocalPath(folder.filePath("left.csv")),
+       right_csv = LocalPath(folder.filePath("right.csv")),
+       truth = LocalPath(folder.filePath("truth.csv"))] {
+        Folder files;
+        files.rig = ReadRig(rig);
+        if (has_frames) {
+          files.left = OpenFrameSource(left);
+          files.right = OpenFrameSource(right);
+        }
+        files.left_detections = ReadDetectionsCsv(left_csv);
+        files.right_detections = ReadDetectionsCsv(right_csv);
+        files.truth = ReadTracksCsv(truth);
+        return files;
+      });
+  if (!read) return false;
+  StereoRig& rig = read->rig;
+  std::shared_ptr<FrameSource>& left = read->left;
+  std::shared_ptr<FrameSource>& right = read->right;
+  DetectionSequence& left_detections = read->left_detections;
+  DetectionSequence& right_detections = read->right_detections;
+  TrackSet& truth = read->truth;
   const QString rig_path = folder.filePath("rig.yml");
   if (const std::optional<Error> mismatch =
           RigImageMismatch(rig, LocalPath(rig_path), left.get(), right.get())) {
