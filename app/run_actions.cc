@@ -15,6 +15,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
+#include <QScrollArea>
 #include <QVBoxLayout>
 #include <QIcon>
 #include <QKeySequence>
@@ -112,15 +113,21 @@ RunActions::RunActions(QMainWindow* window, Document* document)
   warnings_dock_->setObjectName("RunChecksDock");
   auto* warnings_widget = new QWidget(warnings_dock_);
   auto* warnings_layout = new QVBoxLayout(warnings_widget);
-  warnings_label_ = new QLabel(warnings_widget);
+  // Several warnings take more room than a dock has: they scroll.
+  auto* scroll = new QScrollArea(warnings_widget);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setMinimumSize(440, 130);
+  warnings_label_ = new QLabel(scroll);
   warnings_label_->setObjectName("RunChecksText");
   warnings_label_->setWordWrap(true);
+  warnings_label_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   warnings_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  scroll->setWidget(warnings_label_);
   auto* dismiss = new QPushButton(tr("&Dismiss"), warnings_widget);
   dismiss->setObjectName("RunChecksDismiss");
-  warnings_layout->addWidget(warnings_label_);
+  warnings_layout->addWidget(scroll, 1);
   warnings_layout->addWidget(dismiss, 0, Qt::AlignRight);
-  warnings_layout->addStretch();
   warnings_dock_->setWidget(warnings_widget);
   window->addDockWidget(Qt::BottomDockWidgetArea, warnings_dock_);
   warnings_dock_->hide();

@@ -299,7 +299,11 @@ std::vector<RunWarning> RunChecker::DetectionWarnings() const {
 std::vector<RunWarning> RunChecker::ReconstructionWarnings() const {
   std::vector<RunWarning> warnings = DetectionWarnings();
   const size_t frames = counts_[0].size();
-  if (options_.expected_objects == 0 && frames > 0) {
+  // Faint blobs already explain an excess; saying it again against the
+  // followed objects adds nothing.
+  const bool faint = std::any_of(warnings.begin(), warnings.end(),
+                                 [](const RunWarning& w) { return w.check == "faint_blobs"; });
+  if (options_.expected_objects == 0 && frames > 0 && !faint) {
     // Objects followed per frame: points of the tracks that are not short.
     const double followed = static_cast<double>(long_track_points_) / static_cast<double>(frames);
     const std::string words = "objects followed for " +
