@@ -470,20 +470,4 @@ StereoSource::StereoSource(std::unique_ptr<FrameSource> left, std::unique_ptr<Fr
   }
 }
 
-void StereoSource::CheckImageSizes(const cv::Size& rig_left, const cv::Size& rig_right,
-                                   const std::string& rig_path) const {
-  const auto check = [&](const FrameSource& source, const cv::Size& expected, const char* camera,
-                         const char* key) {
-    if (source.FrameSize() != expected) {
-      throw Error(ErrorCode::kValidation,
-                  std::string("the ") + camera + " images '" + source.path() + "' are " +
-                      SizeText(source.FrameSize()) + " pixels but the rig expects " +
-                      SizeText(expected),
-                  {rig_path, 0, key});
-    }
-  };
-  check(*left_, rig_left, "left", "cameras[0].image_width");
-  check(*right_, rig_right, "right", "cameras[1].image_width");
-}
-
 }  // namespace swarmtrack

@@ -100,11 +100,6 @@ class StereoSource {
  public:
   StereoSource(std::unique_ptr<FrameSource> left, std::unique_ptr<FrameSource> right);
 
-  // Throws Error(kValidation) naming the source and the rig file when a
-  // camera's image size differs from the size the rig expects.
-  void CheckImageSizes(const cv::Size& rig_left, const cv::Size& rig_right,
-                       const std::string& rig_path) const;
-
   int FrameCount() const { return frame_count_; }
   FrameSource& left() { return *left_; }
   FrameSource& right() { return *right_; }

@@ -337,7 +337,8 @@ TEST_F(VideoSourceTest, FrameOfAnotherSizeOrDepthIsRejected) {
   EXPECT_NE(std::string(depth.what()).find("16-bit"), std::string::npos) << depth.what();
 }
 
-TEST_F(VideoSourceTest, StereoSourceUsesTheCommonRangeAndChecksTheRig) {
+// The rig against the images is RigImageMismatch's (core/project/rig_fit.h).
+TEST_F(VideoSourceTest, StereoSourceUsesTheCommonRange) {
   std::vector<cv::Mat> twelve;
   std::vector<cv::Mat> ten;
   for (int i = 0; i < 12; ++i) twelve.push_back(PatternFrame(i));
@@ -349,12 +350,6 @@ TEST_F(VideoSourceTest, StereoSourceUsesTheCommonRangeAndChecksTheRig) {
   const std::string& warning = stereo.warnings().front();
   EXPECT_NE(warning.find("12"), std::string::npos) << warning;
   EXPECT_NE(warning.find("10"), std::string::npos) << warning;
-
-  EXPECT_NO_THROW(stereo.CheckImageSizes({64, 48}, {80, 48}, "rig.yml"));
-  const Error error = CatchError([&] { stereo.CheckImageSizes({64, 48}, {64, 48}, "rig.yml"); });
-  EXPECT_EQ(error.code(), ErrorCode::kValidation);
-  EXPECT_NE(std::string(error.what()).find("rig.yml"), std::string::npos);
-  EXPECT_NE(std::string(error.what()).find("80x48"), std::string::npos) << error.what();
 }
 
 }  // namespace
