@@ -77,3 +77,4 @@ if(SWARMTRACK_BUILD_FUZZERS)
 endif()
 
 swarmtrack_check_core_is_qt_free()
+swarmtrack_check_core_dependencies()

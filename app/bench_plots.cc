@@ -1,6 +1,6 @@
 #include "app/bench_plots.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <QApplication>
 #include <QChart>

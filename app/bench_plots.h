@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/evaluation/benchmark_suite.h"
+#include "core/benchmark/benchmark_suite.h"
 
 #include <string>
 #include <vector>

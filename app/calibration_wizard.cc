@@ -1,7 +1,7 @@
 #include "app/calibration_wizard.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
 #include "widgets/annotated_image_widget.h"
 #include "widgets/background_task.h"

@@ -1,6 +1,6 @@
 #include "app/edit_actions.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "widgets/document.h"
 #include "widgets/document_commands.h"
 #include "widgets/point_edit_tool.h"

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "core/base/error.h"
+#include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
-#include "core/io/error.h"
-#include "core/io/progress.h"
 #include "widgets/file_read_task.h"
 
 #include <QMainWindow>

@@ -1,10 +1,11 @@
 #include "app/run_actions.h"
 
 #include "app/resources_init.h"
+#include "core/base/error.h"
 #include "core/detection/detection_controller.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
 #include "core/pipeline/run_checks.h"
+#include "core/pipeline/stereo_pipeline.h"
 #include "core/project/options_json.h"
 #include "widgets/background_task.h"
 #include "widgets/detection_options_panel.h"
@@ -68,16 +69,6 @@ std::unique_ptr<FrameSource> WorkerSource(const std::shared_ptr<FrameSource>& so
 }  // namespace
 
 // What the worker hands back; read in the GUI thread after it finished.
-struct RunActions::Result {
-  bool detected = false;
-  DetectionSequence left, right;
-  bool reconstructed = false;
-  TrackSet tracks;
-  int64_t excluded_detections = 0;  // left out because verified tracks use them
-  std::vector<SkippedFrame> skipped;  // unreadable frames (BadFramePolicy::kSkip)
-  std::vector<RunWarning> warnings;   // signs that the run went wrong (run_checks.h)
-};
-
 RunActions::RunActions(QMainWindow* window, Document* document)
     : QObject(window), window_(window), document_(document) {
   InitResources();  // the icons below
@@ -247,7 +238,7 @@ void RunActions::updateActions() {
 }
 
 bool RunActions::startTask(
-    const QString& title, std::shared_ptr<Result> result,
+    const QString& title, std::shared_ptr<PipelineResult> result,
     std::function<RunStatus(const ProgressCallback&, const StopToken&)> work) {
   if (task_->isRunning()) {
     showError(tr("A run is going"),
@@ -292,26 +283,10 @@ bool RunActions::startDetection(const DetectionOptions& options) {
                                             "project with images first."));
     return false;
   }
-  auto result = std::make_shared<Result>();
-  return startTask(
-      tr("Detect"), result,
-      [options, left, right, result](const ProgressCallback& progress, const StopToken& stop) {
-        LowerWorkerPriority();
-        StereoSource stereo(WorkerSource(left), WorkerSource(right));
-        DetectionController controller(options);
-        controller.SetProgressCallback(progress);
-        controller.SetStopToken(stop);
-        const RunStatus status = controller.Run(stereo);
-        if (status == RunStatus::kFailed) throw *controller.error();
-        if (status != RunStatus::kSuccess) return status;
-        result->left = controller.detections()[0];
-        result->right = controller.detections()[1];
-        result->skipped = controller.skipped_frames();
-        result->detected = true;
-        result->warnings = CheckDetections(result->left, result->right, nullptr, 0.0,
-                                           RunCheckOptions());
-        return status;
-      });
+  PipelineRequest request;
+  request.detect = true;
+  request.detection = options;
+  return startPipeline(tr("Detect"), request, std::move(left), std::move(right));
 }
 
 bool RunActions::startReconstruction(const ReconstructionRunOptions& options,
@@ -336,47 +311,46 @@ bool RunActions::startReconstruction(const ReconstructionRunOptions& options,
     showError(tr("Cannot reconstruct"), problem);
     return false;
   }
-  auto result = std::make_shared<Result>();
+  PipelineRequest request;
+  request.detect = detect_first;
+  request.detection = detection;
+  request.reconstruct = true;
+  request.reconstruction = options;
+  request.range = range;
+  return startPipeline(tr("Reconstruct"), request, std::move(left_source),
+                       std::move(right_source));
+}
+
+bool RunActions::startPipeline(const QString& title, const PipelineRequest& request,
+                               std::shared_ptr<FrameSource> left_images,
+                               std::shared_ptr<FrameSource> right_images) {
+  auto result = std::make_shared<PipelineResult>();
   // Copies: the document may change while the worker runs.
-  return startTask(tr("Reconstruct"), result,
-                   [rig = *document_->rig(), left = document_->detections(View::kLeft),
+  std::optional<StereoRig> rig;
+  if (document_->rig()) rig = *document_->rig();
+  return startTask(title, result,
+                   [request, rig, left = document_->detections(View::kLeft),
                     right = document_->detections(View::kRight), tracks = document_->tracks(),
-                    options, range, detect_first, detection, left_source, right_source,
+                    left_images, right_images,
                     result](const ProgressCallback& progress, const StopToken& stop) {
-                     if (detect_first) {
-                       StereoSource stereo(WorkerSource(left_source), WorkerSource(right_source));
-                       DetectionController controller(detection);
-                       controller.SetProgressCallback(progress);
-                       controller.SetStopToken(stop);
-                       const RunStatus status = controller.Run(stereo);
-                       if (status == RunStatus::kFailed) throw *controller.error();
-                       if (status != RunStatus::kSuccess) return status;
-                       result->left = controller.detections()[0];
-                       result->right = controller.detections()[1];
-                       result->skipped = controller.skipped_frames();
-                       result->detected = true;
+                     LowerWorkerPriority();
+                     std::optional<StereoSource> images;
+                     if (request.detect) {
+                       images.emplace(WorkerSource(left_images), WorkerSource(right_images));
                      }
-                     const RangeRerunInput input =
-                         PrepareRangeRerun(tracks, detect_first ? result->left : left,
-                                           detect_first ? result->right : right, range);
-                     TrackSet reconstructed;
-                     const RunStatus status = ReconstructDetections(
-                         rig, input.left, input.right, options, &reconstructed, progress, stop);
-                     if (status != RunStatus::kSuccess) return status;
-                     result->tracks = MergeRangeRerun(tracks, input, reconstructed);
-                     result->excluded_detections = input.excluded_left + input.excluded_right;
-                     result->reconstructed = true;
-                     result->warnings = CheckReconstruction(
-                         detect_first ? result->left : left, detect_first ? result->right : right,
-                         result->tracks, rig, options.joint.epipolar_threshold_px,
-                         RunCheckOptions());
-                     return status;
+                     PipelineInput input;
+                     input.rig = rig ? &*rig : nullptr;
+                     input.images = images ? &*images : nullptr;
+                     input.left = &left;
+                     input.right = &right;
+                     input.tracks = &tracks;
+                     return RunPipeline(request, input, result.get(), progress, stop);
                    });
 }
 
 void RunActions::finished(RunStatus status, const QString& error) {
   progress_->end();
-  const std::shared_ptr<Result> result = std::move(result_);
+  const std::shared_ptr<PipelineResult> result = std::move(result_);
   updateActions();
   if (status == RunStatus::kFailed) {
     window_->statusBar()->showMessage(tr("%1 failed; nothing was changed.").arg(title_), 8000);

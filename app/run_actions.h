@@ -1,9 +1,10 @@
 #pragma once
 
+#include "core/base/progress.h"
 #include "core/detection/blob_detector.h"
-#include "core/evaluation/reconstruction_method.h"
-#include "core/io/progress.h"
+#include "core/pipeline/reconstruction_run.h"
 #include "core/pipeline/run_checks.h"
+#include "core/pipeline/stereo_pipeline.h"
 #include "core/tracks/range_rerun.h"
 
 #include <QObject>
@@ -82,10 +83,14 @@ class RunActions : public QObject {
   void tracksReplaced();
 
  private:
-  struct Result;
   // A fresh task_, connected to this and the progress widget.
   void createTask();
-  bool startTask(const QString& title, std::shared_ptr<Result> result,
+  // Runs the pipeline (core/pipeline/stereo_pipeline.h) on copies of the
+  // Document's inputs, in the background.
+  bool startPipeline(const QString& title, const PipelineRequest& request,
+                     std::shared_ptr<FrameSource> left_images,
+                     std::shared_ptr<FrameSource> right_images);
+  bool startTask(const QString& title, std::shared_ptr<PipelineResult> result,
                  std::function<RunStatus(const ProgressCallback&, const StopToken&)> work);
   void finished(RunStatus status, const QString& error);
   void showError(const QString& title, const QString& message);
@@ -114,7 +119,7 @@ class RunActions : public QObject {
   QDockWidget* warnings_dock_ = nullptr;
   QLabel* warnings_label_ = nullptr;
   RunProgressWidget* progress_ = nullptr;
-  std::shared_ptr<Result> result_;
+  std::shared_ptr<PipelineResult> result_;
   QString title_;
   bool syncing_parameters_ = false;
 };

@@ -4,8 +4,8 @@
 // evaluation of that run (kappa 0.015), so one run gives both figures.
 #include <benchmark/benchmark.h>
 
-#include "core/evaluation/baselines.h"
 #include "core/evaluation/evaluation.h"
+#include "core/reconstruction/baselines.h"
 #include "core/simulation/simulator.h"
 
 namespace swarmtrack {

@@ -2,6 +2,7 @@
 
 set(SWARMTRACK_WARNING_FLAGS -Wall -Wextra -Wpedantic)
 set(SWARMTRACK_CORE_TARGETS "" CACHE INTERNAL "All core library targets")
+set(SWARMTRACK_CORE_TESTS "" CACHE INTERNAL "Core tests, for swarmtrack_check_core_dependencies")
 
 # Flags for our own code. Third-party headers come from imported targets and
 # are therefore treated as system headers, so their warnings stay out.
@@ -54,6 +55,11 @@ function(swarmtrack_add_test source)
   set(command $<TARGET_FILE:${target}>)
   if(ARG_GL)
     swarmtrack_gl_test_command(command ${command})
+  endif()
+  if(CMAKE_CURRENT_SOURCE_DIR MATCHES "^${PROJECT_SOURCE_DIR}/core/")
+    set(SWARMTRACK_CORE_TESTS
+        "${SWARMTRACK_CORE_TESTS};${target}|${CMAKE_CURRENT_SOURCE_DIR}/${source}|${folder}"
+        CACHE INTERNAL "Core tests, for swarmtrack_check_core_dependencies")
   endif()
   add_test(NAME ${folder}.${test_name} COMMAND ${command}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -122,5 +128,88 @@ function(swarmtrack_check_core_is_qt_free)
           "Core library ${target} links Qt (${link}); core/ must stay Qt-free.")
       endif()
     endforeach()
+  endforeach()
+endfunction()
+
+# swarmtrack_core_layer(<name> [<core library> ...]): the core libraries
+# core/<name> may use, directly or through another (the whole chain spelled
+# out, so a layer reads at a glance).
+function(swarmtrack_core_layer name)
+  set_property(GLOBAL PROPERTY SWARMTRACK_CORE_USES_${name} "${ARGN}")
+endfunction()
+
+# The core libraries a target reaches through its links, as folder names
+# (swarmtrack_tracks -> tracks).
+function(_swarmtrack_core_folders_reached target out_var)
+  set(reachable "")
+  _swarmtrack_collect_links(${target} reachable)
+  set(folders "")
+  foreach(link IN LISTS reachable)
+    if(link MATCHES "^(SwarmTrack::|swarmtrack_)([a-z_]+)$"
+       AND NOT CMAKE_MATCH_2 STREQUAL "core")
+      list(APPEND folders ${CMAKE_MATCH_2})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES folders)
+  set(${out_var} ${folders} PARENT_SCOPE)
+endfunction()
+
+# Fails when `file` includes a header of a core library outside `allowed`.
+function(_swarmtrack_check_core_includes file self allowed what)
+  file(STRINGS ${file} lines REGEX "^#include \"core/[a-z_]+/")
+  foreach(line IN LISTS lines)
+    string(REGEX MATCH "core/([a-z_]+)/" _ "${line}")
+    set(used ${CMAKE_MATCH_1})
+    if(NOT used STREQUAL self AND NOT used IN_LIST allowed)
+      file(RELATIVE_PATH shown ${PROJECT_SOURCE_DIR} ${file})
+      string(REPLACE ";" " " allowed "${allowed}")
+      message(FATAL_ERROR
+        "${shown} includes core/${used} (${line}), but ${what} may use only: "
+        "${self} ${allowed}. See docs/architecture.md; the layers are "
+        "swarmtrack_core_layer() calls in core/CMakeLists.txt.")
+    endif()
+  endforeach()
+endfunction()
+
+# Checks the layers of core/CMakeLists.txt: every core library links and
+# includes only the core libraries its swarmtrack_core_layer() lists, and
+# every core test includes only what it links.
+function(swarmtrack_check_core_dependencies)
+  foreach(target IN LISTS SWARMTRACK_CORE_TARGETS)
+    if(NOT target)
+      continue()
+    endif()
+    string(REGEX REPLACE "^swarmtrack_" "" name ${target})
+    get_property(declared GLOBAL PROPERTY SWARMTRACK_CORE_USES_${name} SET)
+    if(NOT declared)
+      message(FATAL_ERROR "core/${name} has no swarmtrack_core_layer(${name} ...) in core/CMakeLists.txt")
+    endif()
+    get_property(allowed GLOBAL PROPERTY SWARMTRACK_CORE_USES_${name})
+    _swarmtrack_core_folders_reached(${target} reached)
+    foreach(folder IN LISTS reached)
+      if(NOT folder IN_LIST allowed)
+        string(REPLACE ";" " " allowed "${allowed}")
+        message(FATAL_ERROR
+          "core/${name} links core/${folder}, but may use only: ${allowed}. "
+          "See docs/architecture.md.")
+      endif()
+    endforeach()
+    file(GLOB sources ${PROJECT_SOURCE_DIR}/core/${name}/*.h ${PROJECT_SOURCE_DIR}/core/${name}/*.cc)
+    foreach(source IN LISTS sources)
+      if(NOT source MATCHES "(_test\\.cc|_test_util\\.h)$")
+        _swarmtrack_check_core_includes(${source} ${name} "${allowed}" "core/${name}")
+      endif()
+    endforeach()
+  endforeach()
+  foreach(test IN LISTS SWARMTRACK_CORE_TESTS)
+    if(NOT test)
+      continue()
+    endif()
+    string(REPLACE "|" ";" parts "${test}")
+    list(GET parts 0 target)
+    list(GET parts 1 source)
+    list(GET parts 2 folder)
+    _swarmtrack_core_folders_reached(${target} reached)
+    _swarmtrack_check_core_includes(${source} ${folder} "${reached}" "a test that links ${reached}")
   endforeach()
 endfunction()

@@ -1,11 +1,11 @@
 #pragma once
 
+#include "core/base/error.h"
 #include "core/detection/blob_detector.h"
-#include "core/evaluation/reconstruction_method.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
+#include "core/pipeline/reconstruction_run.h"
 #include "core/tracks/track_edits.h"
 #include "core/tracks/track_set.h"
 #include "widgets/frame_prefetcher.h"

@@ -1,6 +1,6 @@
 #include "widgets/evaluation_panel.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "widgets/background_recompute.h"
 #include "widgets/document.h"
 #include "widgets/error_text.h"

@@ -1,6 +1,6 @@
 #include "widgets/file_read_task.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/evaluation/reconstruction_method.h"
+#include "core/pipeline/reconstruction_run.h"
 #include "core/tracks/range_rerun.h"
 #include "widgets/options_form.h"
 

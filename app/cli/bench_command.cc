@@ -2,8 +2,8 @@
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
-#include "core/evaluation/benchmark_suite.h"
-#include "core/io/error.h"
+#include "core/base/error.h"
+#include "core/benchmark/benchmark_suite.h"
 
 #include <chrono>
 #include <csignal>

@@ -1,10 +1,10 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
 #include "app/cli/terminal_progress.h"
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/calibration/stereo_calibration.h"
 #include "core/io/atomic_file.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
 
 #include <nlohmann/json.hpp>

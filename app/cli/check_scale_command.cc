@@ -1,9 +1,9 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/calibration/stereo_calibration.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <array>
 #include <iostream>

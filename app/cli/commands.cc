@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 namespace swarmtrack::cli {
 

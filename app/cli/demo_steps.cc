@@ -1,7 +1,7 @@
 #include "app/cli/demo_steps.h"
 
-#include "core/evaluation/reconstruction_method.h"
-#include "core/io/error.h"
+#include "core/base/error.h"
+#include "core/pipeline/reconstruction_run.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,11 +1,11 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
 #include "app/cli/detection_args.h"
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/detection/detection_controller.h"
 #include "core/io/atomic_file.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
 #include "core/project/rig_fit.h"
 

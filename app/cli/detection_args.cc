@@ -1,7 +1,7 @@
 #include "app/cli/detection_args.h"
 
 #include "app/cli/terminal_progress.h"
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <algorithm>
 #include <iostream>
@@ -14,7 +14,10 @@ void DetectionArgs::Bind(ArgParser* args) {
     flag_names.push_back(name);
     return name;
   };
+  // The words and flags start from `options` (a project's, or the defaults).
   polarity = PolarityName(options.polarity);
+  threshold = options.threshold_mode == ThresholdMode::kAbsolute ? options.threshold : 0;
+  no_merged = !options.mark_merged;
   args->Add(named("--first"), &options.first_frame, "N", "first frame to process");
   args->Add(named("--last"), &options.last_frame, "N",
             "last frame to process, inclusive (-1 = the end)");

@@ -1,8 +1,8 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "core/base/error.h"
 #include "core/evaluation/evaluation.h"
 #include "core/io/atomic_file.h"
-#include "core/io/error.h"
 
 #include <nlohmann/json.hpp>
 

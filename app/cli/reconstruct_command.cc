@@ -1,20 +1,17 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
 #include "app/cli/detection_args.h"
+#include "app/cli/project_args.h"
+#include "app/cli/reconstruction_args.h"
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
-#include "core/evaluation/reconstruction_method.h"
 #include "core/io/atomic_file.h"
-#include "core/io/csv.h"
-#include "core/io/error.h"
 #include "core/io/process_memory.h"
+#include "core/pipeline/reconstruction_run.h"
 #include "core/pipeline/run_checks.h"
 #include "core/project/rig_fit.h"
-#include "core/reconstruction/reconstruction_controller.h"
-#include "core/reconstruction/stereo_detection_source.h"
 #include "core/tracks/tracks_csv.h"
 
-#include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,126 +19,42 @@
 #include <unistd.h>
 
 namespace swarmtrack::cli {
-namespace {
-
-void WriteGroup(CsvWriter& csv, const double* values, int count) {
-  for (int i = 0; i < count; ++i) {
-    if (std::isnan(values[i])) {
-      csv.EmptyField();
-    } else {
-      csv.Field(values[i]);
-    }
-  }
-}
-
-// One track's rows in the column order of core/tracks/tracks_csv.h, so the
-// file can be written while later frames are still being solved.
-void WriteTrackRows(CsvWriter& csv, const Track& track) {
-  for (const TrackPoint& point : track.points) {
-    csv.Field(track.id).Field(point.frame);
-    WriteGroup(csv, point.position.data(), 3);
-    WriteGroup(csv, point.left.data(), 2);
-    WriteGroup(csv, point.right.data(), 2);
-    csv.Field(track.label).Field(FormatPointFlags(point.flags));
-    if (point.left_index < 0) {
-      csv.EmptyField();
-    } else {
-      csv.Field(point.left_index);
-    }
-    if (point.right_index < 0) {
-      csv.EmptyField();
-    } else {
-      csv.Field(point.right_index);
-    }
-    csv.EndRow();
-  }
-}
-
-}  // namespace
 
 int RunReconstructCommand(int argc, char** argv) {
-  ReconstructionOptions options;
-  std::string rig_path, left_path, right_path, out_path, left_video, right_video;
+  // With --project, the inputs, the options and the output come from the
+  // project; the flags given override them for this run.
+  const std::optional<ProjectArg> project = ReadProjectArg(argc, argv);
+  std::string project_path, rig_path, left_path, right_path, out_path, left_video, right_video;
   DetectionArgs detection;
-  std::string kinetic = KineticModelName(options.kinetic_model);
-  std::string sharing = BlobSharingName(options.blob_sharing);
-  std::string method = "joint";
+  ReconstructionArgs reconstruction;
+  if (project) {
+    const Project& p = project->project;
+    rig_path = p.rig;
+    detection.options = p.detection;
+    detection.left_source.frame_offset = p.left.frame_offset;
+    detection.right_source.frame_offset = p.right.frame_offset;
+    reconstruction.run = p.reconstruction;
+  }
   bool progress = false, stats = false, no_checks = false;
   RunCheckOptions checks;
   ArgParser args("reconstruct",
                  "Reconstruct trajectories from two cameras' detections by joint stereo "
                  "matching and tracking (Zou & Chen). Tracks are written as they finish.");
-  args.Required("--rig", &rig_path, "FILE", "calibration (rig.yml, OpenCV stereo, P1/P2 or F)");
+  args.Add("--project", &project_path, "FILE",
+           "a .swarmproj: its rig, detections (or videos, detected first), options and tracks "
+           "file; the options below override it for this run");
+  args.Add("--rig", &rig_path, "FILE",
+           "calibration (rig.yml, OpenCV stereo, P1/P2 or F); required without --project");
   args.Add("--left", &left_path, "CSV", "left camera detections");
   args.Add("--right", &right_path, "CSV", "right camera detections");
   args.Add("--left-video", &left_video, "PATH",
            "instead of --left/--right: detect first, in this left video or image folder "
            "(with the detection options of `swarmtrack detect`)");
   args.Add("--right-video", &right_video, "PATH", "the right video or image folder");
-  args.Required("--out", &out_path, "CSV", "output tracks");
-  args.AddChoice("--method", &method, {"joint", "rt", "tr", "trs"},
-                 "joint (the paper's method) or a baseline of core/evaluation with its "
-                 "default options: rt, tr, trs (metric rigs only; reconstruction options "
-                 "are ignored)");
-  args.AddChoice("--kinetic", &kinetic, {"nn", "sm", "imnn", "imsm"},
-                 "kinetic model: nn/sm in 3D, imnn/imsm on the image planes (F only)");
-  args.Add("--epipolar-threshold", &options.epipolar_threshold_px, "PX",
-           "eps_e: pairing gate on (L1+L2)/2, also phi_e");
-  args.Add("--kinetic-threshold", &options.kinetic_threshold, "D",
-           "eps_k: kinetic gate (world units or px); <= 0 = automatic");
-  args.Add("--kinetic-threshold-ratio", &options.kinetic_threshold_ratio, "R",
-           "r_k: automatic eps_k = r_k * mean nearest-pairing distance");
-  args.Add("--estimation-frames", &options.estimation_frames, "N",
-           "frames read ahead to estimate eps_k and N");
-  args.Add("--switch-penalty-ratio", &options.switch_penalty_ratio, "R",
-           "eta / eps_k: visibility switching penalty");
-  args.Add("--epipolar-weight", &options.epipolar_weight, "W", "alpha~, weight of f_E");
-  args.Add("--missing-match-weight", &options.missing_match_weight, "W",
-           "beta1~, weight of f_C1 (blobs without correspondence)");
-  args.Add("--duplicate-match-weight", &options.duplicate_match_weight, "W",
-           "beta2~, weight of f_C2 (blobs with several correspondences)");
-  args.Add("--kinetic-weight", &options.kinetic_weight, "W", "gamma~, weight of f_K");
-  args.Add("--match-normalizer", &options.match_normalizer, "X", "phi_c, normalizer of f_C");
-  args.Add("--slots", &options.num_slots, "N", "configuration slots N; 0 = estimated");
-  args.Add("--slot-margin-ratio", &options.slot_margin_ratio, "R",
-           "relative margin on the estimated N");
-  args.Add("--slot-margin", &options.slot_margin, "N", "absolute margin on the estimated N");
-  args.Add("--assignments", &options.num_assignments, "K",
-           "K: assignments ranked per configuration");
-  args.Add("--recompositions", &options.num_recompositions, "K'",
-           "K': recompositions of unmatched blobs per assignment");
-  args.Add("--configurations", &options.num_configurations, "K~",
-           "K~: configurations kept per frame");
-  args.Add("--initial-assignments", &options.num_initial_assignments, "K", "K at the first frame");
-  args.Add("--reverse-start", &options.reverse_start_frames, "N",
-           "the first frame's pairings come from solving the first N frames backwards; "
-           "0 = the paper's start (best epipolar assignments)");
-  args.Add("--commit-delay", &options.commit_delay, "L",
-           "L: frames after which a frame is committed at the latest");
-  args.AddChoice("--blob-sharing", &sharing, {"any", "merged", "none"},
-                 "blobs that may serve two objects: any (paper), merged (marked by the "
-                 "detector), none");
-  args.Add("--merged-epipolar-margin", &options.merged_epipolar_margin_px, "PX",
-           "a blob marked merged may lie this far from its objects: its pairings are "
-           "scored with rho x eps_e / (eps_e + PX)");
-  args.Add("--sharing-price", &options.sharing_price, "X",
-           "blob price of the proposals, relative to gamma eta; 0 = plain assignment");
-  args.Add("--pricing-rounds", &options.pricing_rounds, "N", "re-solves raising blob prices");
-  args.Add("--refine-depth", &options.refine_depth, "N",
-           "frames revisited by the cost-lowering local moves per new frame; 0 = off");
-  args.Add("--refine-hold", &options.refine_hold, "N",
-           "frames held after refinement so short ghost tracks can be removed whole");
-  args.Add("--bridge-max-gap", &options.bridge_max_gap, "G",
-           "join trajectories interrupted for at most G frames, interpolating the gap; "
-           "-1 = never");
-  args.Add("--bridge-gate-ratio", &options.bridge_gate_ratio, "R",
-           "largest extrapolation error of a join per gap frame + 1, relative to eps_k");
-  args.Add("--bridge-min-length", &options.bridge_min_length, "N",
-           "fewest points a trajectory needs to be continued by a join");
-  bool no_smoothing = false;
-  args.AddFlag("--no-smoothing", &no_smoothing,
-               "keep each point's own triangulation (no smoothing of 3D positions over frames)");
-  args.Add("--threads", &options.num_threads, "N", "worker threads, 0 = all cores");
+  args.Add("--out", &out_path, "CSV",
+           "output tracks; required without --project (with it: the project's tracks file, "
+           "which the project then names)");
+  reconstruction.Bind(&args);
   args.AddFlag("--progress", &progress, "show progress on the terminal (stderr)");
   args.AddFlag("--stats", &stats, "print time per frame and peak memory");
   args.Add("--expected-objects", &checks.expected_objects, "N",
@@ -153,18 +66,43 @@ int RunReconstructCommand(int argc, char** argv) {
   args.SetEpilog(
       "Input: --left and --right detection CSVs, or --left-video and --right-video to\n"
       "detect first (--first ... --cache-frames are the options of `swarmtrack detect`\n"
-      "and apply only then).");
+      "and apply only then). With --project and neither, the project's detections,\n"
+      "or else its videos.");
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
 
-  const bool csv_input = args.Given("--left") || args.Given("--right");
-  const bool video_input = args.Given("--left-video") || args.Given("--right-video");
   std::vector<std::string> input_problems;
-  if (csv_input == video_input) {
-    input_problems.push_back("give either --left and --right, or --left-video and --right-video");
-  } else if (csv_input && (left_path.empty() || right_path.empty())) {
-    input_problems.push_back("--left and --right go together");
-  } else if (video_input && (left_video.empty() || right_video.empty())) {
-    input_problems.push_back("--left-video and --right-video go together");
+  bool csv_input = args.Given("--left") || args.Given("--right");
+  bool video_input = args.Given("--left-video") || args.Given("--right-video");
+  if (project && !csv_input && !video_input) {
+    const Project& p = project->project;
+    if (!p.left_detections.empty() && !p.right_detections.empty()) {
+      left_path = p.left_detections;
+      right_path = p.right_detections;
+      csv_input = true;
+    } else if (!p.left.path.empty() && !p.right.path.empty()) {
+      left_video = p.left.path;
+      right_video = p.right.path;
+      video_input = true;
+    } else {
+      input_problems.push_back(project->path +
+                               ": the project names neither both cameras' detections nor both "
+                               "videos; give --left and --right");
+    }
+  }
+  if (!project) {
+    if (rig_path.empty()) input_problems.push_back("--rig is required (or give --project)");
+    if (out_path.empty()) input_problems.push_back("--out is required (or give --project)");
+  } else if (rig_path.empty()) {
+    input_problems.push_back(project->path + ": the project names no calibration; give --rig");
+  }
+  if (input_problems.empty()) {
+    if (csv_input == video_input) {
+      input_problems.push_back("give either --left and --right, or --left-video and --right-video");
+    } else if (csv_input && (left_path.empty() || right_path.empty())) {
+      input_problems.push_back("--left and --right go together");
+    } else if (video_input && (left_video.empty() || right_video.empty())) {
+      input_problems.push_back("--left-video and --right-video go together");
+    }
   }
   if (video_input) {
     const std::vector<std::string> problems = detection.Resolve();
@@ -184,12 +122,7 @@ int RunReconstructCommand(int argc, char** argv) {
     return kExitUsage;
   }
 
-  const auto validate = [&] {
-    options.kinetic_model = *ParseKineticModel(kinetic);
-    options.blob_sharing = *ParseBlobSharing(sharing);
-    options.smooth_positions = !no_smoothing;
-    return options.Validate();
-  };
+  const auto validate = [&] { return reconstruction.Resolve(); };
   const std::vector<std::string> problems = validate();
   if (!problems.empty()) {
     for (const std::string& problem : args.NameOptions(problems, validate)) {
@@ -197,6 +130,11 @@ int RunReconstructCommand(int argc, char** argv) {
     }
     return kExitUsage;
   }
+  const ReconstructionOptions& options = reconstruction.run.joint;
+  const std::string& method = reconstruction.method;
+  const std::string& kinetic = reconstruction.kinetic;
+  const bool write_project = project && out_path.empty() && project->project.tracks.empty();
+  if (project && out_path.empty()) out_path = ProjectTracksPath(*project);
   const std::vector<std::string> check_problems = checks.Validate();
   if (!check_problems.empty()) {
     const auto validate_checks = [&] { return checks.Validate(); };
@@ -233,61 +171,42 @@ int RunReconstructCommand(int argc, char** argv) {
     std::cout << "detected " << detected[0].TotalCount() << " left and " << detected[1].TotalCount()
               << " right blobs in " << detector.frames_done() << " frames\n";
   }
-  if (method != "joint") {
-    const DetectionSequence left = video_input ? detected[0] : ReadDetectionsCsv(left_path);
-    const DetectionSequence right = video_input ? detected[1] : ReadDetectionsCsv(right_path);
-    ReconstructionRunOptions run;  // the baselines with their defaults
-    run.method = *ParseReconstructionMethod(method);
-    TrackSet tracks;
-    ReconstructDetections(rig, left, right, run, &tracks);
-    WriteTracksCsv(out_path, tracks);
-    std::cout << "reconstructed " << tracks.size() << " tracks (" << method << ") -> " << out_path
-              << "\n";
-    print_warnings(CheckReconstruction(left, right, tracks, rig, options.epipolar_threshold_px,
-                                       checks));
-    return kExitSuccess;
-  }
   std::unique_ptr<StereoDetectionSource> source;
   if (video_input) {
     source = std::make_unique<DetectionSequenceSource>(detected[0], detected[1]);
   } else {
     source = std::make_unique<DetectionCsvSource>(left_path, right_path);
   }
+  const ReconstructionRunOptions& run = reconstruction.run;
   RunChecker checker(&rig, options.epipolar_threshold_px, checks, source->FrameCount());
   CheckedDetectionSource checked(source.get(), &checker);
-  ReconstructionController controller(rig, options, &checked);
   const bool terminal = isatty(STDERR_FILENO);
+  ProgressCallback report;
   if (progress) {
-    controller.SetProgressCallback([terminal](const ReconstructionProgress& report) {
-      std::cerr << "frame " << report.frame << "  configurations " << report.live_configurations
-                << "  tracks " << report.tracks << (terminal ? "   \r" : "\n");
-    });
+    report = [terminal](const Progress& step) {
+      std::cerr << "frame " << step.done << "  " << step.message << (terminal ? "   \r" : "\n");
+    };
   }
-  RunStatus status = RunStatus::kFailed;
+  ReconstructionStats figures;
   WriteFileAtomically(out_path, [&](std::ostream& out) {
-    CsvWriter csv(out);
-    for (const char* name : {"track_id", "frame", "x", "y", "z", "left_x", "left_y", "right_x",
-                             "right_y", "label", "flags", "left_index", "right_index"}) {
-      csv.Field(name);
-    }
-    csv.EndRow();
-    controller.SetTrackCallback([&csv, &checker](Track&& track) {
-      checker.AddTrack(track);
-      WriteTrackRows(csv, track);
-    });
-    status = controller.Run();
-    // A failed or stopped run leaves no output file behind.
-    if (status == RunStatus::kFailed) {
-      throw Error(controller.error_code(), controller.error_message());
-    }
+    TracksCsvWriter writer(out, out_path);
+    const RunStatus status = ReconstructStream(
+        rig, &checked, run,
+        [&writer, &checker](Track&& track) {
+          checker.AddTrack(track);
+          writer.Write(track);
+        },
+        &figures, report);
+    // A stopped run leaves no output file behind (a failed one throws).
     if (status == RunStatus::kCancelled) throw Error(ErrorCode::kCancelled, "stopped");
   });
   if (progress && terminal) std::cerr << "\n";
-  const ReconstructionStats& figures = controller.stats();
   const double pairings_per_blob =
       2.0 * static_cast<double>(figures.pairings) / std::max<double>(1.0, figures.blobs);
   std::cout << "reconstructed " << figures.tracks << " tracks from " << figures.frames
-            << " frames -> " << out_path << "\n";
+            << " frames";
+  if (run.method != ReconstructionMethod::kJoint) std::cout << " (" << method << ")";
+  std::cout << " -> " << out_path << "\n";
   if (stats) {
     const double frames = std::max<int64_t>(1, figures.frames);
     std::cout << "frames " << figures.frames << "\n"
@@ -309,6 +228,13 @@ int RunReconstructCommand(int argc, char** argv) {
               << "bridges " << figures.bridges << "\n"
               << "interpolated_points " << figures.interpolated_points << "\n"
               << "peak_memory_mib " << PeakResidentMiB() << "\n";
+  }
+  if (write_project) {
+    // The project now names its tracks, so the GUI opens them with it.
+    Project updated = project->project;
+    updated.tracks = out_path;
+    WriteProject(project->path, updated);
+    std::cout << "the project " << project->path << " now names " << out_path << "\n";
   }
   print_warnings(checker.ReconstructionWarnings());
   return kExitSuccess;

@@ -1,5 +1,5 @@
 #include "core/assignment/assignment_problem.h"
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "core/assignment/murty_ranker.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <algorithm>
 #include <functional>

@@ -1,6 +1,6 @@
 #include "core/calibration/board.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>

@@ -1,7 +1,7 @@
 #include "core/calibration/rig_file_storage.h"
 
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <opencv2/core.hpp>
 

@@ -1,10 +1,10 @@
 #include "core/calibration/rig_io.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_file_storage.h"
 #include "core/geometry/projection.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>

@@ -1,11 +1,11 @@
 #include "core/calibration/rig_io.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_file_storage.h"
 #include "core/geometry/epipolar.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/geometry/test_rigs.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 #include "core/calibration/stereo_calibration.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/geometry/epipolar.h"
 #include "core/geometry/triangulation.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
 
 #include <nlohmann/json.hpp>

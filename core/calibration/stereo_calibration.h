@@ -1,8 +1,8 @@
 #pragma once
 
+#include "core/base/progress.h"
 #include "core/calibration/board.h"
 #include "core/geometry/stereo_rig.h"
-#include "core/io/progress.h"
 
 #include <nlohmann/json_fwd.hpp>
 #include <opencv2/core.hpp>

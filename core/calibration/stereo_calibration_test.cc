@@ -1,8 +1,8 @@
 #include "core/calibration/stereo_calibration.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/geometry/triangulation.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
 #include "core/simulation/board_images.h"
 #include "core/simulation/random.h"

@@ -1,6 +1,6 @@
 #include "core/calibration/storage_tree.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>

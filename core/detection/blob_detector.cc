@@ -1,7 +1,7 @@
 #include "core/detection/blob_detector.h"
 
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <opencv2/imgproc.hpp>
 #include <tbb/blocked_range.h>

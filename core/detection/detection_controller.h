@@ -1,9 +1,9 @@
 #pragma once
 
+#include "core/base/error.h"
+#include "core/base/progress.h"
 #include "core/detection/blob_detector.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
-#include "core/io/progress.h"
 #include "core/io/video_source.h"
 
 #include <opencv2/core.hpp>

@@ -1,7 +1,7 @@
 #include "core/detection/synthetic_blobs.h"
 
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "core/evaluation/evaluation.h"
 
 #include "core/assignment/assignment_problem.h"
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 #include "core/tracks/tracks_csv.h"
 
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 #include "core/evaluation/evaluation.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 #include "core/geometry/camera.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>

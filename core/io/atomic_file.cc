@@ -1,6 +1,6 @@
 #include "core/io/atomic_file.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <atomic>
 #include <cerrno>

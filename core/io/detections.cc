@@ -1,8 +1,8 @@
 #include "core/io/detections.h"
 
+#include "core/base/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #include "core/io/video_source.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

@@ -1,6 +1,6 @@
 #include "core/io/video_source.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>

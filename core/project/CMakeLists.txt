@@ -1,7 +1,7 @@
 swarmtrack_core_library(project
   SOURCES options_json.cc project.cc rig_fit.cc
   DEPS swarmtrack_io swarmtrack_calibration swarmtrack_tracks swarmtrack_detection
-       swarmtrack_reconstruction swarmtrack_evaluation nlohmann_json::nlohmann_json)
+       swarmtrack_reconstruction swarmtrack_pipeline nlohmann_json::nlohmann_json)
 
 swarmtrack_add_test(project_test.cc LIBS swarmtrack_project)
 swarmtrack_add_test(project_kill_test.cc LIBS swarmtrack_project)

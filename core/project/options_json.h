@@ -1,8 +1,8 @@
 #pragma once
 
+#include "core/base/error.h"
 #include "core/detection/blob_detector.h"
-#include "core/evaluation/reconstruction_method.h"
-#include "core/io/error.h"
+#include "core/pipeline/reconstruction_run.h"
 #include "core/reconstruction/reconstruction_options.h"
 
 #include <nlohmann/json.hpp>

@@ -1,8 +1,8 @@
 #include "core/project/project.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/io/atomic_file.h"
-#include "core/io/error.h"
 #include "core/project/options_json.h"
 #include "core/project/rig_fit.h"
 #include "core/tracks/tracks_csv.h"

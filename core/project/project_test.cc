@@ -1,8 +1,8 @@
 #include "core/project/project.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/geometry/protocol_rig.h"
-#include "core/io/error.h"
 #include "core/project/options_json.h"
 #include "core/tracks/tracks_csv.h"
 

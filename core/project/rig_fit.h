@@ -1,7 +1,7 @@
 #pragma once
 
+#include "core/base/error.h"
 #include "core/geometry/stereo_rig.h"
-#include "core/io/error.h"
 #include "core/io/video_source.h"
 
 #include <opencv2/core.hpp>

@@ -1,7 +1,7 @@
 #include "core/reconstruction/joint_optimizer.h"
 
 #include "core/assignment/assignment_problem.h"
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "core/reconstruction/pairing_index.h"
 
 #include <tbb/parallel_for.h>

@@ -1,6 +1,6 @@
 #include "core/reconstruction/local_refiner.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "core/reconstruction/pairing_index.h"
 
 #include <algorithm>

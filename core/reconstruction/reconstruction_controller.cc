@@ -1,7 +1,7 @@
 #include "core/reconstruction/reconstruction_controller.h"
 
+#include "core/base/error.h"
 #include "core/geometry/triangulation.h"
-#include "core/io/error.h"
 #include "core/reconstruction/cost_terms.h"
 #include "core/reconstruction/joint_optimizer.h"
 #include "core/reconstruction/local_refiner.h"

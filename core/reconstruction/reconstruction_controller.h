@@ -1,8 +1,8 @@
 #pragma once
 
+#include "core/base/error.h"
+#include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
-#include "core/io/error.h"
-#include "core/io/progress.h"
 #include "core/reconstruction/frame_pairings.h"
 #include "core/reconstruction/reconstruction_options.h"
 #include "core/reconstruction/stereo_detection_source.h"

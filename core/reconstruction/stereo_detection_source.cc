@@ -1,7 +1,7 @@
 #include "core/reconstruction/stereo_detection_source.h"
 
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <algorithm>
 #include <optional>

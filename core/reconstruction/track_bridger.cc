@@ -1,7 +1,7 @@
 #include "core/reconstruction/track_bridger.h"
 
+#include "core/base/error.h"
 #include "core/geometry/camera.h"
-#include "core/io/error.h"
 
 #include <limits>
 #include <utility>

@@ -1,6 +1,6 @@
 #include "core/simulation/board_images.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "core/simulation/random.h"
 
 #include <Eigen/Geometry>

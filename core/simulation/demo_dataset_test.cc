@@ -1,6 +1,6 @@
 #include "core/simulation/demo_dataset.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <gtest/gtest.h>
 

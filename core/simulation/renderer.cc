@@ -1,6 +1,6 @@
 #include "core/simulation/renderer.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "core/simulation/random.h"
 
 #include <algorithm>

@@ -1,9 +1,9 @@
 #include "core/simulation/simulation_folder.h"
 
+#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/io/atomic_file.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
 #include "core/simulation/renderer.h"
 #include "core/tracks/tracks_csv.h"
 

@@ -1,7 +1,7 @@
 #include "core/simulation/simulator.h"
 
+#include "core/base/error.h"
 #include "core/geometry/protocol_rig.h"
-#include "core/io/error.h"
 #include "core/simulation/random.h"
 
 #include <algorithm>

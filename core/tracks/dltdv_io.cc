@@ -1,10 +1,10 @@
 #include "core/tracks/dltdv_io.h"
 
+#include "core/base/error.h"
 #include "core/geometry/triangulation.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "core/tracks/range_rerun.h"
 
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 #include "core/tracks/track_edits.h"
 
 #include <algorithm>

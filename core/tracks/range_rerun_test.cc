@@ -1,7 +1,7 @@
 #include "core/tracks/range_rerun.h"
 
+#include "core/base/error.h"
 #include "core/geometry/protocol_rig.h"
-#include "core/io/error.h"
 #include "core/tracks/reprojection_error.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #include "core/tracks/review_queue.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 
+#include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
-#include "core/io/progress.h"
 #include "core/tracks/track_set.h"
 
 #include <Eigen/Core>

@@ -1,8 +1,8 @@
 #include "core/tracks/track_edits.h"
 
+#include "core/base/error.h"
 #include "core/geometry/epipolar.h"
 #include "core/geometry/triangulation.h"
-#include "core/io/error.h"
 
 #include <algorithm>
 #include <cmath>

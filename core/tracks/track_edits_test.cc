@@ -1,8 +1,8 @@
 #include "core/tracks/track_edits.h"
 
+#include "core/base/error.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/geometry/test_rigs.h"
-#include "core/io/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "core/tracks/track_export.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "core/tracks/dltdv_io.h"
 #include "core/tracks/tracks_csv.h"
 

@@ -1,8 +1,8 @@
 #include "core/tracks/track_export.h"
 
+#include "core/base/error.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 #include "core/tracks/dltdv_io.h"
 #include "core/tracks/tracks_csv.h"
 

@@ -1,7 +1,7 @@
 #include "core/tracks/track_selection.h"
 
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <string_view>
 

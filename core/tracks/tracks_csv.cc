@@ -1,9 +1,9 @@
 #include "core/tracks/tracks_csv.h"
 
+#include "core/base/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
 
 #include <cmath>
 #include <limits>
@@ -196,38 +196,43 @@ void CheckWritableGroup(const std::string& path, const Track& track, const Track
   }
 }
 
+// What the reader would reject in one track (its own invariants included).
+void CheckWritableTrack(const std::string& path, const Track& track) {
+  const std::vector<std::string> problems = track.CheckInvariants();
+  if (!problems.empty()) throw Error(ErrorCode::kInvalidArgument, problems.front(), {path, 0, ""});
+  if (track.empty()) {
+    throw Error(ErrorCode::kInvalidArgument,
+                "track " + std::to_string(track.id) + " has no points; the CSV cannot hold it",
+                {path, 0, ""});
+  }
+  for (const TrackPoint& point : track.points) {
+    const std::string where =
+        "track " + std::to_string(track.id) + " frame " + std::to_string(point.frame) + ": ";
+    CheckWritableGroup(path, track, point, point.position, "the 3D position");
+    CheckWritableGroup(path, track, point, point.left, "the left image position");
+    CheckWritableGroup(path, track, point, point.right, "the right image position");
+    if (point.frame > kMaxFrameIndex) {
+      throw Error(ErrorCode::kInvalidArgument, where + "frame too large", {path, 0, ""});
+    }
+    if (!point.HasPosition() && !point.HasLeft() && !point.HasRight()) {
+      throw Error(ErrorCode::kInvalidArgument, where + "the point has no position at all",
+                  {path, 0, ""});
+    }
+    if ((point.left_index >= 0 && !point.HasLeft()) ||
+        (point.right_index >= 0 && !point.HasRight())) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  where + "a detection index is set without its image position", {path, 0, ""});
+    }
+    if ((point.flags & ~kKnownFlags) != 0) {
+      throw Error(ErrorCode::kInvalidArgument, where + "unknown flag bits", {path, 0, ""});
+    }
+  }
+}
+
 void CheckWritable(const std::string& path, const TrackSet& tracks) {
   const std::vector<std::string> problems = tracks.CheckInvariants();
   if (!problems.empty()) throw Error(ErrorCode::kInvalidArgument, problems.front(), {path, 0, ""});
-  for (const Track& track : tracks.tracks()) {
-    if (track.empty()) {
-      throw Error(ErrorCode::kInvalidArgument,
-                  "track " + std::to_string(track.id) + " has no points; the CSV cannot hold it",
-                  {path, 0, ""});
-    }
-    for (const TrackPoint& point : track.points) {
-      const std::string where =
-          "track " + std::to_string(track.id) + " frame " + std::to_string(point.frame) + ": ";
-      CheckWritableGroup(path, track, point, point.position, "the 3D position");
-      CheckWritableGroup(path, track, point, point.left, "the left image position");
-      CheckWritableGroup(path, track, point, point.right, "the right image position");
-      if (point.frame > kMaxFrameIndex) {
-        throw Error(ErrorCode::kInvalidArgument, where + "frame too large", {path, 0, ""});
-      }
-      if (!point.HasPosition() && !point.HasLeft() && !point.HasRight()) {
-        throw Error(ErrorCode::kInvalidArgument, where + "the point has no position at all",
-                    {path, 0, ""});
-      }
-      if ((point.left_index >= 0 && !point.HasLeft()) ||
-          (point.right_index >= 0 && !point.HasRight())) {
-        throw Error(ErrorCode::kInvalidArgument,
-                    where + "a detection index is set without its image position", {path, 0, ""});
-      }
-      if ((point.flags & ~kKnownFlags) != 0) {
-        throw Error(ErrorCode::kInvalidArgument, where + "unknown flag bits", {path, 0, ""});
-      }
-    }
-  }
+  for (const Track& track : tracks.tracks()) CheckWritableTrack(path, track);
 }
 
 template <int N>
@@ -251,27 +256,49 @@ void WriteIndex(CsvWriter& csv, int index) {
 
 }  // namespace
 
+TracksCsvWriter::TracksCsvWriter(std::ostream& out, std::string path)
+    : csv_(std::make_unique<CsvWriter>(out)), path_(std::move(path)) {
+  for (const char* name : {"track_id", "frame", "x", "y", "z", "left_x", "left_y", "right_x",
+                           "right_y", "label", "flags", "left_index", "right_index"}) {
+    csv_->Field(name);
+  }
+  csv_->EndRow();
+}
+
+TracksCsvWriter::~TracksCsvWriter() = default;
+
+void TracksCsvWriter::Write(const Track& track) {
+  CheckWritableTrack(path_, track);
+  if (tracks_ > 0 && track.id <= last_id_) {
+    throw Error(ErrorCode::kInvalidArgument,
+                "track " + std::to_string(track.id) + " comes after track " +
+                    std::to_string(last_id_) + ": the CSV holds tracks in increasing id order",
+                {path_, 0, ""});
+  }
+  WriteRows(track);
+}
+
+void TracksCsvWriter::WriteRows(const Track& track) {
+  CsvWriter& csv = *csv_;
+  for (const TrackPoint& point : track.points) {
+    csv.Field(track.id).Field(point.frame);
+    WriteGroup(csv, point.position);
+    WriteGroup(csv, point.left);
+    WriteGroup(csv, point.right);
+    csv.Field(track.label).Field(FormatPointFlags(point.flags));
+    WriteIndex(csv, point.left_index);
+    WriteIndex(csv, point.right_index);
+    csv.EndRow();
+  }
+  last_id_ = track.id;
+  ++tracks_;
+}
+
 void WriteTracksCsv(const std::string& path, const TrackSet& tracks) {
   CheckWritable(path, tracks);
   WriteFileAtomically(path, [&](std::ostream& out) {
-    CsvWriter csv(out);
-    for (const char* name : {"track_id", "frame", "x", "y", "z", "left_x", "left_y", "right_x",
-                             "right_y", "label", "flags", "left_index", "right_index"}) {
-      csv.Field(name);
-    }
-    csv.EndRow();
-    for (const Track& track : tracks.tracks()) {
-      for (const TrackPoint& point : track.points) {
-        csv.Field(track.id).Field(point.frame);
-        WriteGroup(csv, point.position);
-        WriteGroup(csv, point.left);
-        WriteGroup(csv, point.right);
-        csv.Field(track.label).Field(FormatPointFlags(point.flags));
-        WriteIndex(csv, point.left_index);
-        WriteIndex(csv, point.right_index);
-        csv.EndRow();
-      }
-    }
+    TracksCsvWriter writer(out, path);
+    for (const Track& track : tracks.tracks()) writer.WriteRows(track);
   });
 }
 

@@ -2,6 +2,8 @@
 
 #include "core/tracks/track_set.h"
 
+#include <iosfwd>
+#include <memory>
 #include <string>
 
 namespace swarmtrack {
@@ -27,5 +29,34 @@ TrackSet ReadTracksCsv(const std::string& path);
 // invariants, partly NaN or infinite coordinates, points without any
 // position, unknown flag bits) and Error(kIo) when writing fails.
 void WriteTracksCsv(const std::string& path, const TrackSet& tracks);
+
+class CsvWriter;
+
+// The same file, one track at a time, as a reconstruction finishes them, so
+// the output never has to fit in memory. The header goes out at once. For an
+// atomic file, write to the stream of WriteFileAtomically (core/io/atomic_file.h).
+class TracksCsvWriter {
+ public:
+  // `path` only names the file in errors.
+  TracksCsvWriter(std::ostream& out, std::string path);
+  ~TracksCsvWriter();
+  TracksCsvWriter(const TracksCsvWriter&) = delete;
+  TracksCsvWriter& operator=(const TracksCsvWriter&) = delete;
+
+  // Appends the track's rows. Throws Error(kInvalidArgument) as WriteTracksCsv
+  // does for a track the reader would reject, and for an id that is not
+  // greater than the previous track's.
+  void Write(const Track& track);
+  int64_t tracks_written() const { return tracks_; }
+
+ private:
+  friend void WriteTracksCsv(const std::string& path, const TrackSet& tracks);
+  void WriteRows(const Track& track);  // no checks: the caller made them
+
+  std::unique_ptr<CsvWriter> csv_;
+  std::string path_;
+  TrackId last_id_ = 0;
+  int64_t tracks_ = 0;
+};
 
 }  // namespace swarmtrack

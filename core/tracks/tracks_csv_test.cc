@@ -1,6 +1,6 @@
 #include "core/tracks/tracks_csv.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 
 #include <gtest/gtest.h>
 
@@ -90,6 +90,47 @@ TEST(TracksCsv, RoundTripIsExactAndStable) {
   const std::string again = TempPath("again.csv");
   WriteTracksCsv(again, read);
   EXPECT_EQ(ReadText(path), ReadText(again));
+}
+
+TEST(TracksCsv, StreamingWriterWritesTheSameBytes) {
+  const TrackSet set = MakeVariedSet();
+  const std::string whole = TempPath("whole.csv");
+  WriteTracksCsv(whole, set);
+  std::ostringstream streamed;
+  TracksCsvWriter writer(streamed, "streamed.csv");
+  for (const Track& track : set.tracks()) writer.Write(track);
+  EXPECT_EQ(writer.tracks_written(), 3);
+  EXPECT_EQ(streamed.str(), ReadText(whole));
+}
+
+TEST(TracksCsv, StreamingWriterRefusesOrderAndBadTracks) {
+  const TrackSet set = MakeVariedSet();
+  std::ostringstream out;
+  TracksCsvWriter writer(out, "out.csv");
+  writer.Write(*set.Find(12));
+  try {
+    writer.Write(*set.Find(7));  // id 7 after 12: the reader would refuse the file
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(std::string(error.what()).find("increasing id order"), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("out.csv"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(writer.Write(*set.Find(12)), Error);  // the same id again
+  Track empty;
+  empty.id = 20;
+  EXPECT_THROW(writer.Write(empty), Error);
+  Track no_position;
+  no_position.id = 21;
+  no_position.points.push_back(TrackPoint());
+  no_position.points.back().frame = 3;
+  EXPECT_THROW(writer.Write(no_position), Error);
+  writer.Write(*set.Find(13));  // refusals write nothing: the file stays readable
+  const std::string path = TempPath("after_refusals.csv");
+  std::ofstream(path, std::ios::binary) << out.str();
+  const TrackSet read = ReadTracksCsv(path);
+  EXPECT_EQ(read.size(), 2u);
 }
 
 TEST(TracksCsv, WritesTheDocumentedColumns) {

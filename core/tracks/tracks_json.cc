@@ -1,8 +1,8 @@
 #include "core/tracks/tracks_json.h"
 
+#include "core/base/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The Document, its undo command and the track table model, without GL.
 #include "widgets/document.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "tests/gui/gui_fixture.h"
 #include "widgets/background_task.h"
 #include "widgets/point_grid.h"

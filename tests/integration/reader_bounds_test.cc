@@ -1,12 +1,12 @@
 // Every reader of outside data, fed 1 MB of random bytes and a valid file of
 // about 1 MB cut at 50 random places, returns or refuses with a located
 // Error within a second (issue 23: no file can hang SwarmTrack).
+#include "core/base/error.h"
 #include "core/calibration/rig_file_storage.h"
 #include "core/calibration/rig_io.h"
 #include "core/geometry/test_rigs.h"
 #include "core/io/csv.h"
 #include "core/io/detections.h"
-#include "core/io/error.h"
 #include "core/project/project.h"
 #include "core/tracks/dltdv_io.h"
 #include "core/tracks/tracks_csv.h"

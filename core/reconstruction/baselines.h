@@ -1,9 +1,9 @@
 #pragma once
 
-#include "core/evaluation/baseline_goa.h"
+#include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
-#include "core/io/progress.h"
+#include "core/reconstruction/baseline_goa.h"
 #include "core/tracks/track_set.h"
 
 #include <string>

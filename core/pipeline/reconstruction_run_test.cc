@@ -1,6 +1,6 @@
-#include "core/evaluation/reconstruction_method.h"
+#include "core/pipeline/reconstruction_run.h"
 
-#include "core/io/error.h"
+#include "core/base/error.h"
 #include "core/simulation/simulator.h"
 
 #include <gtest/gtest.h>
@@ -57,6 +57,59 @@ TEST(ReconstructionMethod, BaselinesRun) {
     EXPECT_EQ(ReconstructDetections(s.rig, s.left, s.right, options, &tracks), RunStatus::kSuccess);
     EXPECT_FALSE(tracks.empty()) << ReconstructionMethodName(method);
   }
+}
+
+// The streamed run gives the tracks of the in-memory one, for every method,
+// and the figures of the run.
+TEST(ReconstructionMethod, StreamGivesTheSameTracksAsInMemory) {
+  const SimulationResult& s = Scenario();
+  for (ReconstructionMethod method : {ReconstructionMethod::kJoint, ReconstructionMethod::kRt,
+                                      ReconstructionMethod::kTr, ReconstructionMethod::kTrs}) {
+    ReconstructionRunOptions options;
+    options.method = method;
+    TrackSet in_memory;
+    ASSERT_EQ(ReconstructDetections(s.rig, s.left, s.right, options, &in_memory),
+              RunStatus::kSuccess);
+    DetectionSequenceSource source(s.left, s.right);
+    TrackSet streamed;
+    TrackId last = -1;
+    bool increasing = true;
+    ReconstructionStats stats;
+    ASSERT_EQ(ReconstructStream(s.rig, &source, options,
+                                [&](Track&& track) {
+                                  increasing = increasing && track.id > last;
+                                  last = track.id;
+                                  streamed.Add(std::move(track));
+                                },
+                                &stats),
+              RunStatus::kSuccess);
+    EXPECT_EQ(streamed, in_memory) << ReconstructionMethodName(method);
+    EXPECT_TRUE(increasing) << ReconstructionMethodName(method);
+    EXPECT_EQ(stats.frames, 25) << ReconstructionMethodName(method);
+    EXPECT_EQ(stats.tracks, static_cast<int64_t>(in_memory.size()))
+        << ReconstructionMethodName(method);
+    EXPECT_EQ(stats.blobs, s.left.TotalCount() + s.right.TotalCount());
+  }
+}
+
+TEST(ReconstructionMethod, StreamStopsAndRefusesWhatIsInvalid) {
+  const SimulationResult& s = Scenario();
+  StopToken stop;
+  stop.RequestStop();
+  int sunk = 0;
+  for (ReconstructionMethod method : {ReconstructionMethod::kJoint, ReconstructionMethod::kTrs}) {
+    ReconstructionRunOptions options;
+    options.method = method;
+    DetectionSequenceSource source(s.left, s.right);
+    EXPECT_EQ(ReconstructStream(s.rig, &source, options, [&](Track&&) { ++sunk; }, nullptr, {},
+                                stop),
+              RunStatus::kCancelled);
+  }
+  EXPECT_EQ(sunk, 0);
+  ReconstructionRunOptions options;
+  options.joint.num_configurations = 0;
+  DetectionSequenceSource source(s.left, s.right);
+  EXPECT_THROW(ReconstructStream(s.rig, &source, options, [](Track&&) {}), Error);
 }
 
 TEST(ReconstructionMethod, StopKeepsTheTracksAndReturnsCancelled) {

@@ -1,10 +1,10 @@
 #include "core/assignment/assignment_problem.h"
-#include "core/evaluation/baseline_stereo.h"
-#include "core/evaluation/baselines.h"
+#include "core/base/error.h"
 #include "core/geometry/epipolar.h"
 #include "core/geometry/triangulation.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
+#include "core/reconstruction/baseline_stereo.h"
+#include "core/reconstruction/baselines.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "core/evaluation/baseline_stereo.h"
+#include "core/reconstruction/baseline_stereo.h"
 
 #include "core/assignment/assignment_problem.h"
+#include "core/base/error.h"
 #include "core/geometry/epipolar.h"
 #include "core/geometry/triangulation.h"
-#include "core/io/error.h"
 
 #include <algorithm>
 

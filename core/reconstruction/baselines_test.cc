@@ -1,7 +1,7 @@
-#include "core/evaluation/baselines.h"
+#include "core/reconstruction/baselines.h"
 
+#include "core/base/error.h"
 #include "core/evaluation/evaluation.h"
-#include "core/io/error.h"
 #include "core/simulation/simulator.h"
 
 #include <gtest/gtest.h>

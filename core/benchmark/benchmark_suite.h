@@ -1,7 +1,7 @@
 #pragma once
 
+#include "core/base/progress.h"
 #include "core/evaluation/evaluation.h"
-#include "core/io/progress.h"
 #include "core/reconstruction/reconstruction_options.h"
 #include "core/simulation/simulator.h"
 

@@ -1,7 +1,7 @@
-#include "core/evaluation/benchmark_suite.h"
+#include "core/benchmark/benchmark_suite.h"
 
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <gtest/gtest.h>
 

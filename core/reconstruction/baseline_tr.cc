@@ -1,7 +1,7 @@
-#include "core/evaluation/baseline_stereo.h"
-#include "core/evaluation/baselines.h"
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
+#include "core/reconstruction/baseline_stereo.h"
+#include "core/reconstruction/baselines.h"
 
 #include <cmath>
 

@@ -1,12 +1,12 @@
-#include "core/evaluation/benchmark_suite.h"
+#include "core/benchmark/benchmark_suite.h"
 
-#include "core/evaluation/baselines.h"
+#include "core/base/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 #include "core/io/process_memory.h"
+#include "core/pipeline/reconstruction_run.h"
+#include "core/reconstruction/baselines.h"
 #include "core/reconstruction/stereo_detection_source.h"
-#include "core/reconstruction/reconstruction_controller.h"
 #include "core/tracks/tracks_csv.h"
 
 #include <nlohmann/json.hpp>
@@ -52,58 +52,6 @@ std::string FormatValue(double value) {
   return text.str();
 }
 
-// The tracks CSV of formats.md, one track at a time, as it finishes.
-class StreamingTracksCsv {
- public:
-  explicit StreamingTracksCsv(const std::string& path) : out_(path), csv_(out_) {
-    if (!out_) throw Error(ErrorCode::kIo, "cannot write " + path);
-    for (const char* name : {"track_id", "frame", "x", "y", "z", "left_x", "left_y", "right_x",
-                             "right_y", "label", "flags", "left_index", "right_index"}) {
-      csv_.Field(name);
-    }
-    csv_.EndRow();
-  }
-
-  void Write(const Track& track) {
-    for (const TrackPoint& point : track.points) {
-      csv_.Field(track.id).Field(point.frame);
-      Group(point.position.data(), 3);
-      Group(point.left.data(), 2);
-      Group(point.right.data(), 2);
-      csv_.Field(track.label).Field(FormatPointFlags(point.flags));
-      Index(point.left_index);
-      Index(point.right_index);
-      csv_.EndRow();
-    }
-  }
-
-  void Close() {
-    out_.close();
-    if (!out_) throw Error(ErrorCode::kIo, "writing the temporary tracks file failed");
-  }
-
- private:
-  void Group(const double* values, int count) {
-    for (int i = 0; i < count; ++i) {
-      if (std::isnan(values[i])) {
-        csv_.EmptyField();
-      } else {
-        csv_.Field(values[i]);
-      }
-    }
-  }
-  void Index(int index) {
-    if (index < 0) {
-      csv_.EmptyField();
-    } else {
-      csv_.Field(index);
-    }
-  }
-
-  std::ofstream out_;
-  CsvWriter csv_;
-};
-
 std::string TemporaryTracksPath() {
   static std::atomic<int> counter{0};
   return (std::filesystem::temp_directory_path() /
@@ -112,50 +60,50 @@ std::string TemporaryTracksPath() {
       .string();
 }
 
-// Joint reconstruction; tracks stream to a file and are read back afterwards.
-TrackSet RunJoint(const SimulationResult& simulation, ReconstructionOptions options,
-                  KineticModel model, const StopToken& stop, BenchmarkRecord* record) {
-  options.kinetic_model = model;
+// The pipeline's options for one run: the joint method with the run's
+// kinetic model, or a baseline with its displacement gates scaled with the
+// speed (baselines.h).
+ReconstructionRunOptions RunOptions(const BenchmarkRun& run, const BenchmarkOptions& options) {
+  ReconstructionRunOptions result;
+  const std::optional<ReconstructionMethod> method = ParseReconstructionMethod(run.method);
+  if (!method) throw Error(ErrorCode::kInvalidArgument, "unknown method '" + run.method + "'");
+  result.method = *method;
+  result.joint = options.reconstruction;
+  if (run.kinetic_model) result.joint.kinetic_model = *run.kinetic_model;
+  const double scale = run.scenario.speed / kBaselineReferenceSpeed;
+  result.rt.tracker.max_displacement *= scale;
+  result.tr.tracker.max_displacement *= scale;
+  result.trs.search_radius_px *= scale;
+  result.trs.stitch_gate *= scale;
+  result.trs.stitch_gate_per_frame *= scale;
+  return result;
+}
+
+// Reconstructs as `swarmtrack reconstruct` does: tracks stream to a file, so
+// the memory figures do not grow with the output, and are read back to score.
+TrackSet Reconstruct(const SimulationResult& simulation, const ReconstructionRunOptions& options,
+                     const StopToken& stop, BenchmarkRecord* record) {
   const std::string path = TemporaryTracksPath();
   struct Remove {
     std::string path;
     ~Remove() { std::remove(path.c_str()); }
   } remove{path};
-  StreamingTracksCsv writer(path);
-  DetectionSequenceSource source(simulation.left, simulation.right);
-  ReconstructionController controller(simulation.rig, options, &source);
-  controller.SetStopToken(stop);
-  controller.SetTrackCallback([&writer](Track&& track) { writer.Write(track); });
-  record->status = controller.Run();
-  writer.Close();
-  record->frames = controller.stats().frames;
-  record->seconds = controller.stats().seconds;
-  if (record->status == RunStatus::kFailed) {
-    throw Error(ErrorCode::kInternal, controller.error_message());
+  ReconstructionStats stats;
+  {
+    std::ofstream out(path);
+    if (!out) throw Error(ErrorCode::kIo, "cannot write " + path);
+    TracksCsvWriter writer(out, path);
+    DetectionSequenceSource source(simulation.left, simulation.right);
+    record->status = ReconstructStream(
+        simulation.rig, &source, options, [&writer](Track&& track) { writer.Write(track); },
+        &stats, {}, stop);
+    out.close();
+    if (!out) throw Error(ErrorCode::kIo, "writing the temporary tracks file failed");
   }
+  record->frames = stats.frames;
+  record->seconds = stats.seconds;
   if (record->status == RunStatus::kCancelled) return TrackSet();
   return ReadTracksCsv(path);
-}
-
-TrackSet RunBaseline(const std::string& method, const SimulationResult& simulation, double speed,
-                     const StopToken& stop) {
-  // baselines.h: scale the displacement gates with the speed.
-  const double scale = speed / kBaselineReferenceSpeed;
-  if (method == "rt") {
-    RtOptions options;
-    options.tracker.max_displacement *= scale;
-    return ReconstructRt(simulation.left, simulation.right, simulation.rig, options, stop);
-  }
-  if (method == "tr") {
-    TrOptions options;
-    options.tracker.max_displacement *= scale;
-    return ReconstructTr(simulation.left, simulation.right, simulation.rig, options, stop);
-  }
-  TrsOptions options;
-  options.search_radius_px *= scale;
-  options.stitch_gate *= scale;
-  options.stitch_gate_per_frame *= scale;
-  return ReconstructTrs(simulation.left, simulation.right, simulation.rig, options, stop);
 }
 
 nlohmann::json RecordToJson(const BenchmarkRecord& record) {
@@ -363,17 +311,7 @@ BenchmarkRecord RunBenchmarkRun(const BenchmarkRun& run, const BenchmarkOptions&
   try {
     const SimulationResult simulation = Simulate(run.scenario);
     const double resident_at_start = RestartPeakResidentMiB();
-    TrackSet tracks;
-    if (run.method == "joint") {
-      tracks = RunJoint(simulation, options.reconstruction, *run.kinetic_model, stop, &record);
-    } else {
-      const auto start = std::chrono::steady_clock::now();
-      tracks = RunBaseline(run.method, simulation, run.scenario.speed, stop);
-      record.seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      record.frames = static_cast<int64_t>(simulation.left.frames.size());
-      record.status = RunStatus::kSuccess;
-    }
+    const TrackSet tracks = Reconstruct(simulation, RunOptions(run, options), stop, &record);
     record.peak_memory_mib = PeakResidentMiB();
     record.reconstruction_memory_mib = std::max(0.0, record.peak_memory_mib - resident_at_start);
     record.frames_per_second = record.frames / std::max(record.seconds, 1e-9);

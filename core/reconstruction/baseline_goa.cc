@@ -1,8 +1,8 @@
-#include "core/evaluation/baseline_goa.h"
+#include "core/reconstruction/baseline_goa.h"
 
 #include "core/assignment/assignment_problem.h"
+#include "core/base/error.h"
 #include "core/io/csv.h"
-#include "core/io/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,12 @@
 #pragma once
 
-#include "core/evaluation/baselines.h"
+#include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
-#include "core/io/progress.h"
+#include "core/reconstruction/baselines.h"
+#include "core/reconstruction/reconstruction_controller.h"
 #include "core/reconstruction/reconstruction_options.h"
+#include "core/reconstruction/stereo_detection_source.h"
 #include "core/tracks/track_set.h"
 
 #include <optional>
@@ -14,7 +16,9 @@
 namespace swarmtrack {
 
 // The paper's joint method or one of the baselines it compares with. The
-// command line and the GUI both reconstruct through ReconstructDetections.
+// command line, the GUI and the benchmark all reconstruct through
+// ReconstructStream (or ReconstructDetections, its in-memory form): this is
+// the one dispatch by method.
 enum class ReconstructionMethod {
   kJoint,  // joint stereo matching and tracking (ReconstructionController)
   kRt,     // reconstruction, then tracking (ReconstructRt)
@@ -56,5 +60,19 @@ RunStatus ReconstructDetections(const StereoRig& rig, const DetectionSequence& l
                                 const ReconstructionRunOptions& options, TrackSet* tracks,
                                 const ProgressCallback& progress = {},
                                 const StopToken& stop = StopToken());
+
+// Reconstructs the frames of `source` and hands every finished track to
+// `sink`, ids increasing. The joint method streams: a track goes out as soon
+// as it is final, so memory does not grow with the recording. The baselines
+// solve the whole recording at once: they read every frame first and hand
+// their tracks over at the end. Progress and stop as ReconstructDetections.
+// *stats (optional) gets the controller's figures; for a baseline only
+// frames, blobs, tracks and the times. Throws as ReconstructDetections; a
+// stopped run returns kCancelled (the sink may have had some tracks).
+RunStatus ReconstructStream(const StereoRig& rig, StereoDetectionSource* source,
+                            const ReconstructionRunOptions& options, const TrackCallback& sink,
+                            ReconstructionStats* stats = nullptr,
+                            const ProgressCallback& progress = {},
+                            const StopToken& stop = StopToken());
 
 }  // namespace swarmtrack

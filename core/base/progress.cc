@@ -1,4 +1,4 @@
-#include "core/io/progress.h"
+#include "core/base/progress.h"
 
 namespace swarmtrack {
 

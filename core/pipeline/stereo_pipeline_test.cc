@@ -1,0 +1,148 @@
+#include "core/pipeline/stereo_pipeline.h"
+
+#include "core/base/error.h"
+#include "core/simulation/renderer.h"
+#include "core/simulation/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace swarmtrack {
+namespace {
+
+SimulationOptions ScenarioOptions() {
+  SimulationOptions options;
+  options.num_objects = 12;
+  options.frames = 20;
+  options.seed = 8;
+  return options;
+}
+
+const SimulationResult& Scenario() {
+  static const SimulationResult result = Simulate(ScenarioOptions());
+  return result;
+}
+
+StereoSource RenderedImages() {
+  const SimulationOptions options = ScenarioOptions();
+  std::vector<cv::Mat> left, right;
+  for (int f = 0; f < options.frames; ++f) {
+    left.push_back(RenderSimulationFrame(Scenario(), options, f, View::kLeft));
+    right.push_back(RenderSimulationFrame(Scenario(), options, f, View::kRight));
+  }
+  return StereoSource(std::make_unique<MemoryFrameSource>("left", left),
+                      std::make_unique<MemoryFrameSource>("right", right));
+}
+
+// The scenario's rig and detections, no images.
+PipelineInput SimulatedDetections() {
+  PipelineInput input;
+  input.rig = &Scenario().rig;
+  input.left = &Scenario().left;
+  input.right = &Scenario().right;
+  return input;
+}
+
+TEST(StereoPipeline, DetectsThenReconstructsAsTheStepsDoAlone) {
+  const SimulationResult& s = Scenario();
+  StereoSource images = RenderedImages();
+  PipelineRequest request;
+  request.detect = true;
+  request.reconstruct = true;
+  PipelineInput input;
+  input.rig = &s.rig;
+  input.images = &images;
+  std::vector<std::string> stages;
+  PipelineResult result;
+  ASSERT_EQ(RunPipeline(request, input, &result,
+                        [&](const Progress& p) {
+                          if (stages.empty() || stages.back() != p.stage) stages.push_back(p.stage);
+                        }),
+            RunStatus::kSuccess);
+  ASSERT_TRUE(result.detected);
+  ASSERT_TRUE(result.reconstructed);
+  EXPECT_EQ(result.left.frames.size(), 20u);
+  EXPECT_GE(result.tracks.size(), 10u);
+  ASSERT_FALSE(stages.empty());
+  EXPECT_EQ(stages.back(), "reconstruct");
+  EXPECT_NE(std::find(stages.begin(), stages.end(), "detect"), stages.end());
+
+  // The same as detecting, then reconstructing those detections alone.
+  StereoSource again = RenderedImages();
+  PipelineResult detected;
+  ASSERT_EQ(DetectStereo(again, request.detection, &detected), RunStatus::kSuccess);
+  TrackSet tracks;
+  ASSERT_EQ(ReconstructDetections(s.rig, detected.left, detected.right, request.reconstruction,
+                                  &tracks),
+            RunStatus::kSuccess);
+  EXPECT_EQ(result.tracks, tracks);
+}
+
+TEST(StereoPipeline, RangeRerunKeepsVerifiedTracksAndTracksOutsideTheRange) {
+  PipelineRequest request;
+  request.reconstruct = true;
+  PipelineInput input = SimulatedDetections();
+  PipelineResult first;
+  ASSERT_EQ(RunPipeline(request, input, &first), RunStatus::kSuccess);
+  EXPECT_FALSE(first.detected);
+  ASSERT_FALSE(first.tracks.empty());
+
+  TrackSet edited = first.tracks;
+  Track verified = edited.tracks().front();
+  for (TrackPoint& point : verified.points) point.flags |= kFlagVerified;
+  edited.Remove(verified.id);
+  edited.Add(verified);
+  input.tracks = &edited;
+  request.range.first = 5;
+  request.range.last = 14;
+  PipelineResult rerun;
+  ASSERT_EQ(RunPipeline(request, input, &rerun), RunStatus::kSuccess);
+  ASSERT_NE(rerun.tracks.Find(verified.id), nullptr);
+  EXPECT_EQ(*rerun.tracks.Find(verified.id), verified);
+  EXPECT_GT(rerun.excluded_detections, 0);
+}
+
+TEST(StereoPipeline, RefusesMissingInputAndInvalidOptions) {
+  const SimulationResult& s = Scenario();
+  PipelineResult result;
+  PipelineInput input;
+  input.left = &s.left;
+  input.right = &s.right;
+  PipelineRequest nothing;
+  EXPECT_FALSE(nothing.Validate().empty());
+  EXPECT_THROW(RunPipeline(nothing, input, &result), Error);
+
+  PipelineRequest reconstruct;
+  reconstruct.reconstruct = true;
+  try {
+    RunPipeline(reconstruct, input, &result);  // no rig
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(std::string(error.what()).find("calibration"), std::string::npos) << error.what();
+  }
+  PipelineRequest detect;
+  detect.detect = true;
+  EXPECT_THROW(RunPipeline(detect, input, &result), Error);  // no images
+  reconstruct.reconstruction.joint.num_configurations = 0;
+  input.rig = &s.rig;
+  EXPECT_THROW(RunPipeline(reconstruct, input, &result), Error);
+}
+
+TEST(StereoPipeline, StopReturnsCancelled) {
+  PipelineRequest request;
+  request.reconstruct = true;
+  PipelineInput input = SimulatedDetections();
+  StopToken stop;
+  stop.RequestStop();
+  PipelineResult result;
+  EXPECT_EQ(RunPipeline(request, input, &result, {}, stop), RunStatus::kCancelled);
+  EXPECT_FALSE(result.reconstructed);
+}
+
+}  // namespace
+}  // namespace swarmtrack
