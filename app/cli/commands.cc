@@ -13,6 +13,7 @@ const std::vector<Command>& Commands() {
       {"evaluate", "score tracks against ground truth (CT, CP, PR, MOTA, IDF1)", &RunEvaluateCommand},
       {"calibrate", "calibrate two cameras from videos or images of a chessboard or circle grid", &RunCalibrateCommand},
       {"check-scale", "check a rig's scale with two points a known distance apart", &RunCheckScaleCommand},
+      {"project", "create a project from the command line, or show one's files and options", &RunProjectCommand},
       {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
       {"reconstruct", "reconstruct 3D trajectories from stereo detections (joint matching and tracking)", &RunReconstructCommand},
       {"export", "export tracks as tracks CSV, DLTdv8 xypts/xyzpts or JSON", &RunExportCommand},

@@ -32,5 +32,6 @@ int RunBenchCommand(int argc, char** argv);
 int RunDemoCommand(int argc, char** argv);
 int RunCalibrateCommand(int argc, char** argv);
 int RunCheckScaleCommand(int argc, char** argv);
+int RunProjectCommand(int argc, char** argv);
 
 }  // namespace swarmtrack::cli

@@ -29,3 +29,5 @@ swarmtrack_add_cli_test(demo_command_test.cc TIMEOUT 300)
 swarmtrack_add_cli_test(fault_injection_test.cc
   LIBS swarmtrack_simulation swarmtrack_calibration swarmtrack_detection swarmtrack_tracks
        swarmtrack_io ${OpenCV_LIBS})
+swarmtrack_add_cli_test(project_command_test.cc
+  LIBS swarmtrack_project swarmtrack_simulation swarmtrack_calibration swarmtrack_tracks swarmtrack_io)
