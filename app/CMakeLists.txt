@@ -6,6 +6,7 @@ list(FILTER SWARMTRACK_CLI_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_library(swarmtrack_cli STATIC ${SWARMTRACK_CLI_SOURCES})
 swarmtrack_set_compile_options(swarmtrack_cli)
 target_link_libraries(swarmtrack_cli PUBLIC SwarmTrack::core)
+swarmtrack_add_test(cli/options_args_test.cc LIBS swarmtrack_cli)
 
 if(SWARMTRACK_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
@@ -27,12 +28,16 @@ if(SWARMTRACK_BUILD_GUI)
     ${PROJECT_SOURCE_DIR}/app/*.cc ${PROJECT_SOURCE_DIR}/app/*.h
     ${PROJECT_SOURCE_DIR}/widgets/*.cc ${PROJECT_SOURCE_DIR}/widgets/*.h)
   list(FILTER SWARMTRACK_TR_SOURCES EXCLUDE REGEX "_test\\.cc$")
+  # The options tables' GUI texts: SWARMTRACK_TR("Options", ...), read as
+  # QT_TRANSLATE_NOOP (core stays Qt-free).
+  list(APPEND SWARMTRACK_TR_SOURCES ${PROJECT_SOURCE_DIR}/core/project/options_json.cc)
+  set(SWARMTRACK_LUPDATE_ALIAS -tr-function-alias QT_TRANSLATE_NOOP+=SWARMTRACK_TR)
   qt_add_translations(swarmtrack_app
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/swarmtrack_de.ts
              ${PROJECT_SOURCE_DIR}/translations/swarmtrack_zh_CN.ts
     SOURCES ${SWARMTRACK_TR_SOURCES}
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
-    LUPDATE_OPTIONS -no-obsolete -locations relative
+    LUPDATE_OPTIONS -no-obsolete -locations relative ${SWARMTRACK_LUPDATE_ALIAS}
     RESOURCE_PREFIX /i18n)
   # English is the source language: its catalogue holds only the plural
   # forms ("%n track(s)" -> "1 track", "2 tracks").
@@ -42,7 +47,7 @@ if(SWARMTRACK_BUILD_GUI)
     TS_FILES ${SWARMTRACK_EN_TS}
     SOURCES ${SWARMTRACK_TR_SOURCES}
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
-    OPTIONS -pluralonly -no-obsolete -locations relative)
+    OPTIONS -pluralonly -no-obsolete -locations relative ${SWARMTRACK_LUPDATE_ALIAS})
   add_custom_command(OUTPUT ${SWARMTRACK_EN_QM}
     COMMAND Qt6::lrelease -silent ${SWARMTRACK_EN_TS} -qm ${SWARMTRACK_EN_QM}
     DEPENDS ${SWARMTRACK_EN_TS} Qt6::lrelease VERBATIM)

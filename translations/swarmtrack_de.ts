@@ -2,6 +2,606 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>Options</name>
+    <message>
+        <location filename="../core/project/options_json.cc" line="+11"/>
+        <source>Objects</source>
+        <translation>Objekte</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Objects are</source>
+        <translation>Objekte sind</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whether the animals look darker than the background (backlit flies) or brighter (birds lit against a dark sky).</source>
+        <translation>Ob die Tiere dunkler als der Hintergrund erscheinen (Fliegen im Gegenlicht) oder heller (beleuchtete Vögel vor dunklem Himmel).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>darker than the background</source>
+        <translation>dunkler als der Hintergrund</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>brighter than the background</source>
+        <translation>heller als der Hintergrund</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Smallest blob (px)</source>
+        <translation>Kleinster Blob (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blobs with fewer pixels are dropped as noise.</source>
+        <translation>Blobs mit weniger Pixeln werden als Rauschen verworfen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Largest blob (px)</source>
+        <translation>Größter Blob (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blobs with more pixels are dropped (shadows, the edge of the tank).</source>
+        <translation>Blobs mit mehr Pixeln werden verworfen (Schatten, der Rand des Beckens).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Opening radius (px)</source>
+        <translation>Öffnungsradius (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Erodes then dilates the foreground by this radius to remove specks and thin bridges between animals; 0 = off.</source>
+        <translation>Erodiert und dilatiert dann den Vordergrund mit diesem Radius, um Sprenkel und dünne Brücken zwischen Tieren zu entfernen; 0 = aus.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Background and threshold</source>
+        <translation>Hintergrund und Schwelle</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Background frames</source>
+        <translation>Hintergrund-Frames</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many frames, spread over the whole recording, make the median background image. More frames remove slow animals better but take longer.</source>
+        <translation>Wie viele über die ganze Aufnahme verteilte Frames das Median-Hintergrundbild bilden. Mehr Frames entfernen langsame Tiere besser, dauern aber länger.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Threshold</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Automatic: a multiple of the image noise, measured per camera. Absolute: a fixed difference from the background in grey levels.</source>
+        <translation>Automatisch: ein Vielfaches des Bildrauschens, pro Kamera gemessen. Absolut: eine feste Differenz zum Hintergrund in Graustufen.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>automatic, from the image noise</source>
+        <translation>automatisch, aus dem Bildrauschen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>absolute, in grey levels</source>
+        <translation>absolut, in Graustufen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Noise factor</source>
+        <translation>Rauschfaktor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The automatic threshold is this many times the noise level. Raise it when noise is detected as animals, lower it when faint animals are missed.</source>
+        <translation>Die automatische Schwelle ist das so Vielfache des Rauschpegels. Erhöhen, wenn Rauschen als Tier erkannt wird; senken, wenn schwache Tiere fehlen.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Absolute threshold (grey levels)</source>
+        <translation>Absolute Schwelle (Graustufen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A pixel is foreground when it differs from the background by at least this much (0..255 for 8-bit images, 0..65535 for 16-bit).</source>
+        <translation>Ein Pixel ist Vordergrund, wenn es sich mindestens um diesen Wert vom Hintergrund unterscheidet (0..255 bei 8-Bit-Bildern, 0..65535 bei 16 Bit).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Touching animals</source>
+        <translation>Sich berührende Tiere</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Mark merged blobs</source>
+        <translation>Verschmolzene Blobs markieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Marks blobs much larger than usual as two or more animals seen as one, so the reconstruction may give them to several tracks.</source>
+        <translation>Markiert Blobs, die viel größer als üblich sind, als zwei oder mehr Tiere, die als eines erscheinen, sodass die Rekonstruktion sie mehreren Spuren zuordnen kann.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Merged when area is x typical</source>
+        <translation>Verschmolzen ab x-facher typischer Fläche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob is marked merged when its area is at least this many times the typical blob area.</source>
+        <translation>Ein Blob gilt als verschmolzen, wenn seine Fläche mindestens das so Vielfache der typischen Blobfläche beträgt.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Typical blob area (px)</source>
+        <translation>Typische Blobfläche (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The area of one animal&apos;s blob; 0 = the median of all blobs of the camera.</source>
+        <translation>Die Fläche des Blobs eines Tieres; 0 = der Median aller Blobs der Kamera.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Frames</source>
+        <translation>Frames</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>First frame</source>
+        <translation>Erster Frame</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first frame to detect in, counted from 0.</source>
+        <translation>Der erste Frame, in dem detektiert wird, gezählt ab 0.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Last frame</source>
+        <translation>Letzter Frame</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The last frame to detect in, included; -1 = the end of the recording.</source>
+        <translation>Der letzte Frame, in dem detektiert wird (einschließlich); -1 = das Ende der Aufnahme.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Unreadable frames</source>
+        <translation>Unlesbare Frames</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What a frame that cannot be read (a corrupt image, a video that ends early) does: stop the run with an error naming the file and the frame, or skip it (no detections in that camera&apos;s frame) and list it when the run ends.</source>
+        <translation>Was mit einem Frame geschieht, der nicht gelesen werden kann (ein beschädigtes Bild, ein Video, das zu früh endet): den Lauf mit einem Fehler anhalten, der die Datei und den Frame nennt, oder ihn überspringen (keine Detektionen im Frame dieser Kamera) und am Ende des Laufs auflisten.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>stop with an error</source>
+        <translation>mit einem Fehler anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>skip with a warning</source>
+        <translation>mit einer Warnung überspringen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+302"/>
+        <location line="+8"/>
+        <source>Method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joint: the paper&apos;s method, which matches the two cameras and tracks in one step. The others are the baselines it is compared with, with their default settings: RT matches then tracks in 3D, TR tracks in each image then matches the tracks, TRS also cuts ambiguous 2D tracks and stitches the 3D pieces.</source>
+        <translation>Gemeinsam: die Methode der Veröffentlichung, die die beiden Kameras in einem Schritt zuordnet und verfolgt. Die anderen sind die Vergleichsverfahren mit ihren Standardeinstellungen: RT ordnet zu und verfolgt dann in 3D, TR verfolgt in jedem Bild und ordnet dann die Spuren zu, TRS schneidet zusätzlich mehrdeutige 2D-Spuren und fügt die 3D-Stücke zusammen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>joint matching and tracking</source>
+        <translation>gemeinsames Zuordnen und Verfolgen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RT: reconstruct, then track</source>
+        <translation>RT: rekonstruieren, dann verfolgen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TR: track, then reconstruct</source>
+        <translation>TR: verfolgen, dann rekonstruieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TRS: track, reconstruct, stitch</source>
+        <translation>TRS: verfolgen, rekonstruieren, zusammenfügen</translation>
+    </message>
+    <message>
+        <location line="-314"/>
+        <source>Motion model</source>
+        <translation>Bewegungsmodell</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How an animal&apos;s next position is predicted. Smooth motion suits flying animals that keep their speed; nearest neighbour suits erratic motion. The image-plane models work when the calibration holds only the fundamental matrix.</source>
+        <translation>Wie die nächste Position eines Tieres vorhergesagt wird. Glatte Bewegung passt zu fliegenden Tieren, die ihre Geschwindigkeit halten; nächster Nachbar passt zu sprunghafter Bewegung. Die Bildebenen-Modelle funktionieren, wenn die Kalibrierung nur die Fundamentalmatrix enthält.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>smooth motion, 3D (SM)</source>
+        <translation>glatte Bewegung, 3D (SM)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nearest neighbour, 3D (NN)</source>
+        <translation>nächster Nachbar, 3D (NN)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>smooth motion, image planes (IMSM)</source>
+        <translation>glatte Bewegung, Bildebenen (IMSM)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nearest neighbour, image planes (IMNN)</source>
+        <translation>nächster Nachbar, Bildebenen (IMNN)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gates</source>
+        <translation>Schranken</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Epipolar gate (px)</source>
+        <translation>Epipolarschranke (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far (in pixels) a blob may lie from the epipolar line of a blob in the other camera and still be paired with it (eps_e). Raise it for a less accurate calibration.</source>
+        <translation>Wie weit (in Pixeln) ein Blob von der Epipolarlinie eines Blobs der anderen Kamera entfernt sein darf, um noch mit ihm gepaart zu werden (eps_e). Bei ungenauerer Kalibrierung erhöhen.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Motion gate</source>
+        <translation>Bewegungsschranke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far an animal may move from its predicted position between two frames (eps_k), in world units (3D models) or pixels (image models). 0 = automatic, from the typical distance between blobs of consecutive frames.</source>
+        <translation>Wie weit sich ein Tier zwischen zwei Frames von seiner vorhergesagten Position entfernen darf (eps_k), in Welteinheiten (3D-Modelle) oder Pixeln (Bildmodelle). 0 = automatisch, aus dem typischen Abstand zwischen Blobs aufeinanderfolgender Frames.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Automatic motion gate ratio</source>
+        <translation>Verhältnis der automatischen Bewegungsschranke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The automatic motion gate is this many times the typical frame-to-frame distance (r_k, above 1).</source>
+        <translation>Die automatische Bewegungsschranke ist das so Vielfache des typischen Abstands von Frame zu Frame (r_k, größer als 1).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Estimation frames</source>
+        <translation>Schätz-Frames</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames read ahead to estimate the motion gate and the number of animals.</source>
+        <translation>Frames, die vorab gelesen werden, um die Bewegungsschranke und die Zahl der Tiere zu schätzen.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Appear/disappear penalty</source>
+        <translation>Strafe für Erscheinen/Verschwinden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The cost of an animal appearing or vanishing, relative to the motion gate (eta / eps_k). Higher values keep tracks alive through short occlusions.</source>
+        <translation>Die Kosten für das Erscheinen oder Verschwinden eines Tieres, relativ zur Bewegungsschranke (eta / eps_k). Höhere Werte halten Spuren über kurze Verdeckungen hinweg aufrecht.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cost weights</source>
+        <translation>Kostengewichte</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Epipolar weight</source>
+        <translation>Epipolargewicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the stereo-matching error in the cost (alpha~).</source>
+        <translation>Gewicht des Stereo-Matching-Fehlers in den Kosten (alpha~).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Unmatched blob weight</source>
+        <translation>Gewicht ungepaarter Blobs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Penalty for a blob left without a partner in the other camera (beta1~).</source>
+        <translation>Strafe für einen Blob ohne Partner in der anderen Kamera (beta1~).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Shared blob weight</source>
+        <translation>Gewicht geteilter Blobs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Penalty for a blob used by more than one animal (beta2~).</source>
+        <translation>Strafe für einen Blob, den mehr als ein Tier nutzt (beta2~).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Motion weight</source>
+        <translation>Bewegungsgewicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the motion prediction error in the cost (gamma~).</source>
+        <translation>Gewicht des Bewegungsvorhersagefehlers in den Kosten (gamma~).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Match cost scale</source>
+        <translation>Skala der Zuordnungskosten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scale of the unmatched and shared blob penalties (phi_c).</source>
+        <translation>Skala der Strafen für ungepaarte und geteilte Blobs (phi_c).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Search</source>
+        <translation>Suche</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Animals (slots)</source>
+        <translation>Tiere (Plätze)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many animals the search follows at most (N). 0 = estimated from the largest number of blobs seen in one image; it grows when needed.</source>
+        <translation>Wie viele Tiere die Suche höchstens verfolgt (N). 0 = geschätzt aus der größten Zahl von Blobs in einem Bild; wächst bei Bedarf.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Slot margin (relative)</source>
+        <translation>Platzreserve (relativ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extra slots on top of the estimate, as a fraction of it.</source>
+        <translation>Zusätzliche Plätze über der Schätzung, als Anteil davon.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Slot margin</source>
+        <translation>Platzreserve</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extra slots on top of the estimate.</source>
+        <translation>Zusätzliche Plätze über der Schätzung.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Assignments per hypothesis</source>
+        <translation>Zuordnungen pro Hypothese</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many ways of continuing each hypothesis are tried per frame (K). More is slower and more thorough.</source>
+        <translation>Wie viele Fortsetzungen jeder Hypothese pro Frame versucht werden (K). Mehr ist langsamer und gründlicher.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Recompositions</source>
+        <translation>Neuzusammensetzungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many ways of starting new tracks from unmatched blobs are tried per assignment (K&apos;).</source>
+        <translation>Wie viele Möglichkeiten, aus ungepaarten Blobs neue Spuren zu beginnen, pro Zuordnung versucht werden (K&apos;).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Hypotheses kept</source>
+        <translation>Behaltene Hypothesen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many competing hypotheses are kept per frame (K~). More is slower and recovers better from mistakes.</source>
+        <translation>Wie viele konkurrierende Hypothesen pro Frame behalten werden (K~). Mehr ist langsamer und erholt sich besser von Fehlern.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Hypotheses at the first frame</source>
+        <translation>Hypothesen im ersten Frame</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many left-right pairings are tried at the first frame.</source>
+        <translation>Wie viele Links-rechts-Paarungen im ersten Frame versucht werden.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Backward start (frames)</source>
+        <translation>Rückwärtsstart (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first frame&apos;s left-right matches are chosen by solving this many frames backwards in time, so that the objects&apos; motion decides them and not only the epipolar lines. 0 = the paper&apos;s start (the best epipolar matches).</source>
+        <translation>Die Links-rechts-Zuordnungen des ersten Frames werden gewählt, indem so viele Frames rückwärts in der Zeit gelöst werden, sodass die Bewegung der Objekte sie bestimmt und nicht nur die Epipolarlinien. 0 = der Start des Artikels (die besten epipolaren Zuordnungen).</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Decision delay (frames)</source>
+        <translation>Entscheidungsverzögerung (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A frame is decided at the latest this many frames later (L); earlier when all hypotheses agree. Longer delays fix more mistakes and use more memory.</source>
+        <translation>Ein Frame wird spätestens so viele Frames später entschieden (L); früher, wenn alle Hypothesen übereinstimmen. Längere Verzögerungen beheben mehr Fehler und brauchen mehr Speicher.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Refinement depth (frames)</source>
+        <translation>Verfeinerungstiefe (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Decided frames revisited for each new frame, to undo local mistakes (swapped blobs, switched identities, ghost tracks). 0 = the paper&apos;s plain search.</source>
+        <translation>Bereits entschiedene Frames, die für jeden neuen Frame erneut geprüft werden, um lokale Fehler rückgängig zu machen (vertauschte Blobs, gewechselte Identitäten, Geisterspuren). 0 = die einfache Suche des Artikels.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Refinement hold (frames)</source>
+        <translation>Verfeinerungspuffer (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames kept after their last revisit before they are written, so that a short ghost track can still be removed whole. Longer uses more memory.</source>
+        <translation>Frames, die nach ihrer letzten Prüfung noch zurückgehalten werden, bevor sie geschrieben werden, damit eine kurze Geisterspur noch ganz entfernt werden kann. Länger braucht mehr Speicher.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Tracks out</source>
+        <translation>Ausgegebene Spuren</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Smooth 3D positions</source>
+        <translation>3D-Positionen glätten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reduces triangulation noise by smoothing each track&apos;s 3D positions as much as its own noise calls for (accurate tracks are left as they are). Image positions stay the blobs&apos;.</source>
+        <translation>Verringert das Triangulationsrauschen, indem die 3D-Positionen jeder Spur so stark geglättet werden, wie ihr eigenes Rauschen es verlangt (genaue Spuren bleiben unverändert). Die Bildpositionen bleiben die der Blobs.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Join gaps up to (frames)</source>
+        <translation>Lücken verbinden bis (Frames)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joins a track that ends with one that starts at most this many frames later when both continue each other&apos;s motion; the missing frames are interpolated and flagged. -1 = never join (joins give more complete tracks, and a wrong join makes both pieces wrong).</source>
+        <translation>Verbindet eine endende Spur mit einer, die höchstens so viele Frames später beginnt, wenn beide die Bewegung der anderen fortsetzen; die fehlenden Frames werden interpoliert und markiert. -1 = nie verbinden (Verbindungen ergeben vollständigere Spuren, und eine falsche Verbindung macht beide Teile falsch).</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Join tolerance</source>
+        <translation>Verbindungstoleranz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far the two pieces&apos; extrapolations may disagree per frame of the gap, relative to the motion threshold.</source>
+        <translation>Wie weit die Extrapolationen der beiden Teile pro Frame der Lücke voneinander abweichen dürfen, relativ zur Bewegungsschwelle.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Join only tracks of at least (points)</source>
+        <translation>Nur Spuren verbinden ab (Punkte)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Short pieces are mostly ghosts and their velocity is unreliable.</source>
+        <translation>Kurze Stücke sind meist Geister, und ihre Geschwindigkeit ist unzuverlässig.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shared blobs</source>
+        <translation>Geteilte Blobs</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Blobs shared by animals</source>
+        <translation>Von Tieren geteilte Blobs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Which blobs may stand for two animals at once: any (the paper; penalized), only those the detector marked merged, or none.</source>
+        <translation>Welche Blobs für zwei Tiere zugleich stehen dürfen: jeder (wie in der Veröffentlichung; mit Strafe), nur die vom Detektor als verschmolzen markierten, oder keiner.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>any blob, penalized</source>
+        <translation>jeder Blob, mit Strafe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>only merged blobs</source>
+        <translation>nur verschmolzene Blobs</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Merged blob margin (px)</source>
+        <translation>Spielraum verschmolzener Blobs (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob the detector marked merged lies up to this far from the animals it stands for: its pairings get this much more room on the epipolar line. 0 = as any blob.</source>
+        <translation>Ein vom Detektor als verschmolzen markierter Blob liegt bis zu so weit von den Tieren entfernt, für die er steht: seine Paarungen erhalten so viel mehr Spielraum auf der Epipolarlinie. 0 = wie jeder Blob.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Sharing price</source>
+        <translation>Teilungspreis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steers the proposals towards one animal per blob; 0 = the paper&apos;s plain assignment.</source>
+        <translation>Lenkt die Vorschläge zu einem Tier pro Blob; 0 = die einfache Zuordnung der Veröffentlichung.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Pricing rounds</source>
+        <translation>Preisrunden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How often the proposals are re-solved with raised prices for shared blobs.</source>
+        <translation>Wie oft die Vorschläge mit erhöhten Preisen für geteilte Blobs neu gelöst werden.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Performance</source>
+        <translation>Leistung</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Threads</source>
+        <translation>Threads</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Worker threads; 0 = all cores. The result is the same for any number.</source>
+        <translation>Arbeits-Threads; 0 = alle Kerne. Das Ergebnis ist bei jeder Anzahl gleich.</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
         <location filename="../app/calibration_wizard.cc" line="+648"/>
@@ -538,199 +1138,6 @@
         <location line="+1"/>
         <source>The calibration has not been saved. Close the wizard and discard it?</source>
         <translation>Die Kalibrierung wurde nicht gespeichert. Den Assistenten schließen und sie verwerfen?</translation>
-    </message>
-</context>
-<context>
-    <name>swarmtrack::DetectionOptionsPanel</name>
-    <message>
-        <location filename="../widgets/detection_options_panel.cc" line="+15"/>
-        <source>Objects</source>
-        <translation>Objekte</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Objects are</source>
-        <translation>Objekte sind</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Whether the animals look darker than the background (backlit flies) or brighter (birds lit against a dark sky).</source>
-        <translation>Ob die Tiere dunkler als der Hintergrund erscheinen (Fliegen im Gegenlicht) oder heller (beleuchtete Vögel vor dunklem Himmel).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>darker than the background</source>
-        <translation>dunkler als der Hintergrund</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>brighter than the background</source>
-        <translation>heller als der Hintergrund</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest blob (px)</source>
-        <translation>Kleinster Blob (px)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Blobs with fewer pixels are dropped as noise.</source>
-        <translation>Blobs mit weniger Pixeln werden als Rauschen verworfen.</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest blob (px)</source>
-        <translation>Größter Blob (px)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Blobs with more pixels are dropped (shadows, the edge of the tank).</source>
-        <translation>Blobs mit mehr Pixeln werden verworfen (Schatten, der Rand des Beckens).</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Opening radius (px)</source>
-        <translation>Öffnungsradius (px)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Erodes then dilates the foreground by this radius to remove specks and thin bridges between animals; 0 = off.</source>
-        <translation>Erodiert und dilatiert dann den Vordergrund mit diesem Radius, um Sprenkel und dünne Brücken zwischen Tieren zu entfernen; 0 = aus.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Background and threshold</source>
-        <translation>Hintergrund und Schwelle</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Background frames</source>
-        <translation>Hintergrund-Frames</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many frames, spread over the whole recording, make the median background image. More frames remove slow animals better but take longer.</source>
-        <translation>Wie viele über die ganze Aufnahme verteilte Frames das Median-Hintergrundbild bilden. Mehr Frames entfernen langsame Tiere besser, dauern aber länger.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Threshold</source>
-        <translation>Schwelle</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Automatic: a multiple of the image noise, measured per camera. Absolute: a fixed difference from the background in grey levels.</source>
-        <translation>Automatisch: ein Vielfaches des Bildrauschens, pro Kamera gemessen. Absolut: eine feste Differenz zum Hintergrund in Graustufen.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>automatic, from the image noise</source>
-        <translation>automatisch, aus dem Bildrauschen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>absolute, in grey levels</source>
-        <translation>absolut, in Graustufen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Noise factor</source>
-        <translation>Rauschfaktor</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The automatic threshold is this many times the noise level. Raise it when noise is detected as animals, lower it when faint animals are missed.</source>
-        <translation>Die automatische Schwelle ist das so Vielfache des Rauschpegels. Erhöhen, wenn Rauschen als Tier erkannt wird; senken, wenn schwache Tiere fehlen.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Absolute threshold (grey levels)</source>
-        <translation>Absolute Schwelle (Graustufen)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A pixel is foreground when it differs from the background by at least this much (0..255 for 8-bit images, 0..65535 for 16-bit).</source>
-        <translation>Ein Pixel ist Vordergrund, wenn es sich mindestens um diesen Wert vom Hintergrund unterscheidet (0..255 bei 8-Bit-Bildern, 0..65535 bei 16 Bit).</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Touching animals</source>
-        <translation>Sich berührende Tiere</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mark merged blobs</source>
-        <translation>Verschmolzene Blobs markieren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Marks blobs much larger than usual as two or more animals seen as one, so the reconstruction may give them to several tracks.</source>
-        <translation>Markiert Blobs, die viel größer als üblich sind, als zwei oder mehr Tiere, die als eines erscheinen, sodass die Rekonstruktion sie mehreren Spuren zuordnen kann.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Merged when area is x typical</source>
-        <translation>Verschmolzen ab x-facher typischer Fläche</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A blob is marked merged when its area is at least this many times the typical blob area.</source>
-        <translation>Ein Blob gilt als verschmolzen, wenn seine Fläche mindestens das so Vielfache der typischen Blobfläche beträgt.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Typical blob area (px)</source>
-        <translation>Typische Blobfläche (px)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The area of one animal&apos;s blob; 0 = the median of all blobs of the camera.</source>
-        <translation>Die Fläche des Blobs eines Tieres; 0 = der Median aller Blobs der Kamera.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Frames</source>
-        <translation>Frames</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>First frame</source>
-        <translation>Erster Frame</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>The first frame to detect in, counted from 0.</source>
-        <translation>Der erste Frame, in dem detektiert wird, gezählt ab 0.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Last frame</source>
-        <translation>Letzter Frame</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The last frame to detect in, included; -1 = the end of the recording.</source>
-        <translation>Der letzte Frame, in dem detektiert wird (einschließlich); -1 = das Ende der Aufnahme.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Unreadable frames</source>
-        <translation>Unlesbare Frames</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>What a frame that cannot be read (a corrupt image, a video that ends early) does: stop the run with an error naming the file and the frame, or skip it (no detections in that camera&apos;s frame) and list it when the run ends.</source>
-        <translation>Was mit einem Frame geschieht, der nicht gelesen werden kann (ein beschädigtes Bild, ein Video, das zu früh endet): den Lauf mit einem Fehler anhalten, der die Datei und den Frame nennt, oder ihn überspringen (keine Detektionen im Frame dieser Kamera) und am Ende des Laufs auflisten.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>stop with an error</source>
-        <translation>mit einem Fehler anhalten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>skip with a warning</source>
-        <translation>mit einer Warnung überspringen</translation>
     </message>
 </context>
 <context>
@@ -1725,12 +2132,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+557"/>
+        <location line="+573"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-554"/>
+        <location line="-570"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2059,12 +2466,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+126"/>
+        <location line="+125"/>
         <source>open the calibration</source>
         <translation>Öffnen der Kalibrierung</translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-117"/>
         <source>The calibration does not fit the images; nothing was changed.</source>
         <translation>Die Kalibrierung passt nicht zu den Bildern; es wurde nichts geändert.</translation>
     </message>
@@ -2200,7 +2607,7 @@ Es wurde nichts geändert.</translation>
         <translation>Öffnen der Detektionen</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>open the left images</source>
         <translation>Öffnen der linken Bilder</translation>
     </message>
@@ -2210,12 +2617,12 @@ Es wurde nichts geändert.</translation>
         <translation>Öffnen der rechten Bilder</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>open the simulation folder</source>
         <translation>Öffnen des Simulationsordners</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+41"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1 (Ground Truth als Spuren angezeigt)</translation>
     </message>
@@ -2385,7 +2792,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsForm</name>
     <message>
-        <location filename="../widgets/options_form.cc" line="+75"/>
+        <location filename="../widgets/options_form.cc" line="+81"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>„%1“ ist keine Zahl</translation>
     </message>
@@ -2590,12 +2997,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+163"/>
+        <location line="+162"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack-Projekte (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-157"/>
+        <location line="-156"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -2615,7 +3022,7 @@ OpenCV %5</translation>
         <translation>Die Spuren durch eine Spuren-CSV oder DLTdv8-xyzpts/xypts-Datei ersetzen (rückgängig machbar)</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+51"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
@@ -2625,19 +3032,18 @@ OpenCV %5</translation>
         <translation>SwarmTrack-Projekte (*.swarmproj);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <location line="+27"/>
+        <location line="-11"/>
         <source>Stopped opening %1; nothing was changed.</source>
         <translation>Öffnen von %1 abgebrochen; nichts wurde geändert.</translation>
     </message>
     <message>
-        <location line="-25"/>
-        <location line="+27"/>
+        <location line="+22"/>
+        <location line="+21"/>
         <source>Could not open the project</source>
         <translation>Projekt konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-20"/>
         <source>Could not open the project %1:
 
 %2
@@ -2650,12 +3056,12 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>Opened %1.</source>
         <translation>%1 geöffnet.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+13"/>
         <source>Could not open the project %1: a file it refers to is not usable.
 
 %2
@@ -2668,7 +3074,7 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+40"/>
         <source>The rig does not fit the images</source>
         <translation>Das Rig passt nicht zu den Bildern</translation>
     </message>
@@ -2774,24 +3180,24 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
     </message>
     <message>
         <location line="+19"/>
-        <location line="+29"/>
+        <location line="+36"/>
         <source>Import Tracks</source>
         <translation>Spuren importieren</translation>
     </message>
     <message>
-        <location line="-28"/>
+        <location line="-35"/>
         <source>Tracks CSV or DLTdv8 xyzpts/xypts (*.csv);;JSON tracks (*.json);;All files (*)</source>
         <translation>Spuren-CSV oder DLTdv8 xyzpts/xypts (*.csv);;JSON-Spuren (*.json);;Alle Dateien (*)</translation>
     </message>
     <message>
         <location line="+4"/>
         <location line="+11"/>
-        <location line="+7"/>
+        <location line="+14"/>
         <source>Could not import the tracks</source>
         <translation>Spuren konnten nicht importiert werden</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location line="-24"/>
         <source>%1 is neither a tracks CSV (header track_id,frame,...) nor a DLTdv8 file (pt1_X,... or pt1_cam1_X,...).
 
 Nothing was changed.</source>
@@ -2800,7 +3206,7 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+25"/>
         <source>Could not import the tracks from %1:
 
 %2
@@ -2891,68 +3297,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+18"/>
-        <location line="+2"/>
-        <source>Method</source>
-        <translation>Methode</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Joint: the paper&apos;s method, which matches the two cameras and tracks in one step. The others are the baselines it is compared with, with their default settings: RT matches then tracks in 3D, TR tracks in each image then matches the tracks, TRS also cuts ambiguous 2D tracks and stitches the 3D pieces.</source>
-        <translation>Gemeinsam: die Methode der Veröffentlichung, die die beiden Kameras in einem Schritt zuordnet und verfolgt. Die anderen sind die Vergleichsverfahren mit ihren Standardeinstellungen: RT ordnet zu und verfolgt dann in 3D, TR verfolgt in jedem Bild und ordnet dann die Spuren zu, TRS schneidet zusätzlich mehrdeutige 2D-Spuren und fügt die 3D-Stücke zusammen.</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>joint matching and tracking</source>
-        <translation>gemeinsames Zuordnen und Verfolgen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>RT: reconstruct, then track</source>
-        <translation>RT: rekonstruieren, dann verfolgen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>TR: track, then reconstruct</source>
-        <translation>TR: verfolgen, dann rekonstruieren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>TRS: track, reconstruct, stitch</source>
-        <translation>TRS: verfolgen, rekonstruieren, zusammenfügen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Motion model</source>
-        <translation>Bewegungsmodell</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How an animal&apos;s next position is predicted. Smooth motion suits flying animals that keep their speed; nearest neighbour suits erratic motion. The image-plane models work when the calibration holds only the fundamental matrix.</source>
-        <translation>Wie die nächste Position eines Tieres vorhergesagt wird. Glatte Bewegung passt zu fliegenden Tieren, die ihre Geschwindigkeit halten; nächster Nachbar passt zu sprunghafter Bewegung. Die Bildebenen-Modelle funktionieren, wenn die Kalibrierung nur die Fundamentalmatrix enthält.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>smooth motion, 3D (SM)</source>
-        <translation>glatte Bewegung, 3D (SM)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nearest neighbour, 3D (NN)</source>
-        <translation>nächster Nachbar, 3D (NN)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>smooth motion, image planes (IMSM)</source>
-        <translation>glatte Bewegung, Bildebenen (IMSM)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nearest neighbour, image planes (IMNN)</source>
-        <translation>nächster Nachbar, Bildebenen (IMNN)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location filename="../widgets/reconstruction_options_panel.cc" line="+19"/>
         <source>Frames</source>
         <translation>Frames</translation>
     </message>
@@ -2978,13 +3323,13 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>First frame</source>
-        <translation>Erster Frame</translation>
+        <source>First frame of the range, counted from 0.</source>
+        <translation>Erster Frame des Bereichs, gezählt ab 0.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>First frame of the range, counted from 0.</source>
-        <translation>Erster Frame des Bereichs, gezählt ab 0.</translation>
+        <source>First frame</source>
+        <translation>Erster Frame</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3005,351 +3350,6 @@ Es wurde nichts geändert.</translation>
         <location line="+1"/>
         <source>Detect the blobs in the images again (with the options of Tools &gt; Detect) before reconstructing; the new detections replace the loaded ones.</source>
         <translation>Vor der Rekonstruktion die Blobs in den Bildern neu detektieren (mit den Optionen von Werkzeuge &gt; Detektieren); die neuen Detektionen ersetzen die geladenen.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Gates</source>
-        <translation>Schranken</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Epipolar gate (px)</source>
-        <translation>Epipolarschranke (px)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How far (in pixels) a blob may lie from the epipolar line of a blob in the other camera and still be paired with it (eps_e). Raise it for a less accurate calibration.</source>
-        <translation>Wie weit (in Pixeln) ein Blob von der Epipolarlinie eines Blobs der anderen Kamera entfernt sein darf, um noch mit ihm gepaart zu werden (eps_e). Bei ungenauerer Kalibrierung erhöhen.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Motion gate</source>
-        <translation>Bewegungsschranke</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How far an animal may move from its predicted position between two frames (eps_k), in world units (3D models) or pixels (image models). 0 = automatic, from the typical distance between blobs of consecutive frames.</source>
-        <translation>Wie weit sich ein Tier zwischen zwei Frames von seiner vorhergesagten Position entfernen darf (eps_k), in Welteinheiten (3D-Modelle) oder Pixeln (Bildmodelle). 0 = automatisch, aus dem typischen Abstand zwischen Blobs aufeinanderfolgender Frames.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Automatic motion gate ratio</source>
-        <translation>Verhältnis der automatischen Bewegungsschranke</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The automatic motion gate is this many times the typical frame-to-frame distance (r_k, above 1).</source>
-        <translation>Die automatische Bewegungsschranke ist das so Vielfache des typischen Abstands von Frame zu Frame (r_k, größer als 1).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Estimation frames</source>
-        <translation>Schätz-Frames</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Frames read ahead to estimate the motion gate and the number of animals.</source>
-        <translation>Frames, die vorab gelesen werden, um die Bewegungsschranke und die Zahl der Tiere zu schätzen.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Appear/disappear penalty</source>
-        <translation>Strafe für Erscheinen/Verschwinden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The cost of an animal appearing or vanishing, relative to the motion gate (eta / eps_k). Higher values keep tracks alive through short occlusions.</source>
-        <translation>Die Kosten für das Erscheinen oder Verschwinden eines Tieres, relativ zur Bewegungsschranke (eta / eps_k). Höhere Werte halten Spuren über kurze Verdeckungen hinweg aufrecht.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Cost weights</source>
-        <translation>Kostengewichte</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Epipolar weight</source>
-        <translation>Epipolargewicht</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Weight of the stereo-matching error in the cost (alpha~).</source>
-        <translation>Gewicht des Stereo-Matching-Fehlers in den Kosten (alpha~).</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Unmatched blob weight</source>
-        <translation>Gewicht ungepaarter Blobs</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Penalty for a blob left without a partner in the other camera (beta1~).</source>
-        <translation>Strafe für einen Blob ohne Partner in der anderen Kamera (beta1~).</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Shared blob weight</source>
-        <translation>Gewicht geteilter Blobs</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Penalty for a blob used by more than one animal (beta2~).</source>
-        <translation>Strafe für einen Blob, den mehr als ein Tier nutzt (beta2~).</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Motion weight</source>
-        <translation>Bewegungsgewicht</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Weight of the motion prediction error in the cost (gamma~).</source>
-        <translation>Gewicht des Bewegungsvorhersagefehlers in den Kosten (gamma~).</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Match cost scale</source>
-        <translation>Skala der Zuordnungskosten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Scale of the unmatched and shared blob penalties (phi_c).</source>
-        <translation>Skala der Strafen für ungepaarte und geteilte Blobs (phi_c).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Search</source>
-        <translation>Suche</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Animals (slots)</source>
-        <translation>Tiere (Plätze)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many animals the search follows at most (N). 0 = estimated from the largest number of blobs seen in one image; it grows when needed.</source>
-        <translation>Wie viele Tiere die Suche höchstens verfolgt (N). 0 = geschätzt aus der größten Zahl von Blobs in einem Bild; wächst bei Bedarf.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Slot margin (relative)</source>
-        <translation>Platzreserve (relativ)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Extra slots on top of the estimate, as a fraction of it.</source>
-        <translation>Zusätzliche Plätze über der Schätzung, als Anteil davon.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Slot margin</source>
-        <translation>Platzreserve</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Extra slots on top of the estimate.</source>
-        <translation>Zusätzliche Plätze über der Schätzung.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Assignments per hypothesis</source>
-        <translation>Zuordnungen pro Hypothese</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many ways of continuing each hypothesis are tried per frame (K). More is slower and more thorough.</source>
-        <translation>Wie viele Fortsetzungen jeder Hypothese pro Frame versucht werden (K). Mehr ist langsamer und gründlicher.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Recompositions</source>
-        <translation>Neuzusammensetzungen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many ways of starting new tracks from unmatched blobs are tried per assignment (K&apos;).</source>
-        <translation>Wie viele Möglichkeiten, aus ungepaarten Blobs neue Spuren zu beginnen, pro Zuordnung versucht werden (K&apos;).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Hypotheses kept</source>
-        <translation>Behaltene Hypothesen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many competing hypotheses are kept per frame (K~). More is slower and recovers better from mistakes.</source>
-        <translation>Wie viele konkurrierende Hypothesen pro Frame behalten werden (K~). Mehr ist langsamer und erholt sich besser von Fehlern.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Hypotheses at the first frame</source>
-        <translation>Hypothesen im ersten Frame</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many left-right pairings are tried at the first frame.</source>
-        <translation>Wie viele Links-rechts-Paarungen im ersten Frame versucht werden.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Backward start (frames)</source>
-        <translation>Rückwärtsstart (Frames)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The first frame&apos;s left-right matches are chosen by solving this many frames backwards in time, so that the objects&apos; motion decides them and not only the epipolar lines. 0 = the paper&apos;s start (the best epipolar matches).</source>
-        <translation>Die Links-rechts-Zuordnungen des ersten Frames werden gewählt, indem so viele Frames rückwärts in der Zeit gelöst werden, sodass die Bewegung der Objekte sie bestimmt und nicht nur die Epipolarlinien. 0 = der Start des Artikels (die besten epipolaren Zuordnungen).</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Decision delay (frames)</source>
-        <translation>Entscheidungsverzögerung (Frames)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A frame is decided at the latest this many frames later (L); earlier when all hypotheses agree. Longer delays fix more mistakes and use more memory.</source>
-        <translation>Ein Frame wird spätestens so viele Frames später entschieden (L); früher, wenn alle Hypothesen übereinstimmen. Längere Verzögerungen beheben mehr Fehler und brauchen mehr Speicher.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Refinement depth (frames)</source>
-        <translation>Verfeinerungstiefe (Frames)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Decided frames revisited for each new frame, to undo local mistakes (swapped blobs, switched identities, ghost tracks). 0 = the paper&apos;s plain search.</source>
-        <translation>Bereits entschiedene Frames, die für jeden neuen Frame erneut geprüft werden, um lokale Fehler rückgängig zu machen (vertauschte Blobs, gewechselte Identitäten, Geisterspuren). 0 = die einfache Suche des Artikels.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Refinement hold (frames)</source>
-        <translation>Verfeinerungspuffer (Frames)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Frames kept after their last revisit before they are written, so that a short ghost track can still be removed whole. Longer uses more memory.</source>
-        <translation>Frames, die nach ihrer letzten Prüfung noch zurückgehalten werden, bevor sie geschrieben werden, damit eine kurze Geisterspur noch ganz entfernt werden kann. Länger braucht mehr Speicher.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Tracks out</source>
-        <translation>Ausgegebene Spuren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smooth 3D positions</source>
-        <translation>3D-Positionen glätten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Reduces triangulation noise by smoothing each track&apos;s 3D positions as much as its own noise calls for (accurate tracks are left as they are). Image positions stay the blobs&apos;.</source>
-        <translation>Verringert das Triangulationsrauschen, indem die 3D-Positionen jeder Spur so stark geglättet werden, wie ihr eigenes Rauschen es verlangt (genaue Spuren bleiben unverändert). Die Bildpositionen bleiben die der Blobs.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Join gaps up to (frames)</source>
-        <translation>Lücken verbinden bis (Frames)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Joins a track that ends with one that starts at most this many frames later when both continue each other&apos;s motion; the missing frames are interpolated and flagged. -1 = never join (joins give more complete tracks, and a wrong join makes both pieces wrong).</source>
-        <translation>Verbindet eine endende Spur mit einer, die höchstens so viele Frames später beginnt, wenn beide die Bewegung der anderen fortsetzen; die fehlenden Frames werden interpoliert und markiert. -1 = nie verbinden (Verbindungen ergeben vollständigere Spuren, und eine falsche Verbindung macht beide Teile falsch).</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Join tolerance</source>
-        <translation>Verbindungstoleranz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How far the two pieces&apos; extrapolations may disagree per frame of the gap, relative to the motion threshold.</source>
-        <translation>Wie weit die Extrapolationen der beiden Teile pro Frame der Lücke voneinander abweichen dürfen, relativ zur Bewegungsschwelle.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Join only tracks of at least (points)</source>
-        <translation>Nur Spuren verbinden ab (Punkte)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Short pieces are mostly ghosts and their velocity is unreliable.</source>
-        <translation>Kurze Stücke sind meist Geister, und ihre Geschwindigkeit ist unzuverlässig.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Shared blobs</source>
-        <translation>Geteilte Blobs</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Blobs shared by animals</source>
-        <translation>Von Tieren geteilte Blobs</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Which blobs may stand for two animals at once: any (the paper; penalized), only those the detector marked merged, or none.</source>
-        <translation>Welche Blobs für zwei Tiere zugleich stehen dürfen: jeder (wie in der Veröffentlichung; mit Strafe), nur die vom Detektor als verschmolzen markierten, oder keiner.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>any blob, penalized</source>
-        <translation>jeder Blob, mit Strafe</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>only merged blobs</source>
-        <translation>nur verschmolzene Blobs</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>none</source>
-        <translation>keine</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Merged blob margin (px)</source>
-        <translation>Spielraum verschmolzener Blobs (px)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A blob the detector marked merged lies up to this far from the animals it stands for: its pairings get this much more room on the epipolar line. 0 = as any blob.</source>
-        <translation>Ein vom Detektor als verschmolzen markierter Blob liegt bis zu so weit von den Tieren entfernt, für die er steht: seine Paarungen erhalten so viel mehr Spielraum auf der Epipolarlinie. 0 = wie jeder Blob.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Sharing price</source>
-        <translation>Teilungspreis</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Steers the proposals towards one animal per blob; 0 = the paper&apos;s plain assignment.</source>
-        <translation>Lenkt die Vorschläge zu einem Tier pro Blob; 0 = die einfache Zuordnung der Veröffentlichung.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Pricing rounds</source>
-        <translation>Preisrunden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How often the proposals are re-solved with raised prices for shared blobs.</source>
-        <translation>Wie oft die Vorschläge mit erhöhten Preisen für geteilte Blobs neu gelöst werden.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Performance</source>
-        <translation>Leistung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Threads</source>
-        <translation>Threads</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Worker threads; 0 = all cores. The result is the same for any number.</source>
-        <translation>Arbeits-Threads; 0 = alle Kerne. Das Ergebnis ist bei jeder Anzahl gleich.</translation>
     </message>
 </context>
 <context>
@@ -3667,7 +3667,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+84"/>
+        <location filename="../app/run_actions.cc" line="+76"/>
         <source>&amp;Detect...</source>
         <translation>&amp;Detektieren...</translation>
     </message>
@@ -3698,29 +3698,29 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+191"/>
+        <location line="+198"/>
         <source>Detect</source>
         <translation>Detektion</translation>
     </message>
     <message>
-        <location line="-187"/>
-        <location line="+231"/>
-        <location line="+54"/>
+        <location line="-194"/>
+        <location line="+225"/>
+        <location line="+49"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-266"/>
         <source>Run Checks</source>
         <translation>Laufprüfungen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+15"/>
         <source>&amp;Dismiss</source>
         <translation>&amp;Schließen</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+53"/>
         <source>%1 stopped: another project was opened.</source>
         <translation>%1 angehalten: Ein anderes Projekt wurde geöffnet.</translation>
     </message>
@@ -3760,7 +3760,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Die Detektion braucht die linken und rechten Bilder: Öffnen Sie zuerst ein Projekt mit Bildern.</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+17"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>Die Rekonstruktion braucht eine Kalibrierung: Öffnen Sie zuerst ein Projekt oder eine Kalibrierung.</translation>
     </message>
@@ -3775,7 +3775,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Rekonstruktion nicht möglich</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+45"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1 fehlgeschlagen; es wurde nichts geändert.</translation>
     </message>

@@ -144,7 +144,7 @@
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message numerus="yes">
-        <location filename="../app/project_actions.cc" line="+493"/>
+        <location filename="../app/project_actions.cc" line="+499"/>
         <source>Imported %n track(s) from %1.</source>
         <translation>
             <numerusform>Imported %n track from %1.</numerusform>
@@ -174,7 +174,7 @@
 <context>
     <name>swarmtrack::RunActions</name>
     <message numerus="yes">
-        <location filename="../app/run_actions.cc" line="+389"/>
+        <location filename="../app/run_actions.cc" line="+370"/>
         <source>Reconstructed: %n track(s).</source>
         <translation>
             <numerusform>Reconstructed: %n track.</numerusform>

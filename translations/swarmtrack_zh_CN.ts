@@ -2,6 +2,606 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>Options</name>
+    <message>
+        <location filename="../core/project/options_json.cc" line="+11"/>
+        <source>Objects</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Objects are</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whether the animals look darker than the background (backlit flies) or brighter (birds lit against a dark sky).</source>
+        <translation>动物看起来比背景暗（背光下的果蝇）还是比背景亮（暗色天空下被照亮的鸟）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>darker than the background</source>
+        <translation>比背景暗</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>brighter than the background</source>
+        <translation>比背景亮</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Smallest blob (px)</source>
+        <translation>最小斑点（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blobs with fewer pixels are dropped as noise.</source>
+        <translation>像素更少的斑点作为噪声丢弃。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Largest blob (px)</source>
+        <translation>最大斑点（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blobs with more pixels are dropped (shadows, the edge of the tank).</source>
+        <translation>像素更多的斑点将被丢弃（阴影、容器边缘）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Opening radius (px)</source>
+        <translation>开运算半径（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Erodes then dilates the foreground by this radius to remove specks and thin bridges between animals; 0 = off.</source>
+        <translation>以此半径先腐蚀后膨胀前景，以去除斑点噪声和动物之间的细连接；0 = 关闭。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Background and threshold</source>
+        <translation>背景与阈值</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Background frames</source>
+        <translation>背景帧数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many frames, spread over the whole recording, make the median background image. More frames remove slow animals better but take longer.</source>
+        <translation>从整段录像中均匀抽取多少帧来计算中值背景图像。帧数越多越能去除移动缓慢的动物，但耗时更长。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Threshold</source>
+        <translation>阈值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Automatic: a multiple of the image noise, measured per camera. Absolute: a fixed difference from the background in grey levels.</source>
+        <translation>自动：图像噪声的倍数，按相机分别测量。绝对：与背景的固定灰度差。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>automatic, from the image noise</source>
+        <translation>自动，依据图像噪声</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>absolute, in grey levels</source>
+        <translation>绝对，以灰度级计</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Noise factor</source>
+        <translation>噪声系数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The automatic threshold is this many times the noise level. Raise it when noise is detected as animals, lower it when faint animals are missed.</source>
+        <translation>自动阈值为噪声水平的此倍数。噪声被误检为动物时调高，暗淡的动物被漏检时调低。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Absolute threshold (grey levels)</source>
+        <translation>绝对阈值（灰度级）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A pixel is foreground when it differs from the background by at least this much (0..255 for 8-bit images, 0..65535 for 16-bit).</source>
+        <translation>像素与背景的差值至少为此值时视为前景（8 位图像为 0..255，16 位为 0..65535）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Touching animals</source>
+        <translation>相互接触的动物</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Mark merged blobs</source>
+        <translation>标记合并斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Marks blobs much larger than usual as two or more animals seen as one, so the reconstruction may give them to several tracks.</source>
+        <translation>将明显大于常规的斑点标记为被视作一个的两只或多只动物，以便重建时可将其分配给多条轨迹。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Merged when area is x typical</source>
+        <translation>面积达到典型值的倍数时视为合并</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob is marked merged when its area is at least this many times the typical blob area.</source>
+        <translation>斑点面积至少为典型斑点面积的此倍数时标记为合并。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Typical blob area (px)</source>
+        <translation>典型斑点面积（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The area of one animal&apos;s blob; 0 = the median of all blobs of the camera.</source>
+        <translation>单只动物斑点的面积；0 = 该相机所有斑点面积的中位数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Frames</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>First frame</source>
+        <translation>起始帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first frame to detect in, counted from 0.</source>
+        <translation>开始检测的帧，从 0 开始计数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Last frame</source>
+        <translation>结束帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The last frame to detect in, included; -1 = the end of the recording.</source>
+        <translation>检测的最后一帧（含）；-1 = 录像末尾。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Unreadable frames</source>
+        <translation>无法读取的帧</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What a frame that cannot be read (a corrupt image, a video that ends early) does: stop the run with an error naming the file and the frame, or skip it (no detections in that camera&apos;s frame) and list it when the run ends.</source>
+        <translation>无法读取的帧（损坏的图像、提前结束的视频）如何处理：停止运行并给出指明文件和帧的错误，或者跳过它（该相机的这一帧没有检测结果），并在运行结束时列出。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>stop with an error</source>
+        <translation>报错并停止</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>skip with a warning</source>
+        <translation>跳过并给出警告</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+302"/>
+        <location line="+8"/>
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joint: the paper&apos;s method, which matches the two cameras and tracks in one step. The others are the baselines it is compared with, with their default settings: RT matches then tracks in 3D, TR tracks in each image then matches the tracks, TRS also cuts ambiguous 2D tracks and stitches the 3D pieces.</source>
+        <translation>联合：论文中的方法，一步完成两台相机间的匹配与跟踪。其余为用于对比的基线方法（使用默认设置）：RT 先匹配再在三维中跟踪；TR 先在各图像中跟踪再匹配轨迹；TRS 还会切断有歧义的二维轨迹并拼接三维片段。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>joint matching and tracking</source>
+        <translation>联合匹配与跟踪</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RT: reconstruct, then track</source>
+        <translation>RT：先重建，后跟踪</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TR: track, then reconstruct</source>
+        <translation>TR：先跟踪，后重建</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TRS: track, reconstruct, stitch</source>
+        <translation>TRS：跟踪、重建、拼接</translation>
+    </message>
+    <message>
+        <location line="-314"/>
+        <source>Motion model</source>
+        <translation>运动模型</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How an animal&apos;s next position is predicted. Smooth motion suits flying animals that keep their speed; nearest neighbour suits erratic motion. The image-plane models work when the calibration holds only the fundamental matrix.</source>
+        <translation>如何预测动物的下一个位置。平滑运动适合保持速度的飞行动物；最近邻适合不规则运动。当标定只包含基础矩阵时可使用图像平面模型。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>smooth motion, 3D (SM)</source>
+        <translation>平滑运动，三维 (SM)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nearest neighbour, 3D (NN)</source>
+        <translation>最近邻，三维 (NN)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>smooth motion, image planes (IMSM)</source>
+        <translation>平滑运动，图像平面 (IMSM)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nearest neighbour, image planes (IMNN)</source>
+        <translation>最近邻，图像平面 (IMNN)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gates</source>
+        <translation>门限</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Epipolar gate (px)</source>
+        <translation>极线门限（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far (in pixels) a blob may lie from the epipolar line of a blob in the other camera and still be paired with it (eps_e). Raise it for a less accurate calibration.</source>
+        <translation>斑点距另一相机中斑点的极线多远（像素）时仍可与之配对 (eps_e)。标定精度较低时应调高。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Motion gate</source>
+        <translation>运动门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far an animal may move from its predicted position between two frames (eps_k), in world units (3D models) or pixels (image models). 0 = automatic, from the typical distance between blobs of consecutive frames.</source>
+        <translation>两帧之间动物可偏离其预测位置的最大距离 (eps_k)，单位为世界单位（三维模型）或像素（图像模型）。0 = 自动，依据相邻帧斑点间的典型距离。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Automatic motion gate ratio</source>
+        <translation>自动运动门限倍率</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The automatic motion gate is this many times the typical frame-to-frame distance (r_k, above 1).</source>
+        <translation>自动运动门限为帧间典型距离的此倍数（r_k，大于 1）。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Estimation frames</source>
+        <translation>估计帧数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames read ahead to estimate the motion gate and the number of animals.</source>
+        <translation>预先读取的帧数，用于估计运动门限和动物数量。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Appear/disappear penalty</source>
+        <translation>出现/消失惩罚</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The cost of an animal appearing or vanishing, relative to the motion gate (eta / eps_k). Higher values keep tracks alive through short occlusions.</source>
+        <translation>动物出现或消失的代价，相对于运动门限 (eta / eps_k)。值越高，轨迹越能在短暂遮挡中保持。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cost weights</source>
+        <translation>代价权重</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Epipolar weight</source>
+        <translation>极线权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the stereo-matching error in the cost (alpha~).</source>
+        <translation>代价中立体匹配误差的权重 (alpha~)。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Unmatched blob weight</source>
+        <translation>未匹配斑点权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Penalty for a blob left without a partner in the other camera (beta1~).</source>
+        <translation>斑点在另一相机中没有配对时的惩罚 (beta1~)。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Shared blob weight</source>
+        <translation>共享斑点权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Penalty for a blob used by more than one animal (beta2~).</source>
+        <translation>斑点被多只动物共用时的惩罚 (beta2~)。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Motion weight</source>
+        <translation>运动权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the motion prediction error in the cost (gamma~).</source>
+        <translation>代价中运动预测误差的权重 (gamma~)。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Match cost scale</source>
+        <translation>匹配代价尺度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scale of the unmatched and shared blob penalties (phi_c).</source>
+        <translation>未匹配与共享斑点惩罚的尺度 (phi_c)。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Search</source>
+        <translation>搜索</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Animals (slots)</source>
+        <translation>动物数（槽位）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many animals the search follows at most (N). 0 = estimated from the largest number of blobs seen in one image; it grows when needed.</source>
+        <translation>搜索最多跟踪的动物数 (N)。0 = 根据单幅图像中出现的最多斑点数估计；需要时会自动增加。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Slot margin (relative)</source>
+        <translation>槽位余量（相对）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extra slots on top of the estimate, as a fraction of it.</source>
+        <translation>在估计值之上额外增加的槽位，按估计值的比例计。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Slot margin</source>
+        <translation>槽位余量</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extra slots on top of the estimate.</source>
+        <translation>在估计值之上额外增加的槽位。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Assignments per hypothesis</source>
+        <translation>每个假设的分配数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many ways of continuing each hypothesis are tried per frame (K). More is slower and more thorough.</source>
+        <translation>每帧为每个假设尝试的延续方式数 (K)。越多越慢，也越彻底。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Recompositions</source>
+        <translation>重组数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many ways of starting new tracks from unmatched blobs are tried per assignment (K&apos;).</source>
+        <translation>每次分配尝试用未匹配斑点开始新轨迹的方式数 (K&apos;)。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Hypotheses kept</source>
+        <translation>保留假设数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many competing hypotheses are kept per frame (K~). More is slower and recovers better from mistakes.</source>
+        <translation>每帧保留的竞争假设数 (K~)。越多越慢，但更能从错误中恢复。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Hypotheses at the first frame</source>
+        <translation>首帧假设数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many left-right pairings are tried at the first frame.</source>
+        <translation>首帧尝试的左右配对数。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Backward start (frames)</source>
+        <translation>反向起始（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first frame&apos;s left-right matches are chosen by solving this many frames backwards in time, so that the objects&apos; motion decides them and not only the epipolar lines. 0 = the paper&apos;s start (the best epipolar matches).</source>
+        <translation>通过按时间倒序求解这么多帧来选择第一帧的左右匹配，使其由目标的运动而不仅由极线决定。0 = 论文中的起始方式（最佳极线匹配）。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Decision delay (frames)</source>
+        <translation>决策延迟（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A frame is decided at the latest this many frames later (L); earlier when all hypotheses agree. Longer delays fix more mistakes and use more memory.</source>
+        <translation>每帧最迟在此帧数之后确定 (L)；所有假设一致时会更早确定。延迟越长，修正的错误越多，占用的内存也越多。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Refinement depth (frames)</source>
+        <translation>细化深度（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Decided frames revisited for each new frame, to undo local mistakes (swapped blobs, switched identities, ghost tracks). 0 = the paper&apos;s plain search.</source>
+        <translation>每个新帧都会重新检查的已决定帧数，用于纠正局部错误（斑点互换、身份互换、虚假轨迹）。0 = 论文中的普通搜索。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Refinement hold (frames)</source>
+        <translation>细化保留（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames kept after their last revisit before they are written, so that a short ghost track can still be removed whole. Longer uses more memory.</source>
+        <translation>最后一次检查后、写出前仍保留的帧数，以便仍能整体删除短的虚假轨迹。越长占用内存越多。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Tracks out</source>
+        <translation>输出轨迹</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Smooth 3D positions</source>
+        <translation>平滑三维位置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reduces triangulation noise by smoothing each track&apos;s 3D positions as much as its own noise calls for (accurate tracks are left as they are). Image positions stay the blobs&apos;.</source>
+        <translation>按每条轨迹自身噪声所需的程度平滑其三维位置，以减少三角测量噪声（精确的轨迹保持不变）。图像位置仍为斑点的位置。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Join gaps up to (frames)</source>
+        <translation>连接间隙上限（帧）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joins a track that ends with one that starts at most this many frames later when both continue each other&apos;s motion; the missing frames are interpolated and flagged. -1 = never join (joins give more complete tracks, and a wrong join makes both pieces wrong).</source>
+        <translation>当一条结束的轨迹与最多在此帧数之后开始的轨迹运动相互衔接时，将二者连接；缺失的帧会被插值并标记。-1 = 从不连接（连接使轨迹更完整，但错误的连接会使两段都出错）。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Join tolerance</source>
+        <translation>连接容差</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far the two pieces&apos; extrapolations may disagree per frame of the gap, relative to the motion threshold.</source>
+        <translation>两段轨迹的外推在间隙的每一帧上允许相差多少，相对于运动阈值。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Join only tracks of at least (points)</source>
+        <translation>仅连接至少有（点）的轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Short pieces are mostly ghosts and their velocity is unreliable.</source>
+        <translation>短片段大多是虚假轨迹，其速度也不可靠。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shared blobs</source>
+        <translation>共享斑点</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Blobs shared by animals</source>
+        <translation>动物共享的斑点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Which blobs may stand for two animals at once: any (the paper; penalized), only those the detector marked merged, or none.</source>
+        <translation>哪些斑点可同时代表两只动物：任意斑点（论文做法，带惩罚）、仅检测器标记为合并的斑点，或都不可以。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>any blob, penalized</source>
+        <translation>任意斑点，带惩罚</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>only merged blobs</source>
+        <translation>仅合并斑点</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Merged blob margin (px)</source>
+        <translation>合并斑点余量（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob the detector marked merged lies up to this far from the animals it stands for: its pairings get this much more room on the epipolar line. 0 = as any blob.</source>
+        <translation>检测器标记为合并的斑点与其代表的动物之间的距离最多为此值：其配对在极线上获得相应的额外余量。0 = 与普通斑点相同。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Sharing price</source>
+        <translation>共享价格</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steers the proposals towards one animal per blob; 0 = the paper&apos;s plain assignment.</source>
+        <translation>引导候选方案趋向每个斑点一只动物；0 = 论文中的普通分配。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Pricing rounds</source>
+        <translation>定价轮数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How often the proposals are re-solved with raised prices for shared blobs.</source>
+        <translation>以提高的共享斑点价格重新求解候选方案的次数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Performance</source>
+        <translation>性能</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Threads</source>
+        <translation>线程数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Worker threads; 0 = all cores. The result is the same for any number.</source>
+        <translation>工作线程数；0 = 使用全部核心。线程数不影响结果。</translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
         <location filename="../app/calibration_wizard.cc" line="+648"/>
@@ -537,199 +1137,6 @@
         <location line="+1"/>
         <source>The calibration has not been saved. Close the wizard and discard it?</source>
         <translation>标定结果尚未保存。关闭向导并放弃它吗？</translation>
-    </message>
-</context>
-<context>
-    <name>swarmtrack::DetectionOptionsPanel</name>
-    <message>
-        <location filename="../widgets/detection_options_panel.cc" line="+15"/>
-        <source>Objects</source>
-        <translation>目标</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Objects are</source>
-        <translation>目标</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Whether the animals look darker than the background (backlit flies) or brighter (birds lit against a dark sky).</source>
-        <translation>动物看起来比背景暗（背光下的果蝇）还是比背景亮（暗色天空下被照亮的鸟）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>darker than the background</source>
-        <translation>比背景暗</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>brighter than the background</source>
-        <translation>比背景亮</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest blob (px)</source>
-        <translation>最小斑点（像素）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Blobs with fewer pixels are dropped as noise.</source>
-        <translation>像素更少的斑点作为噪声丢弃。</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest blob (px)</source>
-        <translation>最大斑点（像素）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Blobs with more pixels are dropped (shadows, the edge of the tank).</source>
-        <translation>像素更多的斑点将被丢弃（阴影、容器边缘）。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Opening radius (px)</source>
-        <translation>开运算半径（像素）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Erodes then dilates the foreground by this radius to remove specks and thin bridges between animals; 0 = off.</source>
-        <translation>以此半径先腐蚀后膨胀前景，以去除斑点噪声和动物之间的细连接；0 = 关闭。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Background and threshold</source>
-        <translation>背景与阈值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Background frames</source>
-        <translation>背景帧数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many frames, spread over the whole recording, make the median background image. More frames remove slow animals better but take longer.</source>
-        <translation>从整段录像中均匀抽取多少帧来计算中值背景图像。帧数越多越能去除移动缓慢的动物，但耗时更长。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Threshold</source>
-        <translation>阈值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Automatic: a multiple of the image noise, measured per camera. Absolute: a fixed difference from the background in grey levels.</source>
-        <translation>自动：图像噪声的倍数，按相机分别测量。绝对：与背景的固定灰度差。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>automatic, from the image noise</source>
-        <translation>自动，依据图像噪声</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>absolute, in grey levels</source>
-        <translation>绝对，以灰度级计</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Noise factor</source>
-        <translation>噪声系数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The automatic threshold is this many times the noise level. Raise it when noise is detected as animals, lower it when faint animals are missed.</source>
-        <translation>自动阈值为噪声水平的此倍数。噪声被误检为动物时调高，暗淡的动物被漏检时调低。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Absolute threshold (grey levels)</source>
-        <translation>绝对阈值（灰度级）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A pixel is foreground when it differs from the background by at least this much (0..255 for 8-bit images, 0..65535 for 16-bit).</source>
-        <translation>像素与背景的差值至少为此值时视为前景（8 位图像为 0..255，16 位为 0..65535）。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Touching animals</source>
-        <translation>相互接触的动物</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mark merged blobs</source>
-        <translation>标记合并斑点</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Marks blobs much larger than usual as two or more animals seen as one, so the reconstruction may give them to several tracks.</source>
-        <translation>将明显大于常规的斑点标记为被视作一个的两只或多只动物，以便重建时可将其分配给多条轨迹。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Merged when area is x typical</source>
-        <translation>面积达到典型值的倍数时视为合并</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A blob is marked merged when its area is at least this many times the typical blob area.</source>
-        <translation>斑点面积至少为典型斑点面积的此倍数时标记为合并。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Typical blob area (px)</source>
-        <translation>典型斑点面积（像素）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The area of one animal&apos;s blob; 0 = the median of all blobs of the camera.</source>
-        <translation>单只动物斑点的面积；0 = 该相机所有斑点面积的中位数。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Frames</source>
-        <translation>帧</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>First frame</source>
-        <translation>起始帧</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>The first frame to detect in, counted from 0.</source>
-        <translation>开始检测的帧，从 0 开始计数。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Last frame</source>
-        <translation>结束帧</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The last frame to detect in, included; -1 = the end of the recording.</source>
-        <translation>检测的最后一帧（含）；-1 = 录像末尾。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Unreadable frames</source>
-        <translation>无法读取的帧</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>What a frame that cannot be read (a corrupt image, a video that ends early) does: stop the run with an error naming the file and the frame, or skip it (no detections in that camera&apos;s frame) and list it when the run ends.</source>
-        <translation>无法读取的帧（损坏的图像、提前结束的视频）如何处理：停止运行并给出指明文件和帧的错误，或者跳过它（该相机的这一帧没有检测结果），并在运行结束时列出。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>stop with an error</source>
-        <translation>报错并停止</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>skip with a warning</source>
-        <translation>跳过并给出警告</translation>
     </message>
 </context>
 <context>
@@ -1718,12 +2125,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+557"/>
+        <location line="+573"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-554"/>
+        <location line="-570"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -2048,12 +2455,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+126"/>
+        <location line="+125"/>
         <source>open the calibration</source>
         <translation>打开标定</translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-117"/>
         <source>The calibration does not fit the images; nothing was changed.</source>
         <translation>标定与图像不匹配；未做任何更改。</translation>
     </message>
@@ -2184,7 +2591,7 @@ Nothing was changed.</source>
         <translation>打开检测结果</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>open the left images</source>
         <translation>打开左图像</translation>
     </message>
@@ -2194,12 +2601,12 @@ Nothing was changed.</source>
         <translation>打开右图像</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>open the simulation folder</source>
         <translation>打开模拟文件夹</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+41"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1（真值显示为轨迹）</translation>
     </message>
@@ -2369,7 +2776,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsForm</name>
     <message>
-        <location filename="../widgets/options_form.cc" line="+75"/>
+        <location filename="../widgets/options_form.cc" line="+81"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>“%1”不是数字</translation>
     </message>
@@ -2574,12 +2981,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+163"/>
+        <location line="+162"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack 项目 (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-157"/>
+        <location line="-156"/>
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
@@ -2599,7 +3006,7 @@ OpenCV %5</translation>
         <translation>用轨迹 CSV 或 DLTdv8 xyzpts/xypts 文件替换当前轨迹（可撤销）</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+51"/>
         <source>Open Project</source>
         <translation>打开项目</translation>
     </message>
@@ -2609,19 +3016,18 @@ OpenCV %5</translation>
         <translation>SwarmTrack 项目 (*.swarmproj);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <location line="+27"/>
+        <location line="-11"/>
         <source>Stopped opening %1; nothing was changed.</source>
         <translation>已停止打开 %1；未做任何更改。</translation>
     </message>
     <message>
-        <location line="-25"/>
-        <location line="+27"/>
+        <location line="+22"/>
+        <location line="+21"/>
         <source>Could not open the project</source>
         <translation>无法打开项目</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-20"/>
         <source>Could not open the project %1:
 
 %2
@@ -2634,12 +3040,12 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>Opened %1.</source>
         <translation>已打开 %1。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+13"/>
         <source>Could not open the project %1: a file it refers to is not usable.
 
 %2
@@ -2652,7 +3058,7 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+40"/>
         <source>The rig does not fit the images</source>
         <translation>相机组与图像不匹配</translation>
     </message>
@@ -2758,24 +3164,24 @@ The files on disk were not replaced.</source>
     </message>
     <message>
         <location line="+19"/>
-        <location line="+29"/>
+        <location line="+36"/>
         <source>Import Tracks</source>
         <translation>导入轨迹</translation>
     </message>
     <message>
-        <location line="-28"/>
+        <location line="-35"/>
         <source>Tracks CSV or DLTdv8 xyzpts/xypts (*.csv);;JSON tracks (*.json);;All files (*)</source>
         <translation>轨迹 CSV 或 DLTdv8 xyzpts/xypts (*.csv);;JSON 轨迹 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
         <location line="+4"/>
         <location line="+11"/>
-        <location line="+7"/>
+        <location line="+14"/>
         <source>Could not import the tracks</source>
         <translation>无法导入轨迹</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location line="-24"/>
         <source>%1 is neither a tracks CSV (header track_id,frame,...) nor a DLTdv8 file (pt1_X,... or pt1_cam1_X,...).
 
 Nothing was changed.</source>
@@ -2784,7 +3190,7 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+25"/>
         <source>Could not import the tracks from %1:
 
 %2
@@ -2874,68 +3280,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+18"/>
-        <location line="+2"/>
-        <source>Method</source>
-        <translation>方法</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Joint: the paper&apos;s method, which matches the two cameras and tracks in one step. The others are the baselines it is compared with, with their default settings: RT matches then tracks in 3D, TR tracks in each image then matches the tracks, TRS also cuts ambiguous 2D tracks and stitches the 3D pieces.</source>
-        <translation>联合：论文中的方法，一步完成两台相机间的匹配与跟踪。其余为用于对比的基线方法（使用默认设置）：RT 先匹配再在三维中跟踪；TR 先在各图像中跟踪再匹配轨迹；TRS 还会切断有歧义的二维轨迹并拼接三维片段。</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>joint matching and tracking</source>
-        <translation>联合匹配与跟踪</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>RT: reconstruct, then track</source>
-        <translation>RT：先重建，后跟踪</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>TR: track, then reconstruct</source>
-        <translation>TR：先跟踪，后重建</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>TRS: track, reconstruct, stitch</source>
-        <translation>TRS：跟踪、重建、拼接</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Motion model</source>
-        <translation>运动模型</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How an animal&apos;s next position is predicted. Smooth motion suits flying animals that keep their speed; nearest neighbour suits erratic motion. The image-plane models work when the calibration holds only the fundamental matrix.</source>
-        <translation>如何预测动物的下一个位置。平滑运动适合保持速度的飞行动物；最近邻适合不规则运动。当标定只包含基础矩阵时可使用图像平面模型。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>smooth motion, 3D (SM)</source>
-        <translation>平滑运动，三维 (SM)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nearest neighbour, 3D (NN)</source>
-        <translation>最近邻，三维 (NN)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>smooth motion, image planes (IMSM)</source>
-        <translation>平滑运动，图像平面 (IMSM)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nearest neighbour, image planes (IMNN)</source>
-        <translation>最近邻，图像平面 (IMNN)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location filename="../widgets/reconstruction_options_panel.cc" line="+19"/>
         <source>Frames</source>
         <translation>帧</translation>
     </message>
@@ -2961,13 +3306,13 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>First frame</source>
-        <translation>起始帧</translation>
+        <source>First frame of the range, counted from 0.</source>
+        <translation>范围的起始帧，从 0 开始计数。</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>First frame of the range, counted from 0.</source>
-        <translation>范围的起始帧，从 0 开始计数。</translation>
+        <source>First frame</source>
+        <translation>起始帧</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2988,351 +3333,6 @@ Nothing was changed.</source>
         <location line="+1"/>
         <source>Detect the blobs in the images again (with the options of Tools &gt; Detect) before reconstructing; the new detections replace the loaded ones.</source>
         <translation>重建前重新检测图像中的斑点（使用“工具 &gt; 检测”中的选项）；新的检测结果将替换已加载的结果。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Gates</source>
-        <translation>门限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Epipolar gate (px)</source>
-        <translation>极线门限（像素）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How far (in pixels) a blob may lie from the epipolar line of a blob in the other camera and still be paired with it (eps_e). Raise it for a less accurate calibration.</source>
-        <translation>斑点距另一相机中斑点的极线多远（像素）时仍可与之配对 (eps_e)。标定精度较低时应调高。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Motion gate</source>
-        <translation>运动门限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How far an animal may move from its predicted position between two frames (eps_k), in world units (3D models) or pixels (image models). 0 = automatic, from the typical distance between blobs of consecutive frames.</source>
-        <translation>两帧之间动物可偏离其预测位置的最大距离 (eps_k)，单位为世界单位（三维模型）或像素（图像模型）。0 = 自动，依据相邻帧斑点间的典型距离。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Automatic motion gate ratio</source>
-        <translation>自动运动门限倍率</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The automatic motion gate is this many times the typical frame-to-frame distance (r_k, above 1).</source>
-        <translation>自动运动门限为帧间典型距离的此倍数（r_k，大于 1）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Estimation frames</source>
-        <translation>估计帧数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Frames read ahead to estimate the motion gate and the number of animals.</source>
-        <translation>预先读取的帧数，用于估计运动门限和动物数量。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Appear/disappear penalty</source>
-        <translation>出现/消失惩罚</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The cost of an animal appearing or vanishing, relative to the motion gate (eta / eps_k). Higher values keep tracks alive through short occlusions.</source>
-        <translation>动物出现或消失的代价，相对于运动门限 (eta / eps_k)。值越高，轨迹越能在短暂遮挡中保持。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Cost weights</source>
-        <translation>代价权重</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Epipolar weight</source>
-        <translation>极线权重</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Weight of the stereo-matching error in the cost (alpha~).</source>
-        <translation>代价中立体匹配误差的权重 (alpha~)。</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Unmatched blob weight</source>
-        <translation>未匹配斑点权重</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Penalty for a blob left without a partner in the other camera (beta1~).</source>
-        <translation>斑点在另一相机中没有配对时的惩罚 (beta1~)。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Shared blob weight</source>
-        <translation>共享斑点权重</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Penalty for a blob used by more than one animal (beta2~).</source>
-        <translation>斑点被多只动物共用时的惩罚 (beta2~)。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Motion weight</source>
-        <translation>运动权重</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Weight of the motion prediction error in the cost (gamma~).</source>
-        <translation>代价中运动预测误差的权重 (gamma~)。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Match cost scale</source>
-        <translation>匹配代价尺度</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Scale of the unmatched and shared blob penalties (phi_c).</source>
-        <translation>未匹配与共享斑点惩罚的尺度 (phi_c)。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Search</source>
-        <translation>搜索</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Animals (slots)</source>
-        <translation>动物数（槽位）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many animals the search follows at most (N). 0 = estimated from the largest number of blobs seen in one image; it grows when needed.</source>
-        <translation>搜索最多跟踪的动物数 (N)。0 = 根据单幅图像中出现的最多斑点数估计；需要时会自动增加。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Slot margin (relative)</source>
-        <translation>槽位余量（相对）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Extra slots on top of the estimate, as a fraction of it.</source>
-        <translation>在估计值之上额外增加的槽位，按估计值的比例计。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Slot margin</source>
-        <translation>槽位余量</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Extra slots on top of the estimate.</source>
-        <translation>在估计值之上额外增加的槽位。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Assignments per hypothesis</source>
-        <translation>每个假设的分配数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many ways of continuing each hypothesis are tried per frame (K). More is slower and more thorough.</source>
-        <translation>每帧为每个假设尝试的延续方式数 (K)。越多越慢，也越彻底。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Recompositions</source>
-        <translation>重组数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many ways of starting new tracks from unmatched blobs are tried per assignment (K&apos;).</source>
-        <translation>每次分配尝试用未匹配斑点开始新轨迹的方式数 (K&apos;)。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Hypotheses kept</source>
-        <translation>保留假设数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many competing hypotheses are kept per frame (K~). More is slower and recovers better from mistakes.</source>
-        <translation>每帧保留的竞争假设数 (K~)。越多越慢，但更能从错误中恢复。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Hypotheses at the first frame</source>
-        <translation>首帧假设数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How many left-right pairings are tried at the first frame.</source>
-        <translation>首帧尝试的左右配对数。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Backward start (frames)</source>
-        <translation>反向起始（帧）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The first frame&apos;s left-right matches are chosen by solving this many frames backwards in time, so that the objects&apos; motion decides them and not only the epipolar lines. 0 = the paper&apos;s start (the best epipolar matches).</source>
-        <translation>通过按时间倒序求解这么多帧来选择第一帧的左右匹配，使其由目标的运动而不仅由极线决定。0 = 论文中的起始方式（最佳极线匹配）。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Decision delay (frames)</source>
-        <translation>决策延迟（帧）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A frame is decided at the latest this many frames later (L); earlier when all hypotheses agree. Longer delays fix more mistakes and use more memory.</source>
-        <translation>每帧最迟在此帧数之后确定 (L)；所有假设一致时会更早确定。延迟越长，修正的错误越多，占用的内存也越多。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Refinement depth (frames)</source>
-        <translation>细化深度（帧）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Decided frames revisited for each new frame, to undo local mistakes (swapped blobs, switched identities, ghost tracks). 0 = the paper&apos;s plain search.</source>
-        <translation>每个新帧都会重新检查的已决定帧数，用于纠正局部错误（斑点互换、身份互换、虚假轨迹）。0 = 论文中的普通搜索。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Refinement hold (frames)</source>
-        <translation>细化保留（帧）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Frames kept after their last revisit before they are written, so that a short ghost track can still be removed whole. Longer uses more memory.</source>
-        <translation>最后一次检查后、写出前仍保留的帧数，以便仍能整体删除短的虚假轨迹。越长占用内存越多。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Tracks out</source>
-        <translation>输出轨迹</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smooth 3D positions</source>
-        <translation>平滑三维位置</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Reduces triangulation noise by smoothing each track&apos;s 3D positions as much as its own noise calls for (accurate tracks are left as they are). Image positions stay the blobs&apos;.</source>
-        <translation>按每条轨迹自身噪声所需的程度平滑其三维位置，以减少三角测量噪声（精确的轨迹保持不变）。图像位置仍为斑点的位置。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Join gaps up to (frames)</source>
-        <translation>连接间隙上限（帧）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Joins a track that ends with one that starts at most this many frames later when both continue each other&apos;s motion; the missing frames are interpolated and flagged. -1 = never join (joins give more complete tracks, and a wrong join makes both pieces wrong).</source>
-        <translation>当一条结束的轨迹与最多在此帧数之后开始的轨迹运动相互衔接时，将二者连接；缺失的帧会被插值并标记。-1 = 从不连接（连接使轨迹更完整，但错误的连接会使两段都出错）。</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Join tolerance</source>
-        <translation>连接容差</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How far the two pieces&apos; extrapolations may disagree per frame of the gap, relative to the motion threshold.</source>
-        <translation>两段轨迹的外推在间隙的每一帧上允许相差多少，相对于运动阈值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Join only tracks of at least (points)</source>
-        <translation>仅连接至少有（点）的轨迹</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Short pieces are mostly ghosts and their velocity is unreliable.</source>
-        <translation>短片段大多是虚假轨迹，其速度也不可靠。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Shared blobs</source>
-        <translation>共享斑点</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Blobs shared by animals</source>
-        <translation>动物共享的斑点</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Which blobs may stand for two animals at once: any (the paper; penalized), only those the detector marked merged, or none.</source>
-        <translation>哪些斑点可同时代表两只动物：任意斑点（论文做法，带惩罚）、仅检测器标记为合并的斑点，或都不可以。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>any blob, penalized</source>
-        <translation>任意斑点，带惩罚</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>only merged blobs</source>
-        <translation>仅合并斑点</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>none</source>
-        <translation>无</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Merged blob margin (px)</source>
-        <translation>合并斑点余量（像素）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A blob the detector marked merged lies up to this far from the animals it stands for: its pairings get this much more room on the epipolar line. 0 = as any blob.</source>
-        <translation>检测器标记为合并的斑点与其代表的动物之间的距离最多为此值：其配对在极线上获得相应的额外余量。0 = 与普通斑点相同。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Sharing price</source>
-        <translation>共享价格</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Steers the proposals towards one animal per blob; 0 = the paper&apos;s plain assignment.</source>
-        <translation>引导候选方案趋向每个斑点一只动物；0 = 论文中的普通分配。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Pricing rounds</source>
-        <translation>定价轮数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How often the proposals are re-solved with raised prices for shared blobs.</source>
-        <translation>以提高的共享斑点价格重新求解候选方案的次数。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Performance</source>
-        <translation>性能</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Threads</source>
-        <translation>线程数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Worker threads; 0 = all cores. The result is the same for any number.</source>
-        <translation>工作线程数；0 = 使用全部核心。线程数不影响结果。</translation>
     </message>
 </context>
 <context>
@@ -3648,7 +3648,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+84"/>
+        <location filename="../app/run_actions.cc" line="+76"/>
         <source>&amp;Detect...</source>
         <translation>检测(&amp;D)...</translation>
     </message>
@@ -3679,29 +3679,29 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+191"/>
+        <location line="+198"/>
         <source>Detect</source>
         <translation>检测</translation>
     </message>
     <message>
-        <location line="-187"/>
-        <location line="+231"/>
-        <location line="+54"/>
+        <location line="-194"/>
+        <location line="+225"/>
+        <location line="+49"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-266"/>
         <source>Run Checks</source>
         <translation>运行检查</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+15"/>
         <source>&amp;Dismiss</source>
         <translation>关闭(&amp;D)</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+53"/>
         <source>%1 stopped: another project was opened.</source>
         <translation>%1 已停止：打开了另一个项目。</translation>
     </message>
@@ -3741,7 +3741,7 @@ Reviewed: every track involved is verified.</source>
         <translation>检测需要左右图像：请先打开包含图像的项目。</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+17"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>重建需要标定：请先打开项目或标定文件。</translation>
     </message>
@@ -3756,7 +3756,7 @@ Reviewed: every track involved is verified.</source>
         <translation>无法重建</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+45"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1失败；未做任何更改。</translation>
     </message>

@@ -44,6 +44,7 @@ vtk_module_autoinit(TARGETS swarmtrack_widgets MODULES ${VTK_LIBRARIES})
 
 swarmtrack_add_test(error_text_test.cc QT LIBS swarmtrack_widgets)
 swarmtrack_add_test(file_read_task_test.cc QT LIBS swarmtrack_widgets)
+swarmtrack_add_test(options_form_test.cc QT LIBS swarmtrack_widgets)
 
 swarmtrack_add_test(frame_prefetcher_test.cc LIBS swarmtrack_widgets)
 swarmtrack_add_test(interactive_lod_test.cc LIBS swarmtrack_widgets)

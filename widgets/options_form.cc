@@ -1,6 +1,7 @@
 #include "widgets/options_form.h"
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -46,7 +47,12 @@ OptionsForm::OptionsForm(QWidget* parent) : QWidget(parent) {
 
 OptionsForm::~OptionsForm() = default;
 
+QString OptionsForm::tableText(const char* text) {
+  return QCoreApplication::translate("Options", text);
+}
+
 void OptionsForm::addSection(const QString& title) {
+  last_section_ = title;
   auto* heading = new QLabel(QStringLiteral("<b>%1</b>").arg(title.toHtmlEscaped()), this);
   layout_->insertRow(layout_->rowCount() - 1, heading);
 }

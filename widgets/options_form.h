@@ -1,9 +1,12 @@
 #pragma once
 
+#include "core/project/options_json.h"
+
 #include <QString>
 #include <QStringList>
 #include <QWidget>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -50,6 +53,14 @@ class OptionsForm : public QWidget {
   template <typename Enum>
   QComboBox* addChoice(const QString& key, const QString& label, const QString& tooltip,
                        Enum* value, const std::vector<std::pair<QString, Enum>>& choices);
+
+  // A field for every entry of an options table (core/project/options_json.h)
+  // that has a GUI label, bound to that member of *options, under its
+  // section's heading (not repeated when the form's last heading has the same
+  // title). Labels, tooltips, headings and choices are translated in the
+  // context "Options". Nested tables are left out. *options must outlive the form.
+  template <typename Options>
+  void addTable(const OptionsTable<Options>& table, Options* options);
 
   void setValidator(Validator validator);
   // Re-validates, e.g. when something outside the form changed (the rig).
@@ -98,6 +109,9 @@ class OptionsForm : public QWidget {
     QStringList problems;
   };
 
+  // Translated in the context of the options tables.
+  static QString tableText(const char* text);
+
   QComboBox* addChoiceField(const QString& key, const QString& label, const QString& tooltip,
                             const QStringList& texts, std::function<int()> get,
                             std::function<void(int)> set);
@@ -107,6 +121,7 @@ class OptionsForm : public QWidget {
 
   QFormLayout* layout_ = nullptr;
   QLabel* general_problems_ = nullptr;
+  QString last_section_;
   std::vector<Field> fields_;
   Validator validator_;
   QStringList problems_;
@@ -153,6 +168,44 @@ QComboBox* OptionsForm::addChoice(const QString& key, const QString& label, cons
   };
   auto set = [value, choices](int index) { *value = choices[index].second; };
   return addChoiceField(key, label, tooltip, texts, get, set);
+}
+
+template <typename Options>
+void OptionsForm::addTable(const OptionsTable<Options>& table, Options* options) {
+  for (const auto& field : table.fields()) {
+    if (!field.text.label || field.kind == OptionKind::kNested) continue;
+    if (field.section && tableText(field.section) != last_section_) {
+      addSection(tableText(field.section));
+    }
+    const QString key = QString::fromStdString(field.key);
+    const QString label = tableText(field.text.label);
+    const QString tooltip = tableText(field.text.tooltip);
+    switch (field.kind) {
+      case OptionKind::kNumber:
+        addDouble(key, label, tooltip, &(options->*field.number));
+        break;
+      case OptionKind::kInteger:
+        addInt(key, label, tooltip, &(options->*field.integer));
+        break;
+      case OptionKind::kBoolean:
+        addBool(key, label, tooltip, &(options->*field.boolean));
+        break;
+      case OptionKind::kChoice: {
+        QStringList texts;
+        for (size_t i = 0; i < field.choice_names.size(); ++i) {
+          texts << (i < field.choice_labels.size() ? tableText(field.choice_labels[i])
+                                                   : QString::fromStdString(field.choice_names[i]));
+        }
+        addChoiceField(
+            key, label, tooltip, texts,
+            [&field, options] { return std::max(0, field.choice_index(*options)); },
+            [&field, options](int index) { field.set_choice_index(options, index); });
+        break;
+      }
+      case OptionKind::kNested:
+        break;
+    }
+  }
 }
 
 }  // namespace swarmtrack

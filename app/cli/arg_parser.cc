@@ -89,6 +89,20 @@ void ArgParser::AddFlag(const std::string& name, bool* value, const std::string&
              }});
 }
 
+void ArgParser::AddCustom(const std::string& name, const std::string& value_name,
+                          const std::string& help, const std::string& default_text,
+                          std::function<std::string(const std::string&)> set) {
+  AddOption({name, value_name, help, default_text, false, false, std::move(set)});
+}
+
+void ArgParser::AddSwitch(const std::string& name, const std::string& help,
+                          std::function<void()> on) {
+  AddOption({name, "", help, "", false, false, [on = std::move(on)](const std::string&) {
+               on();
+               return std::string();
+             }});
+}
+
 void ArgParser::Required(const std::string& name, std::string* value,
                          const std::string& value_name, const std::string& help) {
   Add(name, value, value_name, help);

@@ -40,6 +40,12 @@ class ArgParser {
                  const std::string& help);
   // A switch without value: present means true.
   void AddFlag(const std::string& name, bool* value, const std::string& help);
+  // A value set through `set`, which returns an error or "" (e.g. a field of
+  // an options table); `default_text` shows in --help and puts it back.
+  void AddCustom(const std::string& name, const std::string& value_name, const std::string& help,
+                 const std::string& default_text, std::function<std::string(const std::string&)> set);
+  // A switch without value that runs `on` when present.
+  void AddSwitch(const std::string& name, const std::string& help, std::function<void()> on);
   // Like Add(string) but must be given.
   void Required(const std::string& name, std::string* value, const std::string& value_name,
                 const std::string& help);

@@ -1,5 +1,6 @@
 #include "app/cli/detection_args.h"
 
+#include "app/cli/options_args.h"
 #include "app/cli/terminal_progress.h"
 #include "core/base/error.h"
 
@@ -9,39 +10,16 @@
 namespace swarmtrack::cli {
 
 void DetectionArgs::Bind(ArgParser* args) {
-  flag_names.clear();
+  flag_names = BindOptionsTable(args, DetectionOptionsTable(), &options);
+  // One flag for two fields: a level sets the absolute threshold, 0 the
+  // automatic one (the words start from `options`: a project's, or the defaults).
+  threshold = options.threshold_mode == ThresholdMode::kAbsolute ? options.threshold : 0;
   const auto named = [this](const char* name) {
     flag_names.push_back(name);
     return name;
   };
-  // The words and flags start from `options` (a project's, or the defaults).
-  polarity = PolarityName(options.polarity);
-  threshold = options.threshold_mode == ThresholdMode::kAbsolute ? options.threshold : 0;
-  no_merged = !options.mark_merged;
-  args->Add(named("--first"), &options.first_frame, "N", "first frame to process");
-  args->Add(named("--last"), &options.last_frame, "N",
-            "last frame to process, inclusive (-1 = the end)");
-  args->AddChoice(named("--polarity"), &polarity, {"dark", "bright"},
-                  "objects darker (dark) or brighter (bright) than the background");
   args->Add(named("--threshold"), &threshold, "LEVELS",
             "absolute threshold in grey levels; 0 = automatic from the noise");
-  args->Add(named("--noise-factor"), &options.noise_factor, "K",
-            "automatic threshold = K x robust noise sigma");
-  args->Add(named("--background-frames"), &options.background_frames, "N",
-            "frames sampled over the sequence for the median background");
-  args->Add(named("--opening"), &options.opening_radius, "R",
-            "morphological opening radius in pixels (0 = none)");
-  args->Add(named("--min-area"), &options.min_area, "PX", "smallest blob kept, pixels");
-  args->Add(named("--max-area"), &options.max_area, "PX", "largest blob kept, pixels");
-  args->Add(named("--merged-factor"), &options.merged_area_factor, "F",
-            "blobs with area >= F x the typical area are marked merged");
-  args->Add(named("--typical-area"), &options.typical_area, "PX",
-            "typical blob area for the merged test (0 = median of all blobs)");
-  args->AddFlag(named("--no-merged"), &no_merged, "do not mark merged blobs");
-  bad_frames = BadFramePolicyName(options.bad_frames);
-  args->AddChoice(named("--bad-frames"), &bad_frames, {"fail", "skip"},
-                  "a frame that cannot be read (corrupt, video ends early): fail, or skip it "
-                  "with a warning (no detections in that camera's frame)");
   args->Add(named("--left-offset"), &left_source.frame_offset, "N",
             "leading left frames to skip, for synchronization");
   args->Add(named("--right-offset"), &right_source.frame_offset, "N",
@@ -59,12 +37,9 @@ std::vector<std::string> DetectionArgs::GivenFlags(const ArgParser& args) const 
 }
 
 std::vector<std::string> DetectionArgs::Resolve() {
-  options.polarity = polarity == "bright" ? Polarity::kBrightOnDark : Polarity::kDarkOnBright;
   // Both ways, so that ArgParser::NameOptions can resolve again.
   options.threshold_mode = threshold != 0 ? ThresholdMode::kAbsolute : ThresholdMode::kAutomatic;
   if (threshold != 0) options.threshold = threshold;
-  options.mark_merged = !no_merged;
-  options.bad_frames = bad_frames == "skip" ? BadFramePolicy::kSkip : BadFramePolicy::kFail;
   right_source.cache_frames = left_source.cache_frames;
   std::vector<std::string> problems = options.Validate();
   for (const auto& problem : left_source.Validate()) problems.push_back("left: " + problem);

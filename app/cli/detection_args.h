@@ -15,13 +15,11 @@ struct DetectionArgs {
   DetectionOptions options;             // the detector's options
   FrameSourceOptions left_source;       // left offset and frame cache
   FrameSourceOptions right_source;      // right offset (the cache follows the left)
-  std::string polarity = "dark";        // "dark" or "bright" objects
   double threshold = 0;                 // absolute threshold in grey levels; 0 = automatic
-  bool no_merged = false;               // do not mark merged blobs
-  std::string bad_frames = "fail";      // "fail" or "skip" unreadable frames
   std::vector<std::string> flag_names;  // the options Bind() registered
 
-  // Binds --first, --last, --polarity, --threshold, ... to the fields.
+  // Binds --first, --last, --polarity, ... (the flags of the detection options
+  // table, core/project/options_json.h), --threshold and the sources' options.
   void Bind(ArgParser* args);
   // The options of Bind() that appeared on the command line.
   std::vector<std::string> GivenFlags(const ArgParser& args) const;

@@ -131,8 +131,8 @@ int RunReconstructCommand(int argc, char** argv) {
     return kExitUsage;
   }
   const ReconstructionOptions& options = reconstruction.run.joint;
-  const std::string& method = reconstruction.method;
-  const std::string& kinetic = reconstruction.kinetic;
+  const std::string method = reconstruction.method();
+  const std::string kinetic = KineticModelName(options.kinetic_model);
   const bool write_project = project && out_path.empty() && project->project.tracks.empty();
   if (project && out_path.empty()) out_path = ProjectTracksPath(*project);
   const std::vector<std::string> check_problems = checks.Validate();

@@ -9,20 +9,18 @@
 namespace swarmtrack::cli {
 
 // The reconstruction options of `swarmtrack reconstruct`, shared by every
-// command that sets them (`project init` stores them in a project).
+// command that sets them (`project init` stores them in a project). The
+// flags come from the options tables (core/project/options_json.h).
 struct ReconstructionArgs {
   ReconstructionRunOptions run;  // the method and its options
-  std::string method;            // "joint", "rt", "tr", "trs"
-  std::string kinetic;           // "nn", "sm", "imnn", "imsm"
-  std::string sharing;           // "any", "merged", "none"
-  bool no_smoothing = false;     // keep each point's own triangulation
 
-  // Binds --method, --kinetic, --epipolar-threshold, ... to the fields, with
-  // the current values of `run` as the defaults (set `run` first, e.g. from a
-  // project, and the flags given override it).
+  // Binds --method, --kinetic, --epipolar-threshold, ... to `run`, with its
+  // current values as the defaults (set `run` first, e.g. from a project,
+  // and the flags given override it).
   void Bind(ArgParser* args);
-  // Applies the words and flags to `run`; returns the problems in words.
-  std::vector<std::string> Resolve();
+  // The problems of `run` in words.
+  std::vector<std::string> Resolve() const { return run.Validate(); }
+  const char* method() const { return ReconstructionMethodName(run.method); }
 };
 
 }  // namespace swarmtrack::cli

@@ -17,26 +17,78 @@
 
 namespace swarmtrack {
 
-// One table of the fields of an options struct, so writing, reading and the
-// documentation of the project file never disagree. A field added to an
-// options struct needs exactly one line in its table (options_json.cc).
+// Marks a string for translation without Qt: lupdate reads it as
+// QT_TRANSLATE_NOOP (-tr-function-alias), and the GUI translates it with
+// QCoreApplication::translate(context, text). The tables use context "Options".
+#define SWARMTRACK_TR(context, text) text
+
+// What a person reads about one option, on the command line and in the GUI.
+// Plain English; the GUI translates label, tooltip, section and choice labels
+// in the context "Options".
+struct OptionText {
+  const char* flag = nullptr;   // command-line flag ("--epipolar-threshold"); nullptr = none.
+                                // A boolean's flag sets it true, or false when it starts "--no-"
+  const char* value_name = "";  // what the flag takes ("PX")
+  const char* help = "";        // command-line help
+  const char* label = nullptr;  // GUI label; nullptr = not in the generated form
+  const char* tooltip = "";     // GUI tooltip
+};
+
+enum class OptionKind { kNumber, kInteger, kBoolean, kChoice, kNested };
+
+// One table of the fields of an options struct: its JSON key, command-line
+// flag, help, GUI label and tooltip, type and choices. The project file, the
+// command-line flags (app/cli/options_args.h) and the GUI form
+// (widgets/options_form.h) are all made from it, and Validate() checks the
+// values, so an option is added in exactly one place (options_json.cc).
 template <typename Options>
 class OptionsTable {
  public:
-  OptionsTable& Number(const char* key, double Options::*member) {
-    return Add(
-        key, [member](const Options& o) { return nlohmann::ordered_json(o.*member); },
+  struct Field {
+    std::string key;
+    OptionKind kind = OptionKind::kNumber;
+    OptionText text;
+    const char* section = nullptr;  // GUI heading the field comes under (the last Section())
+    // Typed access, for the flags and the form (the one of `kind`).
+    double Options::*number = nullptr;
+    int Options::*integer = nullptr;
+    bool Options::*boolean = nullptr;
+    std::vector<std::string> choice_names;   // choices as written in JSON and on the CLI
+    std::vector<const char*> choice_labels;  // choices in the GUI (same order)
+    std::function<int(const Options&)> choice_index;
+    std::function<void(Options*, int)> set_choice_index;
+    std::function<nlohmann::ordered_json(const Options&)> get;
+    // Sets the member, or says what was wrong with the value (file and key
+    // locate errors of nested tables).
+    std::function<std::optional<std::string>(const nlohmann::json&, Options*,
+                                             const std::string& file, const std::string& key)>
+        set;
+  };
+
+  // A GUI heading over the fields that follow.
+  OptionsTable& Section(const char* title) {
+    section_ = title;
+    return *this;
+  }
+
+  OptionsTable& Number(const char* key, double Options::*member, OptionText text = {}) {
+    Add(
+        key, OptionKind::kNumber, text,
+        [member](const Options& o) { return nlohmann::ordered_json(o.*member); },
         [member](const nlohmann::json& value, Options* o, const std::string&,
                  const std::string&) -> std::optional<std::string> {
           if (!value.is_number()) return "expected a number, found " + TypeOf(value);
           o->*member = value.get<double>();
           return std::nullopt;
         });
+    fields_.back().number = member;
+    return *this;
   }
 
-  OptionsTable& Integer(const char* key, int Options::*member) {
-    return Add(
-        key, [member](const Options& o) { return nlohmann::ordered_json(o.*member); },
+  OptionsTable& Integer(const char* key, int Options::*member, OptionText text = {}) {
+    Add(
+        key, OptionKind::kInteger, text,
+        [member](const Options& o) { return nlohmann::ordered_json(o.*member); },
         [member](const nlohmann::json& value, Options* o, const std::string&,
                  const std::string&) -> std::optional<std::string> {
           if (!value.is_number_integer()) return "expected an integer, found " + TypeOf(value);
@@ -49,25 +101,33 @@ class OptionsTable {
           o->*member = static_cast<int>(value.get<int64_t>());
           return std::nullopt;
         });
+    fields_.back().integer = member;
+    return *this;
   }
 
-  OptionsTable& Boolean(const char* key, bool Options::*member) {
-    return Add(
-        key, [member](const Options& o) { return nlohmann::ordered_json(o.*member); },
+  OptionsTable& Boolean(const char* key, bool Options::*member, OptionText text = {}) {
+    Add(
+        key, OptionKind::kBoolean, text,
+        [member](const Options& o) { return nlohmann::ordered_json(o.*member); },
         [member](const nlohmann::json& value, Options* o, const std::string&,
                  const std::string&) -> std::optional<std::string> {
           if (!value.is_boolean()) return "expected true or false, found " + TypeOf(value);
           o->*member = value.get<bool>();
           return std::nullopt;
         });
+    fields_.back().boolean = member;
+    return *this;
   }
 
-  // An enum written as its name; `values` lists every value.
+  // An enum written as its name; `values` lists every value, in the order
+  // the GUI offers them, and `labels` (when given) their GUI texts.
   template <typename Enum>
   OptionsTable& Choice(const char* key, Enum Options::*member, std::vector<Enum> values,
-                       const char* (*name)(Enum)) {
-    return Add(
-        key, [member, name](const Options& o) { return nlohmann::ordered_json(name(o.*member)); },
+                       const char* (*name)(Enum), OptionText text = {},
+                       std::vector<const char*> labels = {}) {
+    Add(
+        key, OptionKind::kChoice, text,
+        [member, name](const Options& o) { return nlohmann::ordered_json(name(o.*member)); },
         [member, values, name](const nlohmann::json& value, Options* o, const std::string&,
                                const std::string&) -> std::optional<std::string> {
           std::string names;
@@ -81,6 +141,19 @@ class OptionsTable {
           }
           return "expected one of " + names + ", found " + value.dump();
         });
+    Field& field = fields_.back();
+    for (Enum value : values) field.choice_names.push_back(name(value));
+    field.choice_labels = labels.empty() ? std::vector<const char*>() : labels;
+    field.choice_index = [member, values](const Options& o) {
+      for (size_t i = 0; i < values.size(); ++i) {
+        if (values[i] == o.*member) return static_cast<int>(i);
+      }
+      return -1;
+    };
+    field.set_choice_index = [member, values](Options* o, int index) {
+      o->*member = values.at(static_cast<size_t>(index));
+    };
+    return *this;
   }
 
   // A member struct with its own table, written as a nested object and
@@ -88,7 +161,8 @@ class OptionsTable {
   template <typename Sub>
   OptionsTable& Nested(const char* key, Sub Options::*member, const OptionsTable<Sub>& table) {
     return Add(
-        key, [member, &table](const Options& o) { return table.ToJson(o.*member); },
+        key, OptionKind::kNested, {},
+        [member, &table](const Options& o) { return table.ToJson(o.*member); },
         [member, &table](const nlohmann::json& value, Options* o, const std::string& file,
                          const std::string& where) -> std::optional<std::string> {
           o->*member = table.FromJson(value, file, where, o->*member);
@@ -134,6 +208,9 @@ class OptionsTable {
     return options;
   }
 
+  // Every field, in table order.
+  const std::vector<Field>& fields() const { return fields_; }
+
   std::vector<std::string> Keys() const {
     std::vector<std::string> keys;
     for (const Field& field : fields_) keys.push_back(field.key);
@@ -144,17 +221,16 @@ class OptionsTable {
   using Setter = std::function<std::optional<std::string>(
       const nlohmann::json&, Options*, const std::string& file, const std::string& key)>;
 
-  struct Field {
-    std::string key;
-    std::function<nlohmann::ordered_json(const Options&)> get;
-    // Sets the member, or says what was wrong with the value (file and key
-    // locate errors of nested tables).
-    Setter set;
-  };
-
-  OptionsTable& Add(const char* key, std::function<nlohmann::ordered_json(const Options&)> get,
-                    Setter set) {
-    fields_.push_back({key, std::move(get), std::move(set)});
+  OptionsTable& Add(const char* key, OptionKind kind, OptionText text,
+                    std::function<nlohmann::ordered_json(const Options&)> get, Setter set) {
+    Field field;
+    field.key = key;
+    field.kind = kind;
+    field.text = text;
+    field.section = section_;
+    field.get = std::move(get);
+    field.set = std::move(set);
+    fields_.push_back(std::move(field));
     return *this;
   }
 
@@ -174,6 +250,7 @@ class OptionsTable {
   static std::string TypeOf(const nlohmann::json& value) { return value.type_name(); }
 
   std::vector<Field> fields_;
+  const char* section_ = nullptr;
 };
 
 // The tables of the options saved in project files (and in JSON exports).
@@ -185,5 +262,10 @@ const OptionsTable<TrOptions>& TrOptionsTable();
 const OptionsTable<TrsOptions>& TrsOptionsTable();
 // {"method": "joint", "joint": {...}, "rt": {...}, "tr": {...}, "trs": {...}}
 const OptionsTable<ReconstructionRunOptions>& ReconstructionRunOptionsTable();
+
+// {"detection": {...}, "reconstruction": {...}}: the parameters a track
+// export records (core/tracks/track_export.h, "parameters").
+nlohmann::json RunParametersJson(const DetectionOptions& detection,
+                                 const ReconstructionRunOptions& reconstruction);
 
 }  // namespace swarmtrack

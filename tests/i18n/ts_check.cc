@@ -4,7 +4,7 @@
 //
 // The defaults are the lupdate and the source tree this build was configured
 // with, and every DIR/translations/*.ts.
-// Runs lupdate over DIR/app and DIR/widgets into a temporary copy of each
+// Runs lupdate over DIR/app, DIR/widgets and the options tables into a temporary copy of each
 // .ts file, so the catalogues themselves are never touched, then compares:
 // a message of the sources missing from the catalogue, an unfinished
 // translation, an entry the sources no longer have, and a translation that
@@ -118,6 +118,8 @@ QStringList TranslatableSources(const QString& source_dir) {
       if (!file.endsWith("_test.cc")) files << file;
     }
   }
+  // The options tables' GUI texts (SWARMTRACK_TR, context "Options").
+  files << source_dir + "/core/project/options_json.cc";
   files.sort();
   return files;
 }
@@ -167,7 +169,8 @@ int main(int argc, char** argv) {
     if (!QFile::copy(ts, copy)) return Fail(ts + ": cannot copy to " + copy);
     QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
     QProcess process;
-    QStringList lupdate_args = {"-silent", "-I", source_dir, "@" + list.fileName(), "-ts", copy};
+    QStringList lupdate_args = {"-silent", "-tr-function-alias", "QT_TRANSLATE_NOOP+=SWARMTRACK_TR",
+                                "-I", source_dir, "@" + list.fileName(), "-ts", copy};
     // English is the source language: its catalogue holds only plural forms.
     if (ts.endsWith("_en.ts")) lupdate_args.prepend("-pluralonly");
     process.start(lupdate, lupdate_args);
