@@ -425,12 +425,8 @@ bool ProjectActions::exportTracks(const QString& path, TracksFormat format,
     metadata.rig = *rig;
     metadata.units = rig->units;
   }
-  metadata.parameters = {
-      {"detection",
-       nlohmann::json::parse(DetectionOptionsTable().ToJson(document_->detectionOptions()).dump())},
-      {"reconstruction",
-       nlohmann::json::parse(
-           ReconstructionRunOptionsTable().ToJson(document_->reconstructionOptions()).dump())}};
+  metadata.parameters =
+      RunParametersJson(document_->detectionOptions(), document_->reconstructionOptions());
   try {
     ExportTracks(LocalPath(path), format, document_->tracks(), selection, metadata);
   } catch (const std::exception& error) {

@@ -1,7 +1,9 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/project_args.h"
 #include "app/version.h"
 #include "core/calibration/rig_io.h"
+#include "core/project/options_json.h"
 #include "core/tracks/track_export.h"
 
 #include <iostream>
@@ -12,6 +14,9 @@
 namespace swarmtrack::cli {
 
 int RunExportCommand(int argc, char** argv) {
+  // With --project, the project's tracks, rig and parameters.
+  const std::optional<ProjectArg> project = ReadProjectArg(argc, argv);
+  std::string project_path;
   std::string tracks_path;
   std::string from = "csv";
   std::string format;
@@ -21,7 +26,10 @@ int RunExportCommand(int argc, char** argv) {
   ArgParser args("export",
                  "Convert tracks to the tracks CSV, DLTdv8 xypts/xyzpts CSV or JSON with metadata, "
                  "optionally only some of them.");
-  args.Required("--tracks", &tracks_path, "FILE", "tracks to export");
+  args.Add("--project", &project_path, "FILE",
+           "a .swarmproj: its tracks, calibration and parameters (the flags below override "
+           "them)");
+  args.Add("--tracks", &tracks_path, "FILE", "tracks to export (required without --project)");
   args.AddChoice("--from", &from, {"csv", "xypts", "xyzpts", "json"},
                  "format of --tracks (xypts needs --rig)");
   args.AddChoice("--format", &format, {"csv", "xypts", "xyzpts", "json"}, "output format");
@@ -34,7 +42,15 @@ int RunExportCommand(int argc, char** argv) {
   args.SetEpilog(
       "DLTdv files: one row per frame from frame 0, NaN where missing, y counted up from the "
       "bottom edge (y_dlt = image_height - y), as in docs/calibration-formats.md.");
+  if (project) {
+    tracks_path = ProjectTracksPath(*project);
+    if (!project->project.rig.empty()) rig_path = project->project.rig;
+  }
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
+  if (tracks_path.empty()) {
+    std::cerr << "swarmtrack export: --tracks is required (or give --project)\n";
+    return kExitUsage;
+  }
   if (format.empty()) {
     std::cerr << "swarmtrack export: --format is required (csv, xypts, xyzpts or json)\n";
     return kExitUsage;
@@ -50,6 +66,10 @@ int RunExportCommand(int argc, char** argv) {
   if (rig_path) {
     metadata.rig = ReadRig(*rig_path);
     metadata.units = metadata.rig->units;
+  }
+  if (project) {
+    metadata.parameters =
+        RunParametersJson(project->project.detection, project->project.reconstruction);
   }
   const TracksFormat input = ParseTracksFormat(from);
   TrackSet tracks;

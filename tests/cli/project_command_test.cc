@@ -97,6 +97,47 @@ TEST_F(ProjectCommandTest, InitShowReconstructEvaluate) {
   EXPECT_NE(evaluate.out.find("CT "), std::string::npos) << evaluate.out;
 }
 
+// From videos: detect, reconstruct and export all through the project.
+TEST_F(ProjectCommandTest, DetectReconstructExportFromAProjectOfVideos) {
+  const Output simulate =
+      Run("simulate --objects 8 --frames 6 --seed 3 --render --out " + Quoted("sim"));
+  ASSERT_EQ(simulate.exit_code, 0) << simulate.err;
+  ASSERT_EQ(Run("project init --rig " + Quoted("sim/rig.yml") + " --left-video " +
+                Quoted("sim/left") + " --right-video " + Quoted("sim/right") +
+                " --min-area 3 --out " + Quoted("v.swarmproj"))
+                .exit_code,
+            0);
+  EXPECT_EQ(ReadProject(Path("v.swarmproj")).detection.min_area, 3);
+
+  const Output detect = Run("detect --project " + Quoted("v.swarmproj"));
+  ASSERT_EQ(detect.exit_code, 0) << detect.err;
+  const Project detected = ReadProject(Path("v.swarmproj"));
+  EXPECT_EQ(detected.left_detections, Path("v.left.csv"));
+  EXPECT_EQ(detected.right_detections, Path("v.right.csv"));
+  EXPECT_GT(ReadDetectionsCsv(Path("v.left.csv")).TotalCount(), 20);
+
+  ASSERT_EQ(Run("reconstruct --project " + Quoted("v.swarmproj")).exit_code, 0);
+  ASSERT_TRUE(fs::exists(Path("v.tracks.csv")));
+  const Output json = Run("export --project " + Quoted("v.swarmproj") + " --format json --out " +
+                          Quoted("v.json"));
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const std::string exported = ReadFile(Path("v.json"));
+  EXPECT_NE(exported.find("\"min_area\": 3"), std::string::npos);  // the project's parameters
+  EXPECT_NE(exported.find("\"rig\""), std::string::npos);          // and its calibration
+
+  // A project without videos cannot detect, and says so.
+  ASSERT_EQ(Run("project init --rig " + Quoted("sim/rig.yml") + " --out " + Quoted("e.swarmproj"))
+                .exit_code,
+            0);
+  const Output no_videos = Run("detect --project " + Quoted("e.swarmproj"));
+  EXPECT_EQ(no_videos.exit_code, 2);
+  EXPECT_NE(no_videos.err.find("names no videos"), std::string::npos) << no_videos.err;
+  const Output no_tracks = Run("export --project " + Quoted("e.swarmproj") +
+                               " --format csv --out " + Quoted("e.csv"));
+  EXPECT_NE(no_tracks.exit_code, 0);
+  EXPECT_NE(no_tracks.err.find("e.tracks.csv"), std::string::npos) << no_tracks.err;
+}
+
 TEST_F(ProjectCommandTest, BadInputIsRefusedAndNothingIsOverwritten) {
   // A missing file: named, and no project written.
   Output missing = Run("project init --rig " + Quoted("nope.yml") + " --out " + Quoted("p.swarmproj"));
