@@ -286,6 +286,7 @@ bool RunActions::startDetection(const DetectionOptions& options) {
   PipelineRequest request;
   request.detect = true;
   request.detection = options;
+  request.reconstruction.checks = document_->reconstructionOptions().checks;
   return startPipeline(tr("Detect"), request, std::move(left), std::move(right));
 }
 

@@ -195,13 +195,118 @@
     </message>
     <message>
         <location line="+8"/>
-        <location line="+302"/>
+        <location line="+387"/>
         <location line="+8"/>
         <source>Method</source>
         <translation>Methode</translation>
     </message>
     <message>
+        <location line="-93"/>
+        <source>Checks after the run</source>
+        <translation>Prüfungen nach dem Lauf</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Objects expected in view</source>
+        <translation>Erwartete Objekte im Bild</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>How many animals you expect in view at once, so that too many or too few blobs are noticed; 0 = unknown (the reconstructed tracks stand in).</source>
+        <translation>Wie viele Tiere gleichzeitig im Bild erwartet werden, damit zu viele oder zu wenige Blobs auffallen; 0 = unbekannt (die rekonstruierten Spuren stehen dafür).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Blob count warning (x objects)</source>
+        <translation>Warnung Blobzahl (x Objekte)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when a camera sees this many times more blobs per frame than the animals expected or followed (or this many times fewer).</source>
+        <translation>Warnen, wenn eine Kamera pro Bild so viel Mal mehr Blobs sieht als erwartete oder verfolgte Tiere (oder so viel Mal weniger).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Faint blob contrast (fraction)</source>
+        <translation>Kontrast schwacher Blobs (Anteil)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob is faint when its contrast is below this fraction of the camera&apos;s bright blobs; many faint blobs point to noise or compression artefacts.</source>
+        <translation>Ein Blob ist schwach, wenn sein Kontrast unter diesem Anteil der hellen Blobs der Kamera liegt; viele schwache Blobs deuten auf Rauschen oder Kompressionsartefakte.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Blob count jump (fraction)</source>
+        <translation>Sprung der Blobzahl (Anteil)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A frame&apos;s blob count jumps when it differs by more than this fraction from the frames around it (flicker, dropped frames).</source>
+        <translation>Die Blobzahl eines Bildes springt, wenn sie um mehr als diesen Anteil von den umliegenden Bildern abweicht (Flackern, verlorene Bilder).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Jumping frames warning (fraction)</source>
+        <translation>Warnung springende Bilder (Anteil)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when more than this fraction of a camera&apos;s frames have a jumping blob count.</source>
+        <translation>Warnen, wenn mehr als dieser Anteil der Bilder einer Kamera eine springende Blobzahl hat.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Short track (points)</source>
+        <translation>Kurze Spur (Punkte)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tracks with fewer points than this are short.</source>
+        <translation>Spuren mit weniger Punkten als diesen sind kurz.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Short tracks warning (fraction)</source>
+        <translation>Warnung kurze Spuren (Anteil)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when more than this fraction of the tracks are short: the motion gate may be too tight, or the frame rate too low.</source>
+        <translation>Warnen, wenn mehr als dieser Anteil der Spuren kurz ist: die Bewegungsschranke ist vielleicht zu eng oder die Bildrate zu niedrig.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Epipolar candidates warning</source>
+        <translation>Warnung epipolare Kandidaten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when a blob has more than this many candidates in the other camera within the epipolar gate, on average: the gate may be too wide for the density.</source>
+        <translation>Warnen, wenn ein Blob im Mittel mehr als so viele Kandidaten in der anderen Kamera innerhalb der Epipolarschranke hat: die Schranke ist für die Dichte vielleicht zu weit.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Unpaired blobs warning (fraction)</source>
+        <translation>Warnung ungepaarte Blobs (Anteil)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when more than this fraction of the blobs have no partner within the epipolar gate: the calibration may not fit the images, or the gate is too tight.</source>
+        <translation>Warnen, wenn mehr als dieser Anteil der Blobs keinen Partner innerhalb der Epipolarschranke hat: die Kalibrierung passt vielleicht nicht zu den Bildern, oder die Schranke ist zu eng.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Frames checked</source>
+        <translation>Geprüfte Bilder</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many frames the epipolar checks look at, spread over the recording.</source>
+        <translation>Wie viele Bilder die epipolaren Prüfungen ansehen, über die Aufnahme verteilt.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Joint: the paper&apos;s method, which matches the two cameras and tracks in one step. The others are the baselines it is compared with, with their default settings: RT matches then tracks in 3D, TR tracks in each image then matches the tracks, TRS also cuts ambiguous 2D tracks and stitches the 3D pieces.</source>
         <translation>Gemeinsam: die Methode der Veröffentlichung, die die beiden Kameras in einem Schritt zuordnet und verfolgt. Die anderen sind die Vergleichsverfahren mit ihren Standardeinstellungen: RT ordnet zu und verfolgt dann in 3D, TR verfolgt in jedem Bild und ordnet dann die Spuren zu, TRS schneidet zusätzlich mehrdeutige 2D-Spuren und fügt die 3D-Stücke zusammen.</translation>
     </message>
@@ -226,7 +331,7 @@
         <translation>TRS: verfolgen, rekonstruieren, zusammenfügen</translation>
     </message>
     <message>
-        <location line="-314"/>
+        <location line="-399"/>
         <source>Motion model</source>
         <translation>Bewegungsmodell</translation>
     </message>
@@ -3160,7 +3265,7 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
         <translation>Vor dem Fortfahren speichern?</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+40"/>
         <source>Could not export the tracks</source>
         <translation>Spuren konnten nicht exportiert werden</translation>
     </message>
@@ -3698,19 +3803,19 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+198"/>
+        <location line="+199"/>
         <source>Detect</source>
         <translation>Detektion</translation>
     </message>
     <message>
-        <location line="-194"/>
-        <location line="+225"/>
+        <location line="-195"/>
+        <location line="+226"/>
         <location line="+49"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-266"/>
+        <location line="-267"/>
         <source>Run Checks</source>
         <translation>Laufprüfungen</translation>
     </message>
@@ -3760,7 +3865,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Die Detektion braucht die linken und rechten Bilder: Öffnen Sie zuerst ein Projekt mit Bildern.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>Die Rekonstruktion braucht eine Kalibrierung: Öffnen Sie zuerst ein Projekt oder eine Kalibrierung.</translation>
     </message>

@@ -195,13 +195,118 @@
     </message>
     <message>
         <location line="+8"/>
-        <location line="+302"/>
+        <location line="+387"/>
         <location line="+8"/>
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
+        <location line="-93"/>
+        <source>Checks after the run</source>
+        <translation>运行后的检查</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Objects expected in view</source>
+        <translation>视野中预计的目标数</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>How many animals you expect in view at once, so that too many or too few blobs are noticed; 0 = unknown (the reconstructed tracks stand in).</source>
+        <translation>预计同时在视野中的动物数量，用于发现斑点过多或过少；0 = 未知（以重建的轨迹代替）。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Blob count warning (x objects)</source>
+        <translation>斑点数警告（× 目标数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when a camera sees this many times more blobs per frame than the animals expected or followed (or this many times fewer).</source>
+        <translation>当某相机每帧看到的斑点数是预计或跟踪动物数的这么多倍（或这么多分之一）时警告。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Faint blob contrast (fraction)</source>
+        <translation>微弱斑点对比度（比例）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A blob is faint when its contrast is below this fraction of the camera&apos;s bright blobs; many faint blobs point to noise or compression artefacts.</source>
+        <translation>对比度低于该相机明亮斑点的此比例时，斑点视为微弱；大量微弱斑点通常意味着噪声或压缩伪影。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Blob count jump (fraction)</source>
+        <translation>斑点数跳变（比例）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A frame&apos;s blob count jumps when it differs by more than this fraction from the frames around it (flicker, dropped frames).</source>
+        <translation>一帧的斑点数与周围帧相差超过此比例时视为跳变（闪烁、丢帧）。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Jumping frames warning (fraction)</source>
+        <translation>跳变帧警告（比例）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when more than this fraction of a camera&apos;s frames have a jumping blob count.</source>
+        <translation>当某相机超过此比例的帧出现斑点数跳变时警告。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Short track (points)</source>
+        <translation>短轨迹（点数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tracks with fewer points than this are short.</source>
+        <translation>点数少于此值的轨迹为短轨迹。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Short tracks warning (fraction)</source>
+        <translation>短轨迹警告（比例）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when more than this fraction of the tracks are short: the motion gate may be too tight, or the frame rate too low.</source>
+        <translation>当超过此比例的轨迹为短轨迹时警告：运动门限可能过窄，或帧率过低。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Epipolar candidates warning</source>
+        <translation>极线候选警告</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when a blob has more than this many candidates in the other camera within the epipolar gate, on average: the gate may be too wide for the density.</source>
+        <translation>当一个斑点在另一相机的极线门限内平均有超过此数量的候选时警告：门限对该密度可能过宽。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Unpaired blobs warning (fraction)</source>
+        <translation>未配对斑点警告（比例）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warn when more than this fraction of the blobs have no partner within the epipolar gate: the calibration may not fit the images, or the gate is too tight.</source>
+        <translation>当超过此比例的斑点在极线门限内没有配对时警告：标定可能与图像不符，或门限过窄。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Frames checked</source>
+        <translation>检查的帧数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many frames the epipolar checks look at, spread over the recording.</source>
+        <translation>极线检查所查看的帧数，分布在整个录像中。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Joint: the paper&apos;s method, which matches the two cameras and tracks in one step. The others are the baselines it is compared with, with their default settings: RT matches then tracks in 3D, TR tracks in each image then matches the tracks, TRS also cuts ambiguous 2D tracks and stitches the 3D pieces.</source>
         <translation>联合：论文中的方法，一步完成两台相机间的匹配与跟踪。其余为用于对比的基线方法（使用默认设置）：RT 先匹配再在三维中跟踪；TR 先在各图像中跟踪再匹配轨迹；TRS 还会切断有歧义的二维轨迹并拼接三维片段。</translation>
     </message>
@@ -226,7 +331,7 @@
         <translation>TRS：跟踪、重建、拼接</translation>
     </message>
     <message>
-        <location line="-314"/>
+        <location line="-399"/>
         <source>Motion model</source>
         <translation>运动模型</translation>
     </message>
@@ -3144,7 +3249,7 @@ The files on disk were not replaced.</source>
         <translation>继续之前是否保存？</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+40"/>
         <source>Could not export the tracks</source>
         <translation>无法导出轨迹</translation>
     </message>
@@ -3679,19 +3784,19 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+198"/>
+        <location line="+199"/>
         <source>Detect</source>
         <translation>检测</translation>
     </message>
     <message>
-        <location line="-194"/>
-        <location line="+225"/>
+        <location line="-195"/>
+        <location line="+226"/>
         <location line="+49"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-266"/>
+        <location line="-267"/>
         <source>Run Checks</source>
         <translation>运行检查</translation>
     </message>
@@ -3741,7 +3846,7 @@ Reviewed: every track involved is verified.</source>
         <translation>检测需要左右图像：请先打开包含图像的项目。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Reconstruction needs a calibration: open a project or a calibration first.</source>
         <translation>重建需要标定：请先打开项目或标定文件。</translation>
     </message>

@@ -90,6 +90,7 @@ TEST(OptionsFormTable, EveryLabelledFieldIsBoundToItsOption) {
   CheckTable(DetectionOptionsTable());
   CheckTable(ReconstructionOptionsTable());
   CheckTable(ReconstructionRunOptionsTable());
+  CheckTable(RunCheckOptionsTable());
 }
 
 TEST(OptionsFormTable, SectionsAreNotRepeated) {

@@ -36,6 +36,7 @@ ReconstructionOptionsPanel::ReconstructionOptionsPanel(Document* document, QWidg
   // (the same as the project file and `swarmtrack reconstruct`).
   f->addTable(ReconstructionRunOptionsTable(), &run_);
   f->addTable(ReconstructionOptionsTable(), &run_.joint);
+  f->addTable(RunCheckOptionsTable(), &run_.checks);
 
   f->setValidator([this] { return problems(); });
   connect(f, &OptionsForm::edited, this, &ReconstructionOptionsPanel::updateEnabled);
@@ -77,10 +78,15 @@ std::vector<std::string> ReconstructionOptionsPanel::problems() const {
 
 void ReconstructionOptionsPanel::updateEnabled() {
   const bool joint = run_.method == ReconstructionMethod::kJoint;
-  // Every field but the run's own (method, frames, detection) sets an option
-  // of the joint method, which the baselines do not use.
-  static const QStringList kRunFields = {"method", "frames", "range_first", "range_last",
-                                         "detect_first"};
+  // Every field but the run's own (method, frames, detection, checks) sets
+  // an option of the joint method, which the baselines do not use.
+  static const QStringList kRunFields = [] {
+    QStringList fields = {"method", "frames", "range_first", "range_last", "detect_first"};
+    for (const std::string& key : RunCheckOptionsTable().Keys()) {
+      fields << QString::fromStdString(key);
+    }
+    return fields;
+  }();
   for (const QString& key : form()->keys()) {
     if (!kRunFields.contains(key)) form()->setFieldEnabled(key, joint);
   }

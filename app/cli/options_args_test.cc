@@ -108,6 +108,7 @@ TEST(OptionsArgs, EveryOptionRoundTripsThroughJsonAndItsFlag) {
   CheckTable(DetectionOptionsTable(), "detection");
   CheckTable(ReconstructionOptionsTable(), "joint");
   CheckTable(ReconstructionRunOptionsTable(), "reconstruction");
+  CheckTable(RunCheckOptionsTable(), "checks");
 }
 
 TEST(OptionsArgs, FlagsAreUniqueAcrossTheTablesACommandBinds) {
@@ -117,6 +118,7 @@ TEST(OptionsArgs, FlagsAreUniqueAcrossTheTablesACommandBinds) {
   DetectionOptions detection;
   for (const auto& list : {BindOptionsTable(&args, ReconstructionRunOptionsTable(), &run),
                            BindOptionsTable(&args, ReconstructionOptionsTable(), &run.joint),
+                           BindOptionsTable(&args, RunCheckOptionsTable(), &run.checks),
                            BindOptionsTable(&args, DetectionOptionsTable(), &detection)}) {
     for (const std::string& flag : list) {
       EXPECT_EQ(std::count(flags.begin(), flags.end(), flag), 0) << flag;

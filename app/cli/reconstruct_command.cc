@@ -36,7 +36,6 @@ int RunReconstructCommand(int argc, char** argv) {
     reconstruction.run = p.reconstruction;
   }
   bool progress = false, stats = false, no_checks = false;
-  RunCheckOptions checks;
   ArgParser args("reconstruct",
                  "Reconstruct trajectories from two cameras' detections by joint stereo "
                  "matching and tracking (Zou & Chen). Tracks are written as they finish.");
@@ -57,9 +56,6 @@ int RunReconstructCommand(int argc, char** argv) {
   reconstruction.Bind(&args);
   args.AddFlag("--progress", &progress, "show progress on the terminal (stderr)");
   args.AddFlag("--stats", &stats, "print time per frame and peak memory");
-  args.Add("--expected-objects", &checks.expected_objects, "N",
-           "objects you expect in view, for the checks after the run; 0 = unknown (the tracks "
-           "stand in)");
   args.AddFlag("--no-checks", &no_checks,
                "do not check the run for signs that it went wrong (warnings on stderr)");
   detection.Bind(&args);
@@ -135,14 +131,6 @@ int RunReconstructCommand(int argc, char** argv) {
   const std::string kinetic = KineticModelName(options.kinetic_model);
   const bool write_project = project && out_path.empty() && project->project.tracks.empty();
   if (project && out_path.empty()) out_path = ProjectTracksPath(*project);
-  const std::vector<std::string> check_problems = checks.Validate();
-  if (!check_problems.empty()) {
-    const auto validate_checks = [&] { return checks.Validate(); };
-    for (const std::string& problem : args.NameOptions(check_problems, validate_checks)) {
-      std::cerr << "swarmtrack reconstruct: " << problem << "\n";
-    }
-    return kExitUsage;
-  }
   const StereoRig rig = ReadRig(rig_path);
   // Signs that the run went wrong, printed after it (issue 25, docs/user-guide.md).
   const auto print_warnings = [&](const std::vector<RunWarning>& warnings) {
@@ -178,7 +166,8 @@ int RunReconstructCommand(int argc, char** argv) {
     source = std::make_unique<DetectionCsvSource>(left_path, right_path);
   }
   const ReconstructionRunOptions& run = reconstruction.run;
-  RunChecker checker(&rig, options.epipolar_threshold_px, checks, source->FrameCount());
+  RunChecker checker(&rig, options.epipolar_threshold_px, reconstruction.run.checks,
+                     source->FrameCount());
   CheckedDetectionSource checked(source.get(), &checker);
   const bool terminal = isatty(STDERR_FILENO);
   ProgressCallback report;

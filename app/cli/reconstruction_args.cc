@@ -7,6 +7,7 @@ namespace swarmtrack::cli {
 void ReconstructionArgs::Bind(ArgParser* args) {
   BindOptionsTable(args, ReconstructionRunOptionsTable(), &run);  // --method
   BindOptionsTable(args, ReconstructionOptionsTable(), &run.joint);
+  BindOptionsTable(args, RunCheckOptionsTable(), &run.checks);
 }
 
 }  // namespace swarmtrack::cli

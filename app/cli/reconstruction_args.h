@@ -14,7 +14,8 @@ namespace swarmtrack::cli {
 struct ReconstructionArgs {
   ReconstructionRunOptions run;  // the method and its options
 
-  // Binds --method, --kinetic, --epipolar-threshold, ... to `run`, with its
+  // Binds --method, --kinetic, --epipolar-threshold, ..., --expected-objects
+  // and the other thresholds of the checks to `run`, with its
   // current values as the defaults (set `run` first, e.g. from a project,
   // and the flags given override it).
   void Bind(ArgParser* args);

@@ -32,17 +32,23 @@ std::optional<ReconstructionMethod> ParseReconstructionMethod(const std::string&
 }
 
 std::vector<std::string> ReconstructionRunOptions::Validate() const {
+  std::vector<std::string> problems;
   switch (method) {
     case ReconstructionMethod::kJoint:
-      return joint.Validate();
+      problems = joint.Validate();
+      break;
     case ReconstructionMethod::kRt:
-      return rt.Validate();
+      problems = rt.Validate();
+      break;
     case ReconstructionMethod::kTr:
-      return tr.Validate();
+      problems = tr.Validate();
+      break;
     case ReconstructionMethod::kTrs:
-      return trs.Validate();
+      problems = trs.Validate();
+      break;
   }
-  return {};
+  for (const std::string& problem : checks.Validate()) problems.push_back(problem);
+  return problems;
 }
 
 std::vector<std::string> ValidateReconstructionRun(const ReconstructionRunOptions& options,

@@ -3,6 +3,7 @@
 #include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/io/detections.h"
+#include "core/pipeline/run_checks.h"
 #include "core/reconstruction/baselines.h"
 #include "core/reconstruction/reconstruction_controller.h"
 #include "core/reconstruction/reconstruction_options.h"
@@ -40,8 +41,10 @@ struct ReconstructionRunOptions {
   RtOptions rt;
   TrOptions tr;
   TrsOptions trs;
+  // Thresholds of the checks after the run (run_checks.h), for any method.
+  RunCheckOptions checks;
 
-  // Problems of the chosen method's options; empty when valid.
+  // Problems of the chosen method's options and of the checks; empty when valid.
   std::vector<std::string> Validate() const;
 };
 

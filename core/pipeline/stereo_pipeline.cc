@@ -16,7 +16,9 @@ std::vector<std::string> PipelineRequest::Validate() const {
     for (const std::string& problem : reconstruction.Validate()) problems.push_back(problem);
     for (const std::string& problem : range.Validate()) problems.push_back(problem);
   }
-  for (const std::string& problem : checks.Validate()) problems.push_back(problem);
+  if (!reconstruct) {
+    for (const std::string& problem : reconstruction.checks.Validate()) problems.push_back(problem);
+  }
   return problems;
 }
 
@@ -65,7 +67,7 @@ RunStatus RunPipeline(const PipelineRequest& request, const PipelineInput& input
   const DetectionSequence& left = request.detect ? result->left : *input.left;
   const DetectionSequence& right = request.detect ? result->right : *input.right;
   if (!request.reconstruct) {
-    result->warnings = CheckDetections(left, right, nullptr, 0.0, request.checks);
+    result->warnings = CheckDetections(left, right, nullptr, 0.0, request.reconstruction.checks);
     return RunStatus::kSuccess;
   }
   const TrackSet none;
@@ -81,7 +83,8 @@ RunStatus RunPipeline(const PipelineRequest& request, const PipelineInput& input
   result->reconstructed = true;
   result->warnings =
       CheckReconstruction(left, right, result->tracks, *input.rig,
-                          request.reconstruction.joint.epipolar_threshold_px, request.checks);
+                          request.reconstruction.joint.epipolar_threshold_px,
+                          request.reconstruction.checks);
   return RunStatus::kSuccess;
 }
 

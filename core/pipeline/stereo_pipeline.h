@@ -25,7 +25,7 @@ struct PipelineRequest {
   bool reconstruct = false;  // reconstruct (needs a rig)
   ReconstructionRunOptions reconstruction;
   RangeRerunOptions range;  // the whole recording by default
-  RunCheckOptions checks;
+  // (The thresholds of the checks are reconstruction.checks, for either step.)
 
   // Problems of the steps asked for; empty when valid.
   std::vector<std::string> Validate() const;

@@ -417,6 +417,91 @@ const OptionsTable<TrsOptions>& TrsOptionsTable() {
   return table;
 }
 
+const OptionsTable<RunCheckOptions>& RunCheckOptionsTable() {
+  using O = RunCheckOptions;
+  static const OptionsTable<O> table =
+      OptionsTable<O>()
+          .Section(SWARMTRACK_TR("Options", "Checks after the run"))
+          .Integer("expected_objects", &O::expected_objects,
+                   {"--expected-objects", "N",
+                    "objects you expect in view, for the checks after the run; 0 = unknown (the "
+                    "tracks stand in)",
+                    SWARMTRACK_TR("Options", "Objects expected in view"),
+                    SWARMTRACK_TR("Options",
+                                  "How many animals you expect in view at once, so that too "
+                                  "many or too few blobs are noticed; 0 = unknown (the "
+                                  "reconstructed tracks stand in).")})
+          .Number("blob_excess_ratio", &O::blob_excess_ratio,
+                  {"--check-blob-excess", "R",
+                   "warn when a camera's blobs per frame are R times the objects (or 1/R)",
+                   SWARMTRACK_TR("Options", "Blob count warning (x objects)"),
+                   SWARMTRACK_TR("Options",
+                                 "Warn when a camera sees this many times more blobs per frame "
+                                 "than the animals expected or followed (or this many times "
+                                 "fewer).")})
+          .Number("faint_contrast_fraction", &O::faint_contrast_fraction,
+                  {"--check-faint-contrast", "F",
+                   "a blob is faint below this fraction of the camera's typical bright contrast",
+                   SWARMTRACK_TR("Options", "Faint blob contrast (fraction)"),
+                   SWARMTRACK_TR("Options",
+                                 "A blob is faint when its contrast is below this fraction of "
+                                 "the camera's bright blobs; many faint blobs point to noise or "
+                                 "compression artefacts.")})
+          .Number("count_jump_fraction", &O::count_jump_fraction,
+                  {"--check-count-jump", "F",
+                   "a frame's blob count jumps when it differs by more than F from the median "
+                   "of the 11 frames around it",
+                   SWARMTRACK_TR("Options", "Blob count jump (fraction)"),
+                   SWARMTRACK_TR("Options",
+                                 "A frame's blob count jumps when it differs by more than this "
+                                 "fraction from the frames around it (flicker, dropped "
+                                 "frames).")})
+          .Number("jumping_frames_fraction", &O::jumping_frames_fraction,
+                  {"--check-jumping-frames", "F",
+                   "warn when more than this fraction of a camera's frames jump",
+                   SWARMTRACK_TR("Options", "Jumping frames warning (fraction)"),
+                   SWARMTRACK_TR("Options",
+                                 "Warn when more than this fraction of a camera's frames have a "
+                                 "jumping blob count.")})
+          .Integer("short_track_points", &O::short_track_points,
+                   {"--check-short-track", "N", "tracks with fewer points than N are short",
+                    SWARMTRACK_TR("Options", "Short track (points)"),
+                    SWARMTRACK_TR("Options", "Tracks with fewer points than this are short.")})
+          .Number("short_tracks_fraction", &O::short_tracks_fraction,
+                  {"--check-short-tracks", "F",
+                   "warn when more than this fraction of the tracks are short",
+                   SWARMTRACK_TR("Options", "Short tracks warning (fraction)"),
+                   SWARMTRACK_TR("Options",
+                                 "Warn when more than this fraction of the tracks are short: "
+                                 "the motion gate may be too tight, or the frame rate too "
+                                 "low.")})
+          .Number("candidates_per_blob", &O::candidates_per_blob,
+                  {"--check-candidates", "N",
+                   "warn when a left blob has more than N right blobs within the epipolar gate, "
+                   "on average",
+                   SWARMTRACK_TR("Options", "Epipolar candidates warning"),
+                   SWARMTRACK_TR("Options",
+                                 "Warn when a blob has more than this many candidates in the "
+                                 "other camera within the epipolar gate, on average: the gate "
+                                 "may be too wide for the density.")})
+          .Number("unpaired_blobs_fraction", &O::unpaired_blobs_fraction,
+                  {"--check-unpaired", "F",
+                   "warn when more than this fraction of left blobs have no right blob within "
+                   "the epipolar gate",
+                   SWARMTRACK_TR("Options", "Unpaired blobs warning (fraction)"),
+                   SWARMTRACK_TR("Options",
+                                 "Warn when more than this fraction of the blobs have no "
+                                 "partner within the epipolar gate: the calibration may not fit "
+                                 "the images, or the gate is too tight.")})
+          .Integer("sample_frames", &O::sample_frames,
+                   {"--check-sample-frames", "N", "frames the epipolar checks look at",
+                    SWARMTRACK_TR("Options", "Frames checked"),
+                    SWARMTRACK_TR("Options",
+                                  "How many frames the epipolar checks look at, spread over "
+                                  "the recording.")});
+  return table;
+}
+
 const OptionsTable<ReconstructionRunOptions>& ReconstructionRunOptionsTable() {
   using O = ReconstructionRunOptions;
   static const OptionsTable<O> table =
@@ -444,7 +529,8 @@ const OptionsTable<ReconstructionRunOptions>& ReconstructionRunOptionsTable() {
           .Nested("joint", &O::joint, ReconstructionOptionsTable())
           .Nested("rt", &O::rt, RtOptionsTable())
           .Nested("tr", &O::tr, TrOptionsTable())
-          .Nested("trs", &O::trs, TrsOptionsTable());
+          .Nested("trs", &O::trs, TrsOptionsTable())
+          .Nested("checks", &O::checks, RunCheckOptionsTable());
   return table;
 }
 

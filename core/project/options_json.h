@@ -260,7 +260,9 @@ const OptionsTable<GoaOptions>& GoaOptionsTable();
 const OptionsTable<RtOptions>& RtOptionsTable();
 const OptionsTable<TrOptions>& TrOptionsTable();
 const OptionsTable<TrsOptions>& TrsOptionsTable();
-// {"method": "joint", "joint": {...}, "rt": {...}, "tr": {...}, "trs": {...}}
+const OptionsTable<RunCheckOptions>& RunCheckOptionsTable();
+// {"method": "joint", "joint": {...}, "rt": {...}, "tr": {...}, "trs": {...},
+//  "checks": {...}}
 const OptionsTable<ReconstructionRunOptions>& ReconstructionRunOptionsTable();
 
 // {"detection": {...}, "reconstruction": {...}}: the parameters a track

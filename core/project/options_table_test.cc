@@ -51,6 +51,7 @@ TEST(OptionsTables, EveryFieldHasAKey) {
   EXPECT_EQ(TrsOptionsTable().Keys().size(), FieldCount<TrsOptions>());
   EXPECT_EQ(ReconstructionRunOptionsTable().Keys().size(),
             FieldCount<ReconstructionRunOptions>());
+  EXPECT_EQ(RunCheckOptionsTable().Keys().size(), FieldCount<RunCheckOptions>());
 }
 
 // The counting itself: a struct of known shape.
