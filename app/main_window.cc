@@ -12,6 +12,7 @@
 #include "core/calibration/rig_io.h"
 #include "core/io/detections.h"
 #include "core/io/video_source.h"
+#include "core/project/project.h"
 #include "core/project/rig_fit.h"
 #include "core/simulation/demo_dataset.h"
 #include "core/tracks/track_retriangulation.h"
@@ -631,57 +632,14 @@ bool MainWindow::openProject(const QString& left_source, const QString& right_so
 }
 
 bool MainWindow::openSimulationFolder(const QString& dir) {
+  // A project over the folder's files (core/project), opened as any project
+  // is: read in the background, the rig checked against the frames.
   const QDir folder(dir);
-  struct Folder {
-    StereoRig rig;
-    std::shared_ptr<FrameSource> left, right;
-    DetectionSequence left_detections, right_detections;
-    TrackSet truth;
-  };
-  // Everything is read before anything is replaced, off the GUI thread.
-  std::optional<Folder> read = readFile<Folder>(
-      tr("open the simulation folder"), dir,
-      [rig = LocalPath(folder.filePath("rig.yml")), has_frames = folder.exists("left"),
-       left = LocalPath(folder.filePath("left")), right = LocalPath(folder.filePath("right")),
-       left_csv = LocalPath(folder.filePath("left.csv")),
-       right_csv = LocalPath(folder.filePath("right.csv")),
-       truth = LocalPath(folder.filePath("truth.csv"))] {
-        Folder files;
-        files.rig = ReadRig(rig);
-        if (has_frames) {
-          files.left = OpenFrameSource(left);
-          files.right = OpenFrameSource(right);
-        }
-        files.left_detections = ReadDetectionsCsv(left_csv);
-        files.right_detections = ReadDetectionsCsv(right_csv);
-        files.truth = ReadTracksCsv(truth);
-        return files;
-      });
-  if (!read) return false;
-  StereoRig& rig = read->rig;
-  std::shared_ptr<FrameSource>& left = read->left;
-  std::shared_ptr<FrameSource>& right = read->right;
-  DetectionSequence& left_detections = read->left_detections;
-  DetectionSequence& right_detections = read->right_detections;
-  TrackSet& truth = read->truth;
-  const QString rig_path = folder.filePath("rig.yml");
-  if (const std::optional<Error> mismatch =
-          RigImageMismatch(rig, LocalPath(rig_path), left.get(), right.get())) {
-    showRigMismatch(rig_path, *mismatch);
+  const Project project = ProjectFromSimulationFolder(LocalPath(dir));
+  if (!project_actions_->applyProject(project, dir, {},
+                                      tr("%1 (ground truth shown as tracks)").arg(folder.dirName()))) {
     return false;
   }
-  DocumentContents contents;
-  contents.rig = std::move(rig);
-  contents.rig_path = rig_path;
-  contents.left = std::move(left);
-  contents.right = std::move(right);
-  contents.detections = {std::move(left_detections), std::move(right_detections)};
-  contents.detections_paths = {folder.filePath("left.csv"), folder.filePath("right.csv")};
-  contents.ground_truth = truth;
-  contents.ground_truth_path = folder.filePath("truth.csv");
-  contents.tracks = std::move(truth);
-  project_actions_->replaceProject(std::move(contents), {},
-                                   tr("%1 (ground truth shown as tracks)").arg(folder.dirName()));
   truth_folder_ = folder.dirName();
   addRecentFile("simulation", dir);
   return true;

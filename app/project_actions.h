@@ -53,6 +53,11 @@ class ProjectActions : public QObject {
   const QString& projectPath() const { return project_path_; }
   bool isModified() const;
 
+  // Reads the files of `project` (read from `file`, or the folder it stands
+  // for), then replaceProject() with `path` and `name`; on error shows it,
+  // changes nothing, returns false.
+  bool applyProject(const Project& project, const QString& file, const QString& path,
+                    const QString& name);
   // Opens a project: everything is read before anything is replaced; on
   // error shows a dialog naming the file and the problem, changes nothing
   // and returns false. Does not ask about unsaved changes (the menu does).
@@ -125,15 +130,11 @@ class ProjectActions : public QObject {
   // first so that a failed save can put them back.
   Project currentProject(const QString& path, bool recovery, FileGroupReplacement* files,
                          QString* error);
-  // Reads the files of `project` (read from `file`), then replaceProject()
-  // with `path` and `name`; on error shows it, changes nothing, returns false.
   // After FileReadTask::read gave nothing: a cancelled read is said in the
   // status bar; a failed one in a dialog, `failure` with %1 = the file's name
   // and %2 = the error.
   void reportUnread(const QString& path, const QString& problem, const QString& title,
                     const QString& failure);
-  bool applyProject(const Project& project, const QString& file, const QString& path,
-                    const QString& name);
   void removeRecoveryFiles();
   void markChanged();
   void showError(const QString& title, const QString& message);

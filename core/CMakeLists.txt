@@ -17,7 +17,7 @@ swarmtrack_core_layer(evaluation base io geometry tracks assignment)
 swarmtrack_core_layer(pipeline
     base io geometry tracks assignment detection reconstruction)
 swarmtrack_core_layer(project
-    base io geometry calibration tracks assignment detection reconstruction pipeline)
+    base io geometry calibration tracks assignment detection simulation reconstruction pipeline)
 swarmtrack_core_layer(benchmark
     base io geometry calibration tracks assignment detection reconstruction pipeline
     evaluation simulation)

@@ -5,6 +5,7 @@
 #include "core/io/atomic_file.h"
 #include "core/project/options_json.h"
 #include "core/project/rig_fit.h"
+#include "core/simulation/simulation_folder.h"
 #include "core/tracks/tracks_csv.h"
 
 #include <nlohmann/json.hpp>
@@ -337,6 +338,24 @@ ProjectData LoadProjectData(const Project& project) {
     data.rig_mismatch = RigImageMismatch(*data.rig, project.rig, data.left.get(), data.right.get());
   }
   return data;
+}
+
+Project ProjectFromSimulationFolder(const std::string& dir) {
+  using L = SimulationFolderLayout;
+  const std::filesystem::path root = std::filesystem::absolute(dir).lexically_normal();
+  const auto file = [&root](const char* name) { return (root / name).string(); };
+  Project project;
+  project.rig = file(L::kRig);
+  project.left_detections = file(L::kLeftDetections);
+  project.right_detections = file(L::kRightDetections);
+  project.ground_truth = file(L::kTruth);
+  project.tracks = file(L::kTruth);
+  if (std::filesystem::is_directory(root / L::kLeftFrames) &&
+      std::filesystem::is_directory(root / L::kRightFrames)) {
+    project.left.path = file(L::kLeftFrames);
+    project.right.path = file(L::kRightFrames);
+  }
+  return project;
 }
 
 }  // namespace swarmtrack

@@ -62,6 +62,12 @@ Project ReadProject(const std::string& path);
 // Writes ProjectToJsonText atomically (temporary file, then rename).
 void WriteProject(const std::string& path, const Project& project);
 
+// A project over a simulation folder (core/simulation/simulation_folder.h):
+// its rig, detections, rendered frames when present, and the ground truth,
+// which also stands as the tracks. Paths absolute; options the defaults.
+// Reading it is LoadProjectData's, like any project.
+Project ProjectFromSimulationFolder(const std::string& dir);
+
 // The files a project refers to, read and checked.
 struct ProjectData {
   std::optional<StereoRig> rig;

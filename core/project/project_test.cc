@@ -4,6 +4,8 @@
 #include "core/calibration/rig_io.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/project/options_json.h"
+#include "core/simulation/simulation_folder.h"
+#include "core/simulation/simulator.h"
 #include "core/tracks/tracks_csv.h"
 
 #include <gtest/gtest.h>
@@ -390,6 +392,46 @@ TEST_F(ProjectTest, EveryOptionFieldRoundTrips) {
     }
     const DetectionOptions read = DetectionOptionsTable().FromJson(object, "f", "d");
     EXPECT_EQ(json::parse(DetectionOptionsTable().ToJson(read).dump()), object);
+  }
+}
+
+// The simulation folder that WriteSimulationFolder writes opens as a project
+// through LoadProjectData, with and without rendered frames.
+TEST_F(ProjectTest, SimulationFolderOpensAsAProject) {
+  SimulationOptions options;
+  options.num_objects = 6;
+  options.frames = 4;
+  options.seed = 2;
+  const SimulationResult sim = Simulate(options);
+  const std::string plain = (dir_ / "plain").string();
+  ASSERT_EQ(WriteSimulationFolder(plain, sim, options), RunStatus::kSuccess);
+  Project project = ProjectFromSimulationFolder(plain);
+  EXPECT_TRUE(project.left.path.empty());  // no frames rendered
+  ProjectData data = LoadProjectData(project);
+  ASSERT_TRUE(data.rig && data.left_detections && data.right_detections && data.tracks &&
+              data.ground_truth);
+  EXPECT_EQ(data.left_detections->TotalCount(), sim.left.TotalCount());
+  EXPECT_EQ(*data.ground_truth, sim.truth);
+  EXPECT_EQ(*data.tracks, sim.truth);  // the truth stands as the tracks
+  EXPECT_FALSE(data.rig_mismatch);
+
+  options.render = true;
+  const std::string rendered = (dir_ / "rendered").string();
+  ASSERT_EQ(WriteSimulationFolder(rendered, sim, options), RunStatus::kSuccess);
+  project = ProjectFromSimulationFolder(rendered);
+  EXPECT_EQ(project.left.path, (fs::path(rendered) / "left").string());
+  data = LoadProjectData(project);
+  ASSERT_TRUE(data.left && data.right);
+  EXPECT_EQ(data.left->FrameCount(), 4);
+  EXPECT_FALSE(data.rig_mismatch);
+
+  // A folder without its files: the reader's located error.
+  fs::remove(fs::path(plain) / "right.csv");
+  try {
+    LoadProjectData(ProjectFromSimulationFolder(plain));
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("right.csv"), std::string::npos) << error.what();
   }
 }
 

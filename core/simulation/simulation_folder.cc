@@ -76,13 +76,14 @@ nlohmann::json ScenarioJson(const SimulationResult& result, const SimulationOpti
   json["merging"] =
       "single-linkage clusters of noise-free projected centres closer than blob_diameter_px; "
       "one detection at the cluster mean plus noise; detections sorted by (y, x)";
-  json["files"] = {{"rig", "rig.yml"},
-                   {"left_detections", "left.csv"},
-                   {"right_detections", "right.csv"},
-                   {"truth", "truth.csv"}};
+  using L = SimulationFolderLayout;
+  json["files"] = {{"rig", L::kRig},
+                   {"left_detections", L::kLeftDetections},
+                   {"right_detections", L::kRightDetections},
+                   {"truth", L::kTruth}};
   if (options.render) {
-    json["files"]["left_frames"] = "left/%06d.png";
-    json["files"]["right_frames"] = "right/%06d.png";
+    json["files"]["left_frames"] = std::string(L::kLeftFrames) + "/%06d.png";
+    json["files"]["right_frames"] = std::string(L::kRightFrames) + "/%06d.png";
   }
   json["counts"] = {{"objects", options.num_objects},
                     {"frames", options.frames},
@@ -103,23 +104,24 @@ RunStatus WriteSimulationFolder(const std::string& dir, const SimulationResult& 
     throw Error(ErrorCode::kIo, "cannot create the output folder: " + error.message(),
                 {dir, 0, ""});
   }
+  using L = SimulationFolderLayout;
   const int64_t file_count = 5;
-  Report(progress, "write", 0, file_count, "rig.yml");
-  WriteRig((root / "rig.yml").string(), result.rig);
-  Report(progress, "write", 1, file_count, "left.csv");
-  WriteDetectionsCsv((root / "left.csv").string(), result.left);
-  Report(progress, "write", 2, file_count, "right.csv");
-  WriteDetectionsCsv((root / "right.csv").string(), result.right);
-  Report(progress, "write", 3, file_count, "truth.csv");
-  WriteTracksCsv((root / "truth.csv").string(), result.truth);
-  Report(progress, "write", 4, file_count, "scenario.json");
+  Report(progress, "write", 0, file_count, L::kRig);
+  WriteRig((root / L::kRig).string(), result.rig);
+  Report(progress, "write", 1, file_count, L::kLeftDetections);
+  WriteDetectionsCsv((root / L::kLeftDetections).string(), result.left);
+  Report(progress, "write", 2, file_count, L::kRightDetections);
+  WriteDetectionsCsv((root / L::kRightDetections).string(), result.right);
+  Report(progress, "write", 3, file_count, L::kTruth);
+  WriteTracksCsv((root / L::kTruth).string(), result.truth);
+  Report(progress, "write", 4, file_count, L::kScenario);
   const std::string scenario = ScenarioJson(result, options).dump(2) + "\n";
-  WriteFileAtomically((root / "scenario.json").string(),
+  WriteFileAtomically((root / L::kScenario).string(),
                       [&](std::ostream& out) { out << scenario; });
   Report(progress, "write", file_count, file_count, "");
   if (!options.render) return RunStatus::kSuccess;
 
-  for (const char* view : {"left", "right"}) {
+  for (const char* view : {L::kLeftFrames, L::kRightFrames}) {
     std::filesystem::create_directories(root / view, error);
     if (error) {
       throw Error(ErrorCode::kIo, "cannot create the frame folder: " + error.message(),
@@ -142,7 +144,7 @@ RunStatus WriteSimulationFolder(const std::string& dir, const SimulationResult& 
       const int frame = begin + job / 2;
       const View view = job % 2 == 0 ? View::kLeft : View::kRight;
       const cv::Mat image = RenderSimulationFrame(result, options, frame, view);
-      const std::string path = FramePath(root, view == View::kLeft ? "left" : "right", frame);
+      const std::string path = FramePath(root, view == View::kLeft ? L::kLeftFrames : L::kRightFrames, frame);
       bool written = false;
       try {
         written = cv::imwrite(path, image);

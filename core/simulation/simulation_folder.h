@@ -9,6 +9,17 @@
 
 namespace swarmtrack {
 
+// The files of a simulation folder (formats.md), by name inside the folder.
+struct SimulationFolderLayout {
+  static constexpr const char* kRig = "rig.yml";
+  static constexpr const char* kLeftDetections = "left.csv";
+  static constexpr const char* kRightDetections = "right.csv";
+  static constexpr const char* kTruth = "truth.csv";
+  static constexpr const char* kScenario = "scenario.json";
+  static constexpr const char* kLeftFrames = "left";    // folder of left/%06d.png
+  static constexpr const char* kRightFrames = "right";  // folder of right/%06d.png
+};
+
 // The scenario.json content: every option, the seed, the software version,
 // the random-number scheme and the counts of what was generated.
 nlohmann::json ScenarioJson(const SimulationResult& result, const SimulationOptions& options);
