@@ -37,6 +37,7 @@
 #include <QUndoStack>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -428,6 +429,72 @@ TEST(RunDetectTest, UnreadableFrameFailsOrIsSkippedWithAWarning) {
   EXPECT_FALSE(window.document()->detections(View::kLeft).frames[4].empty());
   EXPECT_FALSE(window.document()->detections(View::kRight).frames[5].empty());
   warnings.front()->close();
+}
+
+// Issue 25, with real video: an MJPEG-encoded swarm, detected in the window
+// with a threshold from the noise alone (3 grey levels, what 6 x sigma gave
+// on such video before the detector learnt to tell artefacts from objects),
+// gives several times more blobs than objects, and the Run Checks dock says
+// so with the likely cause; the lossless frames with the default options
+// give no warning (as in cli.reconstruct_command_test).
+TEST(RunDetectTest, MjpegArtefactsAsBlobsShowAWarning) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  SimulationOptions options;
+  options.num_objects = 80;
+  options.frames = 16;
+  options.seed = 5;
+  options.render = true;
+  const SimulationResult sim = Simulate(options);
+  ASSERT_EQ(WriteSimulationFolder(dir.filePath("sim").toStdString(), sim, options),
+            RunStatus::kSuccess);
+  for (const char* side : {"left", "right"}) {
+    const QString folder = dir.filePath(QStringLiteral("sim/%1").arg(side));
+    const QStringList frames = QDir(folder).entryList({"*.png"}, QDir::Files, QDir::Name);
+    ASSERT_EQ(frames.size(), options.frames);
+    const cv::Mat first = cv::imread(QDir(folder).filePath(frames.front()).toStdString());
+    cv::VideoWriter writer(dir.filePath(QStringLiteral("%1.avi").arg(side)).toStdString(),
+                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 100.0, first.size(), true);
+    ASSERT_TRUE(writer.isOpened());
+    for (const QString& frame : frames) {
+      writer << cv::imread(QDir(folder).filePath(frame).toStdString());
+    }
+  }
+  MainWindow window;
+  window.resize(900, 650);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ASSERT_TRUE(window.openSimulationFolder(dir.filePath("sim")));  // the rig and the PNG frames
+  RunActions* runs = window.runActions();
+  QSignalSpy finished(runs, &RunActions::runFinished);
+  // Tools > Reconstruct with "Detect blobs first", as a user runs it.
+  const auto detect = [&](const QString& left, const QString& right,
+                          const DetectionOptions& detection) {
+    window.document()->setFrameSources(OpenFrameSource(left.toStdString()),
+                                       OpenFrameSource(right.toStdString()));
+    EXPECT_TRUE(runs->startReconstruction(ReconstructionRunOptions(), RangeRerunOptions(), true,
+                                          detection));
+    if (finished.isEmpty() && !finished.wait(120000)) {
+      for (QMessageBox* box : window.findChildren<QMessageBox*>()) {
+        ADD_FAILURE() << box->text().toStdString() << " " << box->informativeText().toStdString();
+      }
+      return RunStatus::kFailed;
+    }
+    return finished.takeFirst().front().value<swarmtrack::RunStatus>();
+  };
+  QDockWidget* checks = runs->runChecksDock();
+  ASSERT_EQ(detect(dir.filePath("sim/left"), dir.filePath("sim/right"), DetectionOptions()),
+            RunStatus::kSuccess);
+  EXPECT_FALSE(checks->isVisible()) << "lossless frames have nothing to warn about";
+  DetectionOptions noise_threshold;
+  noise_threshold.threshold_mode = ThresholdMode::kAbsolute;
+  noise_threshold.threshold = 3;
+  ASSERT_EQ(detect(dir.filePath("left.avi"), dir.filePath("right.avi"), noise_threshold),
+            RunStatus::kSuccess);
+  ASSERT_TRUE(checks->isVisible());
+  const QString text = checks->findChild<QLabel*>("RunChecksText")->text();
+  EXPECT_TRUE(text.contains("compression artefacts")) << text.toStdString();
+  EXPECT_TRUE(text.contains("Noise factor")) << text.toStdString();
 }
 
 }  // namespace
