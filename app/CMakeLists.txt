@@ -16,6 +16,8 @@ if(SWARMTRACK_BUILD_GUI)
     edit_actions.cc proofreading_stage.cc
     language.cc preferences_dialog.cc main_toolbar.cc
     project_actions.cc export_dialog.cc project_options.cc calibration_wizard.cc
+    calibration_sources_page.cc calibration_views_page.cc calibration_report_page.cc
+    scale_check_dialog.cc
     ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   swarmtrack_set_compile_options(swarmtrack_app)
   target_link_libraries(swarmtrack_app PUBLIC SwarmTrack::widgets swarmtrack_cli Qt6::Svg Qt6::Charts)

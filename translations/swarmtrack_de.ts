@@ -709,7 +709,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+648"/>
+        <location filename="../app/calibration_report_page.cc" line="+69"/>
         <source>Report</source>
         <translation>Bericht</translation>
     </message>
@@ -879,7 +879,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-671"/>
+        <location filename="../app/calibration_sources_page.cc" line="+57"/>
         <source>Recordings and board</source>
         <translation>Aufnahmen und Kalibriermuster</translation>
     </message>
@@ -1017,7 +1017,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message>
-        <location line="+20"/>
+        <location filename="../app/calibration_views_page.cc" line="+61"/>
         <source>Views</source>
         <translation>Ansichten</translation>
     </message>
@@ -1161,7 +1161,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-557"/>
+        <location filename="../app/calibration_wizard.cc" line="+66"/>
         <source>used</source>
         <translation>verwendet</translation>
     </message>
@@ -1211,7 +1211,7 @@
         <translation>%1: %2 von %3</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+36"/>
         <source>Calibrate Cameras</source>
         <translation>Kameras kalibrieren</translation>
     </message>
@@ -2196,7 +2196,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+168"/>
+        <location filename="../app/main_window.cc" line="+169"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>Schreibgeschützt, weil die Kalibrierung nicht zu den Bildern passt (%1). Öffnen Sie eine passende Kalibrierung (Datei &gt; Kalibrierung öffnen), um zu bearbeiten, zu importieren oder zu rechnen.</translation>
     </message>
@@ -2237,12 +2237,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+573"/>
+        <location line="+530"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-570"/>
+        <location line="-527"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2722,17 +2722,12 @@ Es wurde nichts geändert.</translation>
         <translation>Öffnen der rechten Bilder</translation>
     </message>
     <message>
-        <location line="+27"/>
-        <source>open the simulation folder</source>
-        <translation>Öffnen des Simulationsordners</translation>
-    </message>
-    <message>
-        <location line="+41"/>
+        <location line="+23"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1 (Ground Truth als Spuren angezeigt)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+20"/>
         <source>Preparing the demo...</source>
         <translation>Demo wird vorbereitet...</translation>
     </message>
@@ -4016,7 +4011,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+706"/>
+        <location filename="../app/scale_check_dialog.cc" line="+57"/>
         <source>Check Scale</source>
         <translation>Maßstab prüfen</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message numerus="yes">
-        <location filename="../app/calibration_wizard.cc" line="+588"/>
+        <location filename="../app/calibration_views_page.cc" line="+274"/>
         <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
             <numerusform>%n frame looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</numerusform>
@@ -69,7 +69,7 @@
 <context>
     <name>swarmtrack::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/main_window.cc" line="+320"/>
+        <location filename="../app/main_window.cc" line="+321"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n frame</numerusform>

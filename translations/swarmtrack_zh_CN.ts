@@ -709,7 +709,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+648"/>
+        <location filename="../app/calibration_report_page.cc" line="+69"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
@@ -879,7 +879,7 @@
 <context>
     <name>swarmtrack::CalibrationSourcesPage</name>
     <message>
-        <location line="-671"/>
+        <location filename="../app/calibration_sources_page.cc" line="+57"/>
         <source>Recordings and board</source>
         <translation>录像与标定板</translation>
     </message>
@@ -1017,7 +1017,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message>
-        <location line="+20"/>
+        <location filename="../app/calibration_views_page.cc" line="+61"/>
         <source>Views</source>
         <translation>视图</translation>
     </message>
@@ -1160,7 +1160,7 @@
 <context>
     <name>swarmtrack::CalibrationWizard</name>
     <message>
-        <location line="-557"/>
+        <location filename="../app/calibration_wizard.cc" line="+66"/>
         <source>used</source>
         <translation>已使用</translation>
     </message>
@@ -1210,7 +1210,7 @@
         <translation>%1：%2/%3</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+36"/>
         <source>Calibrate Cameras</source>
         <translation>标定相机</translation>
     </message>
@@ -2189,7 +2189,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+168"/>
+        <location filename="../app/main_window.cc" line="+169"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>只读：标定与图像不匹配（%1）。请打开一个匹配的标定（文件 &gt; 打开标定）后再编辑、导入或运行。</translation>
     </message>
@@ -2230,12 +2230,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+573"/>
+        <location line="+530"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-570"/>
+        <location line="-527"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -2706,17 +2706,12 @@ Nothing was changed.</source>
         <translation>打开右图像</translation>
     </message>
     <message>
-        <location line="+27"/>
-        <source>open the simulation folder</source>
-        <translation>打开模拟文件夹</translation>
-    </message>
-    <message>
-        <location line="+41"/>
+        <location line="+23"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1（真值显示为轨迹）</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+20"/>
         <source>Preparing the demo...</source>
         <translation>正在准备演示...</translation>
     </message>
@@ -3993,7 +3988,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/calibration_wizard.cc" line="+706"/>
+        <location filename="../app/scale_check_dialog.cc" line="+57"/>
         <source>Check Scale</source>
         <translation>检查尺度</translation>
     </message>
