@@ -4,8 +4,6 @@
 #include "app/main_window.h"
 #include "app/version.h"
 #include "core/base/error.h"
-#include "core/calibration/rig_io.h"
-#include "core/io/detections.h"
 #include "core/project/options_json.h"
 #include "core/tracks/tracks_csv.h"
 #include "widgets/document.h"
@@ -24,7 +22,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QScopedValueRollback>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -151,8 +148,8 @@ void ProjectActions::showError(const QString& title, const QString& message) {
 
 // --- open -------------------------------------------------------------------
 
-void ProjectActions::reportUnread(const QString& path, const QString& problem,
-                                  const QString& title, const QString& failure) {
+void ProjectActions::reportUnread(const QString& path, const QString& problem, const QString& title,
+                                  const QString& failure) {
   const QString name = QFileInfo(path).fileName();
   if (problem.isEmpty()) {  // cancelled
     window_->statusBar()->showMessage(tr("Stopped opening %1; nothing was changed.").arg(name),
@@ -174,8 +171,7 @@ bool ProjectActions::openProjectFile(const QString& path) {
   // Read off the GUI thread: a project on a stalled share never freezes the window.
   QString problem;
   const std::optional<Project> read = window_->fileReads()->read<Project>(
-      QFileInfo(path).fileName(), [file = LocalPath(path)] { return ReadProject(file); },
-      &problem);
+      QFileInfo(path).fileName(), [file = LocalPath(path)] { return ReadProject(file); }, &problem);
   if (!read) {
     reportUnread(path, problem, tr("Could not open the project"),
                  tr("Could not open the project %1:\n\n%2\n\nNothing was changed."));
@@ -287,98 +283,46 @@ bool ProjectActions::saveAs(const QString& path) {
   return true;
 }
 
-Project ProjectActions::currentProject(const QString& path, bool recovery,
-                                       FileGroupReplacement* files, QString* error) {
-  const QFileInfo info(path);
-  const QDir folder = info.absoluteDir();
-  const QString stem = info.completeBaseName();
-  auto beside = [&](const QString& suffix) { return LocalPath(folder.filePath(stem + suffix)); };
-
+bool ProjectActions::writeProject(const QString& path, bool recovery, QString* error) {
+  // What the document holds, with the files it came from; SaveProjectData
+  // refers to those that exist and writes the rest beside the project.
   Project project;
   project.software_version = kSwarmTrackVersion;
-  try {
-    for (View view : {View::kLeft, View::kRight}) {
-      FrameSource* source = document_->frameSource(view);
-      // In-memory frames (tests, generated data) have no file to refer to.
-      if (!source || dynamic_cast<MemoryFrameSource*>(source)) continue;
-      ProjectSource& saved = view == View::kLeft ? project.left : project.right;
-      const ProjectSource& opened = view == View::kLeft ? opened_.left : opened_.right;
-      saved.path = source->path();
-      saved.frame_offset = opened.path == saved.path ? opened.frame_offset : 0;
-    }
-    if (const StereoRig* rig = document_->rig()) {
-      const QString rig_path = document_->rigPath();
-      if (!rig_path.isEmpty() && QFileInfo::exists(rig_path)) {
-        project.rig = LocalPath(QFileInfo(rig_path).absoluteFilePath());
-      } else {
-        project.rig = beside(".rig.yml");
-        files->Keep(project.rig);
-        WriteRig(project.rig, *rig);
-      }
-    }
-    for (View view : {View::kLeft, View::kRight}) {
-      const DetectionSequence& detections = document_->detections(view);
-      if (detections.frames.empty()) continue;
-      std::string& saved = view == View::kLeft ? project.left_detections : project.right_detections;
-      const QString known = document_->detectionsPath(view);
-      if (!known.isEmpty() && QFileInfo::exists(known)) {
-        saved = LocalPath(QFileInfo(known).absoluteFilePath());
-      } else {
-        saved = beside(view == View::kLeft ? ".left-detections.csv" : ".right-detections.csv");
-        files->Keep(saved);
-        WriteDetectionsCsv(saved, detections);
-      }
-    }
-    if (!document_->groundTruth().empty()) {
-      const QString known = document_->groundTruthPath();
-      if (!known.isEmpty() && QFileInfo::exists(known)) {
-        project.ground_truth = LocalPath(QFileInfo(known).absoluteFilePath());
-      } else {
-        project.ground_truth = beside(".truth.csv");
-        files->Keep(project.ground_truth);
-        WriteTracksCsv(project.ground_truth, document_->groundTruth());
-      }
-    }
-    // The tracks are the document's own: always written beside the project.
-    project.tracks = beside(".tracks.csv");
-    files->Keep(project.tracks);
-    WriteTracksCsv(project.tracks, document_->tracks());
-  } catch (const std::exception& e) {
-    *error = ErrorMessage(e);
-    return {};
+  for (View view : {View::kLeft, View::kRight}) {
+    FrameSource* source = document_->frameSource(view);
+    // In-memory frames (tests, generated data) have no file to refer to.
+    if (!source || dynamic_cast<MemoryFrameSource*>(source)) continue;
+    ProjectSource& saved = view == View::kLeft ? project.left : project.right;
+    const ProjectSource& opened = view == View::kLeft ? opened_.left : opened_.right;
+    saved.path = source->path();
+    saved.frame_offset = opened.path == saved.path ? opened.frame_offset : 0;
   }
+  const auto known_path = [](const QString& path) {
+    return path.isEmpty() ? std::string() : LocalPath(QFileInfo(path).absoluteFilePath());
+  };
+  project.rig = known_path(document_->rigPath());
+  project.left_detections = known_path(document_->detectionsPath(View::kLeft));
+  project.right_detections = known_path(document_->detectionsPath(View::kRight));
+  project.ground_truth = known_path(document_->groundTruthPath());
   project.detection = document_->detectionOptions();
   project.reconstruction = document_->reconstructionOptions();
   project.current_frame = document_->currentFrame();
   project.selection.assign(document_->selection().begin(), document_->selection().end());
   std::sort(project.selection.begin(), project.selection.end());
   if (recovery) project.recovery_of = LocalPath(project_path_);
-  return project;
-}
 
-bool ProjectActions::writeProject(const QString& path, bool recovery, QString* error) {
-  // Until Commit(), a failure puts back the data files already replaced.
-  FileGroupReplacement files;
-  const Project project = currentProject(path, recovery, &files, error);
-  if (!error->isEmpty()) return false;
-  std::string text;
+  ProjectDataToSave data;
+  data.rig = document_->rig();
+  data.left_detections = &document_->detections(View::kLeft);
+  data.right_detections = &document_->detections(View::kRight);
+  data.tracks = &document_->tracks();
+  data.ground_truth = &document_->groundTruth();
   try {
-    text = ProjectToJsonText(project, LocalPath(path));
+    SaveProjectData(LocalPath(path), std::move(project), data);
   } catch (const std::exception& e) {
     *error = ErrorMessage(e);
     return false;
   }
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) {
-    *error = tr("%1: cannot write: %2").arg(path, file.errorString());
-    return false;
-  }
-  file.write(text.data(), static_cast<qint64>(text.size()));
-  if (!file.commit()) {
-    *error = tr("%1: writing failed: %2").arg(path, file.errorString());
-    return false;
-  }
-  files.Commit();
   return true;
 }
 

@@ -1,6 +1,5 @@
 #pragma once
 
-#include "core/io/atomic_file.h"
 #include "core/project/project.h"
 #include "core/tracks/track_export.h"
 #include "widgets/document.h"
@@ -22,12 +21,11 @@ class MainWindow;
 // File > Open Project / Save Project / Save Project As / Export / Import
 // Tracks, the unsaved-changes prompt, and autosave with crash recovery.
 //
-// Saving writes the tracks as `<name>.tracks.csv` beside the project (plus
-// detections, ground truth or a rig that exist only in memory, as
-// `<name>.left-detections.csv`, ...), then the project file through
-// QSaveFile; the JSON comes from core's ProjectToJsonText, as in WriteProject.
-// A save that fails part-way (disk full, ...) puts back every file it had
-// already replaced (FileGroupReplacement).
+// Saving is core's SaveProjectData, as for `swarmtrack project`: the tracks
+// go to `<name>.tracks.csv` beside the project (plus detections, ground
+// truth or a rig that exist only in memory, as `<name>.left-detections.csv`,
+// ...), then the project file; a save that fails part-way (disk full, ...)
+// puts back every file it had already replaced.
 // The project counts as modified while the undo stack is not clean or the
 // run parameters changed since the last save or open.
 class ProjectActions : public QObject {
@@ -123,13 +121,9 @@ class ProjectActions : public QObject {
   void openDialog();
   void exportDialog();
   void importDialog();
-  // Writes the project and its data files; for a recovery file the window's
-  // project path stays and nothing is marked saved.
+  // Writes the project and its data files (SaveProjectData); for a recovery
+  // file the window's project path stays and nothing is marked saved.
   bool writeProject(const QString& path, bool recovery, QString* error);
-  // Writes the data files that go beside the project, each kept in `files`
-  // first so that a failed save can put them back.
-  Project currentProject(const QString& path, bool recovery, FileGroupReplacement* files,
-                         QString* error);
   // After FileReadTask::read gave nothing: a cancelled read is said in the
   // status bar; a failed one in a dialog, `failure` with %1 = the file's name
   // and %2 = the error.

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -338,6 +339,66 @@ ProjectData LoadProjectData(const Project& project) {
     data.rig_mismatch = RigImageMismatch(*data.rig, project.rig, data.left.get(), data.right.get());
   }
   return data;
+}
+
+std::string ProjectSidecarPath(const std::string& project_path, ProjectSidecar sidecar) {
+  const char* suffix = "";
+  switch (sidecar) {
+    case ProjectSidecar::kRig:
+      suffix = ".rig.yml";
+      break;
+    case ProjectSidecar::kLeftDetections:
+      suffix = ".left-detections.csv";
+      break;
+    case ProjectSidecar::kRightDetections:
+      suffix = ".right-detections.csv";
+      break;
+    case ProjectSidecar::kTracks:
+      suffix = ".tracks.csv";
+      break;
+    case ProjectSidecar::kGroundTruth:
+      suffix = ".truth.csv";
+      break;
+  }
+  const std::filesystem::path file = std::filesystem::absolute(project_path).lexically_normal();
+  return (file.parent_path() / (file.stem().string() + suffix)).string();
+}
+
+Project SaveProjectData(const std::string& project_path, Project project,
+                        const ProjectDataToSave& data) {
+  // Until Commit(), a failure puts back the data files already replaced.
+  FileGroupReplacement files;
+  const auto save = [&](std::string* path, bool present, ProjectSidecar sidecar,
+                        const std::function<void(const std::string&)>& write) {
+    if (!present) {
+      path->clear();
+      return;
+    }
+    if (!path->empty() && std::filesystem::exists(*path)) return;
+    *path = ProjectSidecarPath(project_path, sidecar);
+    files.Keep(*path);
+    write(*path);
+  };
+  save(&project.rig, data.rig != nullptr, ProjectSidecar::kRig,
+       [&](const std::string& path) { WriteRig(path, *data.rig); });
+  save(&project.left_detections, data.left_detections && !data.left_detections->frames.empty(),
+       ProjectSidecar::kLeftDetections,
+       [&](const std::string& path) { WriteDetectionsCsv(path, *data.left_detections); });
+  save(&project.right_detections, data.right_detections && !data.right_detections->frames.empty(),
+       ProjectSidecar::kRightDetections,
+       [&](const std::string& path) { WriteDetectionsCsv(path, *data.right_detections); });
+  save(&project.ground_truth, data.ground_truth && !data.ground_truth->empty(),
+       ProjectSidecar::kGroundTruth,
+       [&](const std::string& path) { WriteTracksCsv(path, *data.ground_truth); });
+  // The tracks are the project's own: always written beside it.
+  project.tracks.clear();
+  save(&project.tracks, true, ProjectSidecar::kTracks, [&](const std::string& path) {
+    WriteTracksCsv(path, data.tracks ? *data.tracks : TrackSet());
+  });
+  files.Keep(project_path);
+  WriteProject(project_path, project);
+  files.Commit();
+  return project;
 }
 
 Project ProjectFromSimulationFolder(const std::string& dir) {

@@ -85,4 +85,31 @@ struct ProjectData {
 // is not an error here: it is reported in rig_mismatch.
 ProjectData LoadProjectData(const Project& project);
 
+// The data a project holds in memory, for SaveProjectData; null = none. The
+// image sources are saved by their paths only (Project::left, right).
+struct ProjectDataToSave {
+  const StereoRig* rig = nullptr;
+  const DetectionSequence* left_detections = nullptr;
+  const DetectionSequence* right_detections = nullptr;
+  const TrackSet* tracks = nullptr;
+  const TrackSet* ground_truth = nullptr;
+};
+
+// The files a project keeps beside itself for data that has no file of its
+// own: <folder>/<project name without .swarmproj><suffix>.
+enum class ProjectSidecar { kRig, kLeftDetections, kRightDetections, kTracks, kGroundTruth };
+std::string ProjectSidecarPath(const std::string& project_path, ProjectSidecar sidecar);
+
+// Saves a project and its data at `project_path`, the mirror of
+// LoadProjectData. Each piece of `data` whose file `project` names, and
+// which exists, is referred to as it is; a piece held only in memory (no
+// path, or its file is gone) is written to its ProjectSidecarPath. The
+// tracks are the project's own and always written beside it (an empty set
+// when data.tracks is null). A path whose data is null is dropped. All or
+// nothing: a failed write (or options that fail Validate()) puts back every
+// file already replaced and throws the located Error. Returns the project as written, paths
+// absolute.
+Project SaveProjectData(const std::string& project_path, Project project,
+                        const ProjectDataToSave& data);
+
 }  // namespace swarmtrack

@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -489,6 +490,75 @@ TEST_F(ProjectTest, LoadProjectDataReadsEverythingOrNothing) {
   EXPECT_NE(message.find("24x16"), std::string::npos) << message;
   EXPECT_NE(message.find(Path("data/left")), std::string::npos) << message;
   EXPECT_FALSE(data.rig_mismatch.has_value()) << "no sources, nothing to mismatch";
+}
+
+TEST_F(ProjectTest, SaveProjectDataMirrorsLoadProjectData) {
+  const StereoRig rig = MakeProtocolRig();
+  WriteRig(Path("data/rig.yml"), rig);
+  TrackSet tracks;
+  Track track;
+  track.id = 5;
+  TrackPoint point;
+  point.frame = 2;
+  point.position = Eigen::Vector3d(0.5, 0.5, 0.5);
+  track.points.push_back(point);
+  tracks.Add(track);
+  DetectionSequence left;
+  left.frames.resize(3);
+  left.frames[1].push_back(Detection{10.5, 20.25, 4.0, 0.5, false});
+  DetectionSequence right = left;
+
+  // The rig's file exists and is referred to; the rest is only in memory and
+  // goes beside the project; the ground-truth path whose data is gone is dropped.
+  Project project;
+  project.rig = Path("data/rig.yml");
+  project.ground_truth = Path("data/old-truth.csv");
+  project.reconstruction.joint.merged_epipolar_margin_px = 2.5;
+  project.current_frame = 1;
+  ProjectDataToSave data;
+  data.rig = &rig;
+  data.left_detections = &left;
+  data.right_detections = &right;
+  data.tracks = &tracks;
+  const std::string file = Path("p.swarmproj");
+  const Project saved = SaveProjectData(file, project, data);
+  EXPECT_EQ(saved.rig, Path("data/rig.yml"));
+  EXPECT_EQ(saved.left_detections, ProjectSidecarPath(file, ProjectSidecar::kLeftDetections));
+  EXPECT_EQ(saved.left_detections, Path("p.left-detections.csv"));
+  EXPECT_EQ(saved.tracks, Path("p.tracks.csv"));
+  EXPECT_TRUE(saved.ground_truth.empty());
+
+  const Project read = ReadProject(file);
+  EXPECT_EQ(read.reconstruction.joint.merged_epipolar_margin_px, 2.5);
+  EXPECT_EQ(read.current_frame, 1);
+  const ProjectData loaded = LoadProjectData(read);
+  ASSERT_TRUE(loaded.rig && loaded.tracks && loaded.left_detections && loaded.right_detections);
+  EXPECT_EQ(*loaded.tracks, tracks);
+  // Trailing empty frames have no rows in a detections file.
+  ASSERT_GE(loaded.left_detections->frames.size(), 2u);
+  ASSERT_EQ(loaded.left_detections->frames[1].size(), 1u);
+  EXPECT_EQ(loaded.left_detections->frames[1][0].x, 10.5);
+  EXPECT_EQ(loaded.left_detections->frames[1][0].y, 20.25);
+  EXPECT_FALSE(loaded.ground_truth.has_value());
+
+  // A rig only in memory is written beside the project.
+  project.rig.clear();
+  EXPECT_EQ(SaveProjectData(file, project, data).rig, Path("p.rig.yml"));
+  EXPECT_EQ(ReadRig(Path("p.rig.yml")).left.width, rig.left.width);
+
+  // All or nothing: invalid options leave the project and its data files as they were.
+  const std::string tracks_before = [&] {
+    std::ifstream in(Path("p.tracks.csv"));
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  const Project before = ReadProject(file);
+  project.detection.min_area = -1;
+  TrackSet other;
+  data.tracks = &other;
+  EXPECT_THROW(SaveProjectData(file, project, data), Error);
+  std::ifstream in(Path("p.tracks.csv"));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), tracks_before);
+  EXPECT_EQ(ProjectToJsonText(ReadProject(file), file), ProjectToJsonText(before, file));
 }
 
 }  // namespace
