@@ -83,10 +83,7 @@ void ArgParser::AddChoice(const std::string& name, std::string* value,
 }
 
 void ArgParser::AddFlag(const std::string& name, bool* value, const std::string& help) {
-  AddOption({name, "", help, "", false, false, [value](const std::string&) {
-               *value = true;
-               return std::string();
-             }});
+  AddSwitch(name, help, [value] { *value = true; });
 }
 
 void ArgParser::AddCustom(const std::string& name, const std::string& value_name,
