@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <sstream>
 #include <utility>
 
 namespace swarmtrack {
@@ -54,6 +55,13 @@ std::vector<std::string> ReconstructionRunOptions::Validate() const {
 std::vector<std::string> ValidateReconstructionRun(const ReconstructionRunOptions& options,
                                                    const StereoRig& rig) {
   std::vector<std::string> problems = options.Validate();
+  for (const std::string& problem : ValidateRigForRun(options, rig)) problems.push_back(problem);
+  return problems;
+}
+
+std::vector<std::string> ValidateRigForRun(const ReconstructionRunOptions& options,
+                                           const StereoRig& rig) {
+  std::vector<std::string> problems;
   if (rig.HasMetric()) return problems;
   if (options.method != ReconstructionMethod::kJoint) {
     problems.push_back(std::string("the ") + ReconstructionMethodName(options.method) +
@@ -196,6 +204,32 @@ RunStatus ReconstructStream(const StereoRig& rig, StereoDetectionSource* source,
   }
   for (const Track& track : tracks.tracks()) sink(Track(track));
   return RunStatus::kSuccess;
+}
+
+std::string FormatReconstructionStats(const ReconstructionStats& stats, double peak_memory_mib) {
+  const double frames = std::max<int64_t>(1, stats.frames);
+  const double pairings_per_blob =
+      2.0 * static_cast<double>(stats.pairings) / std::max<double>(1.0, stats.blobs);
+  std::ostringstream out;
+  out << "frames " << stats.frames << "\n"
+      << "seconds " << stats.seconds << "\n"
+      << "frames_per_second " << stats.frames / std::max(1e-9, stats.seconds) << "\n"
+      << "cpu_seconds " << stats.cpu_seconds << "\n"
+      << "frames_per_cpu_second " << stats.frames / std::max(1e-9, stats.cpu_seconds) << "\n"
+      << "ms_per_frame " << 1000.0 * stats.seconds / frames << "\n"
+      << "max_ms_per_frame " << 1000.0 * stats.max_frame_seconds << "\n"
+      << "pairings_per_frame " << stats.pairings / frames << "\n"
+      << "pairings_per_blob " << pairings_per_blob << "\n"
+      << "slots " << stats.num_slots << "\n"
+      << "kinetic_threshold " << stats.kinetic_threshold << "\n"
+      << "peak_live_nodes " << stats.peak_live_nodes << "\n"
+      << "forced_commits " << stats.forced_commits << "\n"
+      << "peak_open_track_points " << stats.peak_open_points << "\n"
+      << "refine_moves " << stats.refine_moves << "\n"
+      << "bridges " << stats.bridges << "\n"
+      << "interpolated_points " << stats.interpolated_points << "\n"
+      << "peak_memory_mib " << peak_memory_mib << "\n";
+  return out.str();
 }
 
 }  // namespace swarmtrack

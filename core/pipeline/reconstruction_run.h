@@ -48,10 +48,14 @@ struct ReconstructionRunOptions {
   std::vector<std::string> Validate() const;
 };
 
-// Problems of running `options` on `rig`: the options' own problems, and a
-// method or kinetic model that needs 3D on a weak (F only) rig.
+// Problems of running `options` on `rig`: the options' own problems, then
+// those of ValidateRigForRun.
 std::vector<std::string> ValidateReconstructionRun(const ReconstructionRunOptions& options,
                                                    const StereoRig& rig);
+// The rig's part alone: a method or kinetic model that needs 3D on a weak
+// (F only) rig.
+std::vector<std::string> ValidateRigForRun(const ReconstructionRunOptions& options,
+                                           const StereoRig& rig);
 
 // Reconstructs two cameras' detections. Progress: stage "reconstruct", done
 // = frames solved of total (the baselines report only start and end). The
@@ -77,5 +81,10 @@ RunStatus ReconstructStream(const StereoRig& rig, StereoDetectionSource* source,
                             ReconstructionStats* stats = nullptr,
                             const ProgressCallback& progress = {},
                             const StopToken& stop = StopToken());
+
+// The figures of a run as "key value" lines (frames, seconds, frames_per_second,
+// ..., pairings_per_blob, slots, ..., interpolated_points, then
+// peak_memory_mib), as `swarmtrack reconstruct --stats` prints them.
+std::string FormatReconstructionStats(const ReconstructionStats& stats, double peak_memory_mib);
 
 }  // namespace swarmtrack

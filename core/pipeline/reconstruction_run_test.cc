@@ -148,5 +148,41 @@ TEST(ReconstructionMethod, InvalidOptionsAndWeakRigsAreRefused) {
   EXPECT_EQ(ValidateReconstructionRun(options, weak).size(), 1u);
 }
 
+TEST(ReconstructionMethod, StatsPrintOneKeyValueLineEach) {
+  ReconstructionStats stats;
+  stats.frames = 4;
+  stats.seconds = 2.0;
+  stats.cpu_seconds = 1.0;
+  stats.max_frame_seconds = 0.75;
+  stats.pairings = 30;
+  stats.blobs = 20;
+  stats.num_slots = 12;
+  stats.kinetic_threshold = 0.05;
+  stats.peak_open_points = 1234567;  // integers print in full, never as 1.23457e+06
+  EXPECT_EQ(FormatReconstructionStats(stats, 71.5),
+            "frames 4\n"
+            "seconds 2\n"
+            "frames_per_second 2\n"
+            "cpu_seconds 1\n"
+            "frames_per_cpu_second 4\n"
+            "ms_per_frame 500\n"
+            "max_ms_per_frame 750\n"
+            "pairings_per_frame 7.5\n"
+            "pairings_per_blob 3\n"
+            "slots 12\n"
+            "kinetic_threshold 0.05\n"
+            "peak_live_nodes 0\n"
+            "forced_commits 0\n"
+            "peak_open_track_points 1234567\n"
+            "refine_moves 0\n"
+            "bridges 0\n"
+            "interpolated_points 0\n"
+            "peak_memory_mib 71.5\n");
+  // An empty run divides by nothing.
+  const std::string empty = FormatReconstructionStats(ReconstructionStats(), 0.0);
+  EXPECT_NE(empty.find("\nms_per_frame 0\n"), std::string::npos) << empty;
+  EXPECT_NE(empty.find("\npairings_per_blob 0\n"), std::string::npos) << empty;
+}
+
 }  // namespace
 }  // namespace swarmtrack

@@ -38,6 +38,25 @@ RunStatus DetectStereo(StereoSource& images, const DetectionOptions& options,
   return status;
 }
 
+CheckedReconstruction ReconstructAndCheck(const StereoRig& rig, StereoDetectionSource* source,
+                                          const ReconstructionRunOptions& options,
+                                          const TrackCallback& sink,
+                                          const ProgressCallback& progress, const StopToken& stop) {
+  RunChecker checker(&rig, options.joint.epipolar_threshold_px, options.checks,
+                     source->FrameCount());
+  CheckedDetectionSource checked(source, &checker);
+  CheckedReconstruction run;
+  run.status = ReconstructStream(
+      rig, &checked, options,
+      [&checker, &sink](Track&& track) {
+        checker.AddTrack(track);
+        sink(std::move(track));
+      },
+      &run.stats, progress, stop);
+  if (run.status == RunStatus::kSuccess) run.warnings = checker.ReconstructionWarnings();
+  return run;
+}
+
 RunStatus RunPipeline(const PipelineRequest& request, const PipelineInput& input,
                       PipelineResult* result, const ProgressCallback& progress,
                       const StopToken& stop) {
@@ -49,10 +68,11 @@ RunStatus RunPipeline(const PipelineRequest& request, const PipelineInput& input
     problems.push_back("the run needs detections or images to detect in");
   }
   if (request.reconstruct) {
+    // The options' own problems are request.Validate()'s; here only the rig's.
     if (!input.rig) {
       problems.push_back("reconstruction needs a calibration");
     } else {
-      for (const std::string& problem : ValidateReconstructionRun(request.reconstruction, *input.rig)) {
+      for (const std::string& problem : ValidateRigForRun(request.reconstruction, *input.rig)) {
         problems.push_back(problem);
       }
     }

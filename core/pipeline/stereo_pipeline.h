@@ -59,6 +59,24 @@ RunStatus DetectStereo(StereoSource& images, const DetectionOptions& options,
                        PipelineResult* result, const ProgressCallback& progress = {},
                        const StopToken& stop = StopToken());
 
+// What ReconstructAndCheck reports.
+struct CheckedReconstruction {
+  RunStatus status = RunStatus::kSuccess;
+  ReconstructionStats stats;         // the run's figures, as ReconstructStream gives them
+  std::vector<RunWarning> warnings;  // RunChecker::ReconstructionWarnings, after a successful run
+};
+
+// ReconstructStream with the checks, as `swarmtrack reconstruct` runs it:
+// every frame of `source` and every track pass through a RunChecker (gate
+// options.joint.epipolar_threshold_px, thresholds options.checks) on their
+// way, the tracks then to `sink`, so memory does not grow with the
+// recording. Progress, stop and errors as ReconstructStream.
+CheckedReconstruction ReconstructAndCheck(const StereoRig& rig, StereoDetectionSource* source,
+                                          const ReconstructionRunOptions& options,
+                                          const TrackCallback& sink,
+                                          const ProgressCallback& progress = {},
+                                          const StopToken& stop = StopToken());
+
 // Runs the request. Throws Error(kInvalidArgument) for an invalid request or
 // missing input, and the steps' errors; *result is complete only on kSuccess.
 RunStatus RunPipeline(const PipelineRequest& request, const PipelineInput& input,

@@ -128,9 +128,60 @@ TEST(StereoPipeline, RefusesMissingInputAndInvalidOptions) {
   PipelineRequest detect;
   detect.detect = true;
   EXPECT_THROW(RunPipeline(detect, input, &result), Error);  // no images
+  // A weak rig cannot run a 3D kinetic model.
+  StereoRig weak = s.rig;
+  weak.weak = true;
+  input.rig = &weak;
+  try {
+    RunPipeline(reconstruct, input, &result);
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("weak calibration"), std::string::npos)
+        << error.what();
+  }
   reconstruct.reconstruction.joint.num_configurations = 0;
   input.rig = &s.rig;
   EXPECT_THROW(RunPipeline(reconstruct, input, &result), Error);
+}
+
+// The streamed, checked run: the tracks of ReconstructStream, and the
+// warnings of the checks on the whole recording and those tracks.
+TEST(StereoPipeline, ReconstructAndCheckStreamsTheTracksThroughTheChecks) {
+  const SimulationResult& s = Scenario();
+  for (ReconstructionMethod method : {ReconstructionMethod::kJoint, ReconstructionMethod::kTrs}) {
+    ReconstructionRunOptions options;
+    options.method = method;
+    options.checks.expected_objects = 3;  // fewer than the 12 seen: a warning per camera
+    DetectionSequenceSource plain_source(s.left, s.right);
+    TrackSet plain;
+    ASSERT_EQ(ReconstructStream(s.rig, &plain_source, options,
+                                [&plain](Track&& track) { plain.Add(std::move(track)); }),
+              RunStatus::kSuccess);
+    DetectionSequenceSource source(s.left, s.right);
+    TrackSet checked;
+    const CheckedReconstruction run = ReconstructAndCheck(
+        s.rig, &source, options, [&checked](Track&& track) { checked.Add(std::move(track)); });
+    ASSERT_EQ(run.status, RunStatus::kSuccess);
+    EXPECT_EQ(checked, plain) << ReconstructionMethodName(method);
+    EXPECT_EQ(run.stats.frames, 20);
+    EXPECT_EQ(run.stats.tracks, static_cast<int64_t>(plain.size()));
+    const std::vector<RunWarning> expected = CheckReconstruction(
+        s.left, s.right, plain, s.rig, options.joint.epipolar_threshold_px, options.checks);
+    ASSERT_FALSE(expected.empty());
+    ASSERT_EQ(run.warnings.size(), expected.size()) << ReconstructionMethodName(method);
+    for (size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_EQ(run.warnings[k].check, expected[k].check);
+      EXPECT_EQ(run.warnings[k].message, expected[k].message);
+    }
+  }
+  ReconstructionRunOptions options;
+  StopToken stop;
+  stop.RequestStop();
+  DetectionSequenceSource source(s.left, s.right);
+  const CheckedReconstruction stopped = ReconstructAndCheck(
+      s.rig, &source, options, [](Track&&) {}, {}, stop);
+  EXPECT_EQ(stopped.status, RunStatus::kCancelled);
+  EXPECT_TRUE(stopped.warnings.empty());
 }
 
 TEST(StereoPipeline, StopReturnsCancelled) {
