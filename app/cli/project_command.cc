@@ -1,6 +1,7 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
 #include "app/cli/detection_args.h"
+#include "app/cli/input_args.h"
 #include "app/cli/reconstruction_args.h"
 #include "app/version.h"
 #include "core/base/error.h"
@@ -29,7 +30,8 @@ int PrintProblems(const std::vector<std::string>& problems) {
 
 int RunInit(int argc, char** argv) {
   Project project;
-  std::string out_path, rig, left, right, left_video, right_video, tracks, truth;
+  std::string out_path, tracks, truth;
+  InputArgs inputs;
   bool force = false;
   DetectionArgs detection;
   ReconstructionArgs reconstruction;
@@ -38,11 +40,7 @@ int RunInit(int argc, char** argv) {
                  "the options of `swarmtrack detect` and `swarmtrack reconstruct`. Every file it "
                  "names is read and checked first.");
   args.Required("--out", &out_path, "FILE", "the project file to write (.swarmproj)");
-  args.Add("--rig", &rig, "FILE", "calibration (any format `swarmtrack reconstruct` reads)");
-  args.Add("--left", &left, "CSV", "left camera detections");
-  args.Add("--right", &right, "CSV", "right camera detections");
-  args.Add("--left-video", &left_video, "PATH", "left video or image folder");
-  args.Add("--right-video", &right_video, "PATH", "right video or image folder");
+  inputs.Bind(&args, "calibration (any format `swarmtrack reconstruct` reads)");
   args.Add("--tracks", &tracks, "CSV",
            "tracks file of the project (default: none; `reconstruct --project` then writes "
            "<name>.tracks.csv beside the project)");
@@ -52,11 +50,7 @@ int RunInit(int argc, char** argv) {
   detection.Bind(&args);
   if (auto exit_code = args.Parse(argc, argv, std::cout, std::cerr)) return *exit_code;
 
-  std::vector<std::string> problems;
-  if (left.empty() != right.empty()) problems.push_back("--left and --right go together");
-  if (left_video.empty() != right_video.empty()) {
-    problems.push_back("--left-video and --right-video go together");
-  }
+  std::vector<std::string> problems = inputs.UnpairedProblems();
   if (!force && std::filesystem::exists(out_path)) {
     problems.push_back(out_path + " exists; give --force to replace it");
   }
@@ -70,11 +64,11 @@ int RunInit(int argc, char** argv) {
   }
   if (!problems.empty()) return PrintProblems(problems);
 
-  project.rig = Absolute(rig);
-  project.left_detections = Absolute(left);
-  project.right_detections = Absolute(right);
-  project.left.path = Absolute(left_video);
-  project.right.path = Absolute(right_video);
+  project.rig = Absolute(inputs.rig);
+  project.left_detections = Absolute(inputs.left);
+  project.right_detections = Absolute(inputs.right);
+  project.left.path = Absolute(inputs.left_video);
+  project.right.path = Absolute(inputs.right_video);
   project.left.frame_offset = detection.left_source.frame_offset;
   project.right.frame_offset = detection.right_source.frame_offset;
   project.tracks = Absolute(tracks);
