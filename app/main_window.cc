@@ -579,9 +579,8 @@ bool MainWindow::openTracks(const QString& path) {
 bool MainWindow::openGroundTruth(const QString& path) {
   std::optional<TrackSet> truth = readFile<TrackSet>(
       tr("open the ground truth"), path, [file = LocalPath(path)] { return ReadTracksCsv(file); });
-  const bool ok = truth && tryLoad(tr("open the ground truth"), path, [&] {
-    document_->loadGroundTruth(std::move(*truth), path);
-  });
+  const bool ok = truth && tryLoad(tr("open the ground truth"), path,
+                                   [&] { document_->loadGroundTruth(std::move(*truth), path); });
   if (ok) addRecentFile("truth", path);
   return ok;
 }
@@ -591,44 +590,39 @@ bool MainWindow::openDetections(View view, const QString& path) {
     showError(tr("Could not open the detections"), document_->readOnlyText());
     return false;
   }
-  std::optional<DetectionSequence> detections = readFile<DetectionSequence>(
-      tr("open the detections"), path, [file = LocalPath(path)] { return ReadDetectionsCsv(file); });
+  std::optional<DetectionSequence> detections =
+      readFile<DetectionSequence>(tr("open the detections"), path,
+                                  [file = LocalPath(path)] { return ReadDetectionsCsv(file); });
   const bool ok = detections && tryLoad(tr("open the detections"), path, [&] {
-    document_->loadDetections(view, std::move(*detections), path);
-  });
+                    document_->loadDetections(view, std::move(*detections), path);
+                  });
   if (ok) addRecentFile(view == View::kLeft ? "left-detections" : "right-detections", path);
   return ok;
 }
 
 bool MainWindow::openProject(const QString& left_source, const QString& right_source,
                              const QString& calibration) {
-  // Everything is read before anything is replaced, off the GUI thread.
-  std::optional<StereoRig> read_rig = readFile<StereoRig>(
-      tr("open the calibration"), calibration,
-      [file = LocalPath(calibration)] { return ReadRig(file); });
-  if (!read_rig) return false;
-  StereoRig rig = std::move(*read_rig);
-  using Source = std::shared_ptr<FrameSource>;
-  std::optional<Source> left = readFile<Source>(
-      tr("open the left images"), left_source,
-      [file = LocalPath(left_source)] { return Source(OpenFrameSource(file)); });
-  if (!left) return false;
-  std::optional<Source> right = readFile<Source>(
-      tr("open the right images"), right_source,
-      [file = LocalPath(right_source)] { return Source(OpenFrameSource(file)); });
-  if (!right) return false;
-  if (const std::optional<Error> mismatch =
-          RigImageMismatch(rig, LocalPath(calibration), left->get(), right->get())) {
-    showRigMismatch(calibration, *mismatch);
+  // A project over the three files, opened as any project is (read in the
+  // background, all or nothing); only a rig that does not fit the images is
+  // refused instead of opened read-only.
+  QStringList missing;
+  if (left_source.trimmed().isEmpty()) missing << tr("the left video or image folder");
+  if (right_source.trimmed().isEmpty()) missing << tr("the right video or image folder");
+  if (calibration.trimmed().isEmpty()) missing << tr("the calibration");
+  if (!missing.isEmpty()) {
+    showError(tr("Could not create the project"),
+              tr("A new project needs %1.\n\nNothing was changed.").arg(missing.join(tr(", "))));
     return false;
   }
-  DocumentContents contents;
-  contents.rig = std::move(rig);
-  contents.rig_path = calibration;
-  contents.left = std::move(*left);
-  contents.right = std::move(*right);
-  project_actions_->replaceProject(std::move(contents), {}, QFileInfo(left_source).fileName());
-  return true;
+  const auto absolute = [](const QString& path) {
+    return LocalPath(QFileInfo(path).absoluteFilePath());
+  };
+  Project project;
+  project.left.path = absolute(left_source);
+  project.right.path = absolute(right_source);
+  project.rig = absolute(calibration);
+  return project_actions_->applyProject(project, left_source, {}, QFileInfo(left_source).fileName(),
+                                        ProjectActions::OnRigMismatch::kRefuse);
 }
 
 bool MainWindow::openSimulationFolder(const QString& dir) {
@@ -636,8 +630,8 @@ bool MainWindow::openSimulationFolder(const QString& dir) {
   // is: read in the background, the rig checked against the frames.
   const QDir folder(dir);
   const Project project = ProjectFromSimulationFolder(LocalPath(dir));
-  if (!project_actions_->applyProject(project, dir, {},
-                                      tr("%1 (ground truth shown as tracks)").arg(folder.dirName()))) {
+  if (!project_actions_->applyProject(
+          project, dir, {}, tr("%1 (ground truth shown as tracks)").arg(folder.dirName()))) {
     return false;
   }
   truth_folder_ = folder.dirName();

@@ -101,6 +101,8 @@ class MainWindow : public QMainWindow {
   bool openTracks(const QString& path);
   bool openGroundTruth(const QString& path);
   bool openDetections(View view, const QString& path);
+  // The refusal of a rig that does not fit (error dialog, nothing changed).
+  void showRigMismatch(const QString& rig_path, const Error& mismatch);
   // Left and right videos or image folders plus a calibration, all or nothing.
   bool openProject(const QString& left_source, const QString& right_source,
                    const QString& calibration);
@@ -143,8 +145,6 @@ class MainWindow : public QMainWindow {
   void updateVolume();
   void updateStatus();
   void updateReadOnlyBanner();
-  // The refusal of a rig that does not fit (error dialog, nothing changed).
-  void showRigMismatch(const QString& rig_path, const Error& mismatch);
   // The folder a new rig is best saved in: the project's, else its images'.
   QString projectFolder() const;
   // Runs a loader; on an exception shows the error and returns false.

@@ -188,7 +188,7 @@ bool ProjectActions::openProjectFile(const QString& path) {
 }
 
 bool ProjectActions::applyProject(const Project& project, const QString& file, const QString& path,
-                                  const QString& name) {
+                                  const QString& name, OnRigMismatch on_mismatch) {
   // Everything is read before anything is replaced, off the GUI thread.
   QString problem;
   std::optional<ProjectData> loaded = window_->fileReads()->read<ProjectData>(
@@ -200,6 +200,10 @@ bool ProjectActions::applyProject(const Project& project, const QString& file, c
     return false;
   }
   ProjectData& data = *loaded;
+  if (data.rig_mismatch && on_mismatch == OnRigMismatch::kRefuse) {
+    window_->showRigMismatch(FromPath(project.rig), *data.rig_mismatch);
+    return false;
+  }
   DocumentContents contents;
   contents.rig = std::move(data.rig);
   if (contents.rig) contents.rig_path = FromPath(project.rig);

@@ -51,11 +51,16 @@ class ProjectActions : public QObject {
   const QString& projectPath() const { return project_path_; }
   bool isModified() const;
 
+  // What applyProject does when the project's rig does not fit its images.
+  enum class OnRigMismatch {
+    kOpenReadOnly,  // a saved project: shown read-only until a rig that fits replaces it
+    kRefuse,        // New Project: refused, nothing changed
+  };
   // Reads the files of `project` (read from `file`, or the folder it stands
   // for), then replaceProject() with `path` and `name`; on error shows it,
   // changes nothing, returns false.
   bool applyProject(const Project& project, const QString& file, const QString& path,
-                    const QString& name);
+                    const QString& name, OnRigMismatch on_mismatch = OnRigMismatch::kOpenReadOnly);
   // Opens a project: everything is read before anything is replaced; on
   // error shows a dialog naming the file and the problem, changes nothing
   // and returns false. Does not ask about unsaved changes (the menu does).
