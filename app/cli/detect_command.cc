@@ -49,8 +49,8 @@ int RunDetectCommand(int argc, char** argv) {
                  "DIR/left.csv and DIR/right.csv.");
   args.Add("--project", &project_path, "FILE",
            "a .swarmproj: its videos, rig and detection options (the options below override "
-           "them); writes the detections files it names, or <name>.left.csv and "
-           "<name>.right.csv beside it, which it then names");
+           "them); writes the detections files it names, or <name>.left-detections.csv "
+           "and <name>.right-detections.csv beside it, which it then names");
   args.Add("--left", &left_path, "PATH",
            "left video (.avi .mp4 .mkv .mov) or image folder (required without --project)");
   args.Add("--right", &right_path, "PATH", "right video or image folder");
@@ -72,7 +72,8 @@ int RunDetectCommand(int argc, char** argv) {
                                            "both cameras; give --left and --right"
                                      : "--left and --right are required (or give --project)");
   }
-  if (!project && out_dir.empty()) input_problems.push_back("--out is required (or give --project)");
+  if (!project && out_dir.empty())
+    input_problems.push_back("--out is required (or give --project)");
   if (!input_problems.empty()) return PrintProblems(input_problems);
   const std::vector<std::string> problems = detection.Resolve();
   if (!problems.empty()) {
@@ -99,10 +100,13 @@ int RunDetectCommand(int argc, char** argv) {
     paths[1] = (std::filesystem::path(out_dir) / "right.csv").string();
   } else {
     const Project& p = project->project;
-    const std::filesystem::path file = std::filesystem::absolute(project->path);
-    const std::string stem = (file.parent_path() / file.stem()).string();
-    paths[0] = p.left_detections.empty() ? stem + ".left.csv" : p.left_detections;
-    paths[1] = p.right_detections.empty() ? stem + ".right.csv" : p.right_detections;
+    // The same files as File > Save Project writes (core's ProjectSidecarPath).
+    paths[0] = p.left_detections.empty()
+                   ? ProjectSidecarPath(project->path, ProjectSidecar::kLeftDetections)
+                   : p.left_detections;
+    paths[1] = p.right_detections.empty()
+                   ? ProjectSidecarPath(project->path, ProjectSidecar::kRightDetections)
+                   : p.right_detections;
     name_in_project = p.left_detections.empty() || p.right_detections.empty();
   }
 
@@ -126,8 +130,8 @@ int RunDetectCommand(int argc, char** argv) {
     const std::string& path = paths[camera];
     const CameraDetectionSummary& summary = controller.summaries()[camera];
     std::cout << names[camera] << ": " << summary.detection_count << " detections ("
-              << summary.merged_count << " merged) in " << controller.frames_done()
-              << " frames; " << summary.threshold_explanation << " -> " << path << "\n";
+              << summary.merged_count << " merged) in " << controller.frames_done() << " frames; "
+              << summary.threshold_explanation << " -> " << path << "\n";
   }
   if (name_in_project) {
     Project updated = project->project;

@@ -1,7 +1,5 @@
 #include "app/cli/project_args.h"
 
-#include <filesystem>
-
 namespace swarmtrack::cli {
 
 std::optional<ProjectArg> ReadProjectArg(int argc, char** argv) {
@@ -22,8 +20,7 @@ std::optional<ProjectArg> ReadProjectArg(int argc, char** argv) {
 
 std::string ProjectTracksPath(const ProjectArg& project) {
   if (!project.project.tracks.empty()) return project.project.tracks;
-  const std::filesystem::path file = std::filesystem::absolute(project.path);
-  return (file.parent_path() / (file.stem().string() + ".tracks.csv")).string();
+  return ProjectSidecarPath(project.path, ProjectSidecar::kTracks);
 }
 
 }  // namespace swarmtrack::cli

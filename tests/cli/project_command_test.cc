@@ -52,8 +52,8 @@ class ProjectCommandTest : public ::testing::Test {
 TEST_F(ProjectCommandTest, InitShowReconstructEvaluate) {
   ASSERT_EQ(ReconstructionOptions().epipolar_threshold_px, 5.0);
   ASSERT_EQ(ReconstructionOptions().merged_epipolar_margin_px, 1.5);
-  const Output init =
-      Run(Init("--merged-epipolar-margin 2.5 --epipolar-threshold 2 --out " + Quoted("p.swarmproj")));
+  const Output init = Run(
+      Init("--merged-epipolar-margin 2.5 --epipolar-threshold 2 --out " + Quoted("p.swarmproj")));
   ASSERT_EQ(init.exit_code, 0) << init.err;
   const Project project = ReadProject(Path("p.swarmproj"));
   EXPECT_EQ(project.reconstruction.joint.merged_epipolar_margin_px, 2.5);
@@ -102,24 +102,24 @@ TEST_F(ProjectCommandTest, DetectReconstructExportFromAProjectOfVideos) {
   const Output simulate =
       Run("simulate --objects 8 --frames 6 --seed 3 --render --out " + Quoted("sim"));
   ASSERT_EQ(simulate.exit_code, 0) << simulate.err;
-  ASSERT_EQ(Run("project init --rig " + Quoted("sim/rig.yml") + " --left-video " +
-                Quoted("sim/left") + " --right-video " + Quoted("sim/right") +
-                " --min-area 3 --out " + Quoted("v.swarmproj"))
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      Run("project init --rig " + Quoted("sim/rig.yml") + " --left-video " + Quoted("sim/left") +
+          " --right-video " + Quoted("sim/right") + " --min-area 3 --out " + Quoted("v.swarmproj"))
+          .exit_code,
+      0);
   EXPECT_EQ(ReadProject(Path("v.swarmproj")).detection.min_area, 3);
 
   const Output detect = Run("detect --project " + Quoted("v.swarmproj"));
   ASSERT_EQ(detect.exit_code, 0) << detect.err;
   const Project detected = ReadProject(Path("v.swarmproj"));
-  EXPECT_EQ(detected.left_detections, Path("v.left.csv"));
-  EXPECT_EQ(detected.right_detections, Path("v.right.csv"));
-  EXPECT_GT(ReadDetectionsCsv(Path("v.left.csv")).TotalCount(), 20);
+  EXPECT_EQ(detected.left_detections, Path("v.left-detections.csv"));
+  EXPECT_EQ(detected.right_detections, Path("v.right-detections.csv"));
+  EXPECT_GT(ReadDetectionsCsv(Path("v.left-detections.csv")).TotalCount(), 20);
 
   ASSERT_EQ(Run("reconstruct --project " + Quoted("v.swarmproj")).exit_code, 0);
   ASSERT_TRUE(fs::exists(Path("v.tracks.csv")));
-  const Output json = Run("export --project " + Quoted("v.swarmproj") + " --format json --out " +
-                          Quoted("v.json"));
+  const Output json =
+      Run("export --project " + Quoted("v.swarmproj") + " --format json --out " + Quoted("v.json"));
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const std::string exported = ReadFile(Path("v.json"));
   EXPECT_NE(exported.find("\"min_area\": 3"), std::string::npos);  // the project's parameters
@@ -132,15 +132,16 @@ TEST_F(ProjectCommandTest, DetectReconstructExportFromAProjectOfVideos) {
   const Output no_videos = Run("detect --project " + Quoted("e.swarmproj"));
   EXPECT_EQ(no_videos.exit_code, 2);
   EXPECT_NE(no_videos.err.find("names no videos"), std::string::npos) << no_videos.err;
-  const Output no_tracks = Run("export --project " + Quoted("e.swarmproj") +
-                               " --format csv --out " + Quoted("e.csv"));
+  const Output no_tracks =
+      Run("export --project " + Quoted("e.swarmproj") + " --format csv --out " + Quoted("e.csv"));
   EXPECT_NE(no_tracks.exit_code, 0);
   EXPECT_NE(no_tracks.err.find("e.tracks.csv"), std::string::npos) << no_tracks.err;
 }
 
 TEST_F(ProjectCommandTest, BadInputIsRefusedAndNothingIsOverwritten) {
   // A missing file: named, and no project written.
-  Output missing = Run("project init --rig " + Quoted("nope.yml") + " --out " + Quoted("p.swarmproj"));
+  Output missing =
+      Run("project init --rig " + Quoted("nope.yml") + " --out " + Quoted("p.swarmproj"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nope.yml"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(Path("p.swarmproj")));
@@ -155,7 +156,8 @@ TEST_F(ProjectCommandTest, BadInputIsRefusedAndNothingIsOverwritten) {
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
   EXPECT_EQ(ReadFile(Path("p.swarmproj")), before);
-  EXPECT_EQ(Run(Init("--epipolar-threshold 2 --force --out " + Quoted("p.swarmproj"))).exit_code, 0);
+  EXPECT_EQ(Run(Init("--epipolar-threshold 2 --force --out " + Quoted("p.swarmproj"))).exit_code,
+            0);
   EXPECT_NE(ReadFile(Path("p.swarmproj")), before);
   // A broken project file: located error from every command that reads it.
   std::ofstream(Path("broken.swarmproj")) << "{\"format\": \"swarmtrack-project\",";
@@ -170,8 +172,7 @@ TEST_F(ProjectCommandTest, BadInputIsRefusedAndNothingIsOverwritten) {
             0);
   const Output nothing = Run("reconstruct --project " + Quoted("empty.swarmproj"));
   EXPECT_EQ(nothing.exit_code, 2);
-  EXPECT_NE(nothing.err.find("neither both cameras' detections nor both videos"),
-            std::string::npos)
+  EXPECT_NE(nothing.err.find("neither both cameras' detections nor both videos"), std::string::npos)
       << nothing.err;
   const Output no_truth = Run("evaluate --project " + Quoted("empty.swarmproj"));
   EXPECT_EQ(no_truth.exit_code, 2);
