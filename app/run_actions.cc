@@ -6,7 +6,6 @@
 #include "core/io/video_source.h"
 #include "core/pipeline/run_checks.h"
 #include "core/pipeline/stereo_pipeline.h"
-#include "core/project/options_json.h"
 #include "widgets/background_task.h"
 #include "widgets/detection_options_panel.h"
 #include "widgets/document.h"
@@ -15,19 +14,18 @@
 
 #include <QAction>
 #include <QDockWidget>
-#include <QLabel>
-#include <QScrollArea>
-#include <QVBoxLayout>
 #include <QIcon>
 #include <QKeySequence>
+#include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QScopedValueRollback>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QStringList>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <memory>
@@ -87,7 +85,7 @@ RunActions::RunActions(QMainWindow* window, Document* document)
   cancel_action_->setEnabled(false);
   connect(cancel_action_, &QAction::triggered, this, &RunActions::cancel);
 
-  detection_panel_ = new DetectionOptionsPanel(window);
+  detection_panel_ = new DetectionOptionsPanel(document, window);
   detection_dock_ = new QDockWidget(tr("Detect"), window);
   detection_dock_->setObjectName("DetectDock");
   detection_dock_->setWidget(detection_panel_);
@@ -126,10 +124,6 @@ RunActions::RunActions(QMainWindow* window, Document* document)
   connect(detect_action_, &QAction::triggered, this, [this] { showPanel(detection_dock_); });
   connect(reconstruct_action_, &QAction::triggered, this,
           [this] { showPanel(reconstruction_dock_); });
-  pullParameters();
-  connect(detection_panel_->form(), &OptionsForm::edited, this, &RunActions::pushParameters);
-  connect(reconstruction_panel_->form(), &OptionsForm::edited, this, &RunActions::pushParameters);
-  connect(document_, &Document::parametersChanged, this, &RunActions::pullParameters);
   connect(detection_panel_, &OptionsPanel::runRequested, this,
           &RunActions::startDetectionFromPanel);
   connect(reconstruction_panel_, &OptionsPanel::runRequested, this,
@@ -188,36 +182,6 @@ void RunActions::cancel() {
   window_->statusBar()->showMessage(tr("Stopping the run..."));
 }
 
-void RunActions::pushParameters() {
-  if (syncing_parameters_) return;
-  QScopedValueRollback<bool> guard(syncing_parameters_, true);
-  // Compared through the project tables, so only real changes mark the
-  // project modified.
-  if (detection_panel_->form()->isValid() &&
-      DetectionOptionsTable().ToJson(detection_panel_->options()) !=
-          DetectionOptionsTable().ToJson(document_->detectionOptions())) {
-    document_->setDetectionOptions(detection_panel_->options());
-  }
-  if (reconstruction_panel_->form()->isValid() &&
-      ReconstructionRunOptionsTable().ToJson(reconstruction_panel_->runOptions()) !=
-          ReconstructionRunOptionsTable().ToJson(document_->reconstructionOptions())) {
-    document_->setReconstructionOptions(reconstruction_panel_->runOptions());
-  }
-}
-
-void RunActions::pullParameters() {
-  if (syncing_parameters_) return;
-  QScopedValueRollback<bool> guard(syncing_parameters_, true);
-  if (DetectionOptionsTable().ToJson(detection_panel_->options()) !=
-      DetectionOptionsTable().ToJson(document_->detectionOptions())) {
-    detection_panel_->setOptions(document_->detectionOptions());
-  }
-  if (ReconstructionRunOptionsTable().ToJson(reconstruction_panel_->runOptions()) !=
-      ReconstructionRunOptionsTable().ToJson(document_->reconstructionOptions())) {
-    reconstruction_panel_->setRunOptions(document_->reconstructionOptions());
-  }
-}
-
 void RunActions::showPanel(QDockWidget* dock) {
   if (dock->isFloating() || !dock->isVisible()) {
     if (QDockWidget* table = window_->findChild<QDockWidget*>("TrackTableDock")) {
@@ -259,11 +223,13 @@ bool RunActions::startTask(
   return true;
 }
 
-bool RunActions::startDetectionFromPanel() { return startDetection(detection_panel_->options()); }
+// The panels are views of the Document's options, so a run from a panel
+// takes the Document's.
+bool RunActions::startDetectionFromPanel() { return startDetection(document_->detectionOptions()); }
 
 bool RunActions::startReconstructionFromPanel() {
-  return startReconstruction(reconstruction_panel_->runOptions(), reconstruction_panel_->range(),
-                             reconstruction_panel_->detectFirst(), detection_panel_->options());
+  return startReconstruction(document_->reconstructionOptions(), reconstruction_panel_->range(),
+                             reconstruction_panel_->detectFirst(), document_->detectionOptions());
 }
 
 bool RunActions::reconstructWithDefaults() {
@@ -318,8 +284,7 @@ bool RunActions::startReconstruction(const ReconstructionRunOptions& options,
   request.reconstruct = true;
   request.reconstruction = options;
   request.range = range;
-  return startPipeline(tr("Reconstruct"), request, std::move(left_source),
-                       std::move(right_source));
+  return startPipeline(tr("Reconstruct"), request, std::move(left_source), std::move(right_source));
 }
 
 bool RunActions::startPipeline(const QString& title, const PipelineRequest& request,
@@ -329,24 +294,24 @@ bool RunActions::startPipeline(const QString& title, const PipelineRequest& requ
   // Copies: the document may change while the worker runs.
   std::optional<StereoRig> rig;
   if (document_->rig()) rig = *document_->rig();
-  return startTask(title, result,
-                   [request, rig, left = document_->detections(View::kLeft),
-                    right = document_->detections(View::kRight), tracks = document_->tracks(),
-                    left_images, right_images,
-                    result](const ProgressCallback& progress, const StopToken& stop) {
-                     LowerWorkerPriority();
-                     std::optional<StereoSource> images;
-                     if (request.detect) {
-                       images.emplace(WorkerSource(left_images), WorkerSource(right_images));
-                     }
-                     PipelineInput input;
-                     input.rig = rig ? &*rig : nullptr;
-                     input.images = images ? &*images : nullptr;
-                     input.left = &left;
-                     input.right = &right;
-                     input.tracks = &tracks;
-                     return RunPipeline(request, input, result.get(), progress, stop);
-                   });
+  return startTask(
+      title, result,
+      [request, rig, left = document_->detections(View::kLeft),
+       right = document_->detections(View::kRight), tracks = document_->tracks(), left_images,
+       right_images, result](const ProgressCallback& progress, const StopToken& stop) {
+        LowerWorkerPriority();
+        std::optional<StereoSource> images;
+        if (request.detect) {
+          images.emplace(WorkerSource(left_images), WorkerSource(right_images));
+        }
+        PipelineInput input;
+        input.rig = rig ? &*rig : nullptr;
+        input.images = images ? &*images : nullptr;
+        input.left = &left;
+        input.right = &right;
+        input.tracks = &tracks;
+        return RunPipeline(request, input, result.get(), progress, stop);
+      });
 }
 
 void RunActions::finished(RunStatus status, const QString& error) {
@@ -415,11 +380,10 @@ void RunActions::showSkippedFrames(const std::vector<SkippedFrame>& skipped) {
     reasons << QString::fromStdString(skipped[k].reason);
   }
   if (skipped.size() > kListed) reasons << QStringLiteral("...");
-  auto* box = new QMessageBox(
-      QMessageBox::Warning, tr("Unreadable frames skipped"),
-      tr("%n frame(s) could not be read and have no detections:", nullptr,
-         static_cast<int>(skipped.size())),
-      QMessageBox::Ok, window_);
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Unreadable frames skipped"),
+                              tr("%n frame(s) could not be read and have no detections:", nullptr,
+                                 static_cast<int>(skipped.size())),
+                              QMessageBox::Ok, window_);
   box->setObjectName("SkippedFramesDialog");
   box->setInformativeText(reasons.join('\n'));
   box->setAttribute(Qt::WA_DeleteOnClose);

@@ -100,11 +100,6 @@ class RunActions : public QObject {
   void showSkippedFrames(const std::vector<SkippedFrame>& skipped);
   void showPanel(QDockWidget* dock);
   void updateActions();
-  // The panels and the Document's parameters (what a project saves) are
-  // kept equal: valid panel edits go to the Document, and parameters set on
-  // the Document (an opened project) are shown in the panels.
-  void pushParameters();
-  void pullParameters();
 
   QMainWindow* window_;
   Document* document_;
@@ -121,7 +116,6 @@ class RunActions : public QObject {
   RunProgressWidget* progress_ = nullptr;
   std::shared_ptr<PipelineResult> result_;
   QString title_;
-  bool syncing_parameters_ = false;
 };
 
 }  // namespace swarmtrack

@@ -5,22 +5,21 @@
 
 namespace swarmtrack {
 
-// Tools > Detect: every DetectionOptions field with its default, explained
-// in a user's words, validated through DetectionOptions::Validate().
+class Document;
+
+// Tools > Detect: a view of the Document's DetectionOptions, every field with
+// its default, explained in a user's words, validated through
+// DetectionOptions::Validate(); valid edits go to the Document.
 class DetectionOptionsPanel : public OptionsPanel {
   Q_OBJECT
 
  public:
-  explicit DetectionOptionsPanel(QWidget* parent = nullptr);
-
-  const DetectionOptions& options() const { return options_; }
-  // E.g. from an opened project; the fields show them.
-  void setOptions(const DetectionOptions& options);
+  explicit DetectionOptionsPanel(Document* document, QWidget* parent = nullptr);
 
  private:
   void updateEnabled();
 
-  DetectionOptions options_;
+  DetectionOptions fields_;  // the form's edit buffer (ViewDocumentOptions)
 };
 
 }  // namespace swarmtrack

@@ -45,6 +45,8 @@ void Document::replaceContents(DocumentContents contents) {
 
   // The parameters first: panels that push their own parameters when the
   // data changes must hold the new ones by then.
+  emit detectionOptionsChanged();
+  emit reconstructionOptionsChanged();
   emit parametersChanged();
   emit rigChanged();
   emit frameSourcesChanged();
@@ -262,11 +264,13 @@ void Document::setEpipolarTolerance(double pixels) {
 
 void Document::setDetectionOptions(const DetectionOptions& options) {
   detection_options_ = options;
+  emit detectionOptionsChanged();
   emit parametersChanged();
 }
 
 void Document::setReconstructionOptions(const ReconstructionRunOptions& options) {
   reconstruction_options_ = options;
+  emit reconstructionOptionsChanged();
   emit parametersChanged();
 }
 

@@ -172,6 +172,7 @@ class Document : public QObject {
   double epipolarTolerance() const { return epipolar_tolerance_; }
 
   // --- run parameters (saved in the project file) ------------------------------
+  // The Detect and Reconstruct panels are views of these (DocumentOptionsView).
   const DetectionOptions& detectionOptions() const { return detection_options_; }
   void setDetectionOptions(const DetectionOptions& options);
   const ReconstructionRunOptions& reconstructionOptions() const { return reconstruction_options_; }
@@ -195,6 +196,9 @@ class Document : public QObject {
   void hoverChanged();
   void focusRequested(const QSet<TrackId>& ids);
   void epipolarToleranceChanged(double pixels);
+  void detectionOptionsChanged();
+  void reconstructionOptionsChanged();
+  // After either of the two above.
   void parametersChanged();
   // replaceContents(): before anything is replaced, and after every change
   // signal of the new contents.

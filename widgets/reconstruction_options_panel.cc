@@ -2,13 +2,9 @@
 
 #include "core/project/options_json.h"
 #include "widgets/document.h"
+#include "widgets/document_options_view.h"
 
 namespace swarmtrack {
-
-void ReconstructionOptionsPanel::setRunOptions(const ReconstructionRunOptions& options) {
-  run_ = options;
-  form()->reload();
-}
 
 ReconstructionOptionsPanel::ReconstructionOptionsPanel(Document* document, QWidget* parent)
     : OptionsPanel(parent), document_(document) {
@@ -34,12 +30,20 @@ ReconstructionOptionsPanel::ReconstructionOptionsPanel(Document* document, QWidg
 
   // The method and every option of the joint method, from the options tables
   // (the same as the project file and `swarmtrack reconstruct`).
-  f->addTable(ReconstructionRunOptionsTable(), &run_);
-  f->addTable(ReconstructionOptionsTable(), &run_.joint);
-  f->addTable(RunCheckOptionsTable(), &run_.checks);
+  f->addTable(ReconstructionRunOptionsTable(), &fields_);
+  f->addTable(ReconstructionOptionsTable(), &fields_.joint);
+  f->addTable(RunCheckOptionsTable(), &fields_.checks);
 
   f->setValidator([this] { return problems(); });
   connect(f, &OptionsForm::edited, this, &ReconstructionOptionsPanel::updateEnabled);
+  // The options alone decide whether an edit reaches the Document; the rig,
+  // the inputs and the range only decide whether Run is possible.
+  ViewDocumentOptions<ReconstructionRunOptions>(
+      this, document_, &fields_, ReconstructionRunOptionsTable(), &Document::reconstructionOptions,
+      &Document::setReconstructionOptions, &Document::reconstructionOptionsChanged,
+      [](const ReconstructionRunOptions& options) { return options.Validate(); });
+  connect(document_, &Document::reconstructionOptionsChanged, this,
+          &ReconstructionOptionsPanel::updateEnabled);
   for (auto signal :
        {&Document::rigChanged, &Document::detectionsChanged, &Document::frameSourcesChanged}) {
     connect(document_, signal, f, &OptionsForm::revalidate);
@@ -55,9 +59,9 @@ RangeRerunOptions ReconstructionOptionsPanel::range() const {
 std::vector<std::string> ReconstructionOptionsPanel::problems() const {
   std::vector<std::string> problems;
   if (const StereoRig* rig = document_->rig()) {
-    problems = ValidateReconstructionRun(run_, *rig);
+    problems = ValidateReconstructionRun(fields_, *rig);
   } else {
-    problems = run_.Validate();
+    problems = fields_.Validate();
     problems.push_back("no calibration is open: open a project or a calibration first");
   }
   if (frames_ == Frames::kRange) {
@@ -77,7 +81,7 @@ std::vector<std::string> ReconstructionOptionsPanel::problems() const {
 }
 
 void ReconstructionOptionsPanel::updateEnabled() {
-  const bool joint = run_.method == ReconstructionMethod::kJoint;
+  const bool joint = fields_.method == ReconstructionMethod::kJoint;
   // Every field but the run's own (method, frames, detection, checks) sets
   // an option of the joint method, which the baselines do not use.
   static const QStringList kRunFields = [] {

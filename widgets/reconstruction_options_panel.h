@@ -8,12 +8,13 @@ namespace swarmtrack {
 
 class Document;
 
-// Tools > Reconstruct: the method (joint or a baseline), the kinetic model,
-// every ReconstructionOptions field with its default and a user's
-// explanation, the frames to run on (all, or a range that replaces only the
-// non-verified tracks there), and whether to detect blobs first. Validated
-// through ValidateReconstructionRun against the document's rig, and through
-// RangeRerunOptions::Validate.
+// Tools > Reconstruct: a view of the Document's ReconstructionRunOptions
+// (the method, the kinetic model, every ReconstructionOptions field with its
+// default and a user's explanation, the checks after the run; valid edits go
+// to the Document), plus the run's own choices: the frames to run on (all,
+// or a range that replaces only the non-verified tracks there) and whether
+// to detect blobs first. Validated through ValidateReconstructionRun against
+// the document's rig, and through RangeRerunOptions::Validate.
 class ReconstructionOptionsPanel : public OptionsPanel {
   Q_OBJECT
 
@@ -22,9 +23,6 @@ class ReconstructionOptionsPanel : public OptionsPanel {
 
   explicit ReconstructionOptionsPanel(Document* document, QWidget* parent = nullptr);
 
-  const ReconstructionRunOptions& runOptions() const { return run_; }
-  // E.g. from an opened project; the fields show them.
-  void setRunOptions(const ReconstructionRunOptions& options);
   // The frames to run on; first = 0, last = -1 (the end) for all frames.
   RangeRerunOptions range() const;
   // Detect blobs in the images (with the Detect options) before reconstructing.
@@ -35,7 +33,7 @@ class ReconstructionOptionsPanel : public OptionsPanel {
   void updateEnabled();
 
   Document* document_;
-  ReconstructionRunOptions run_;
+  ReconstructionRunOptions fields_;  // the form's edit buffer (ViewDocumentOptions)
   Frames frames_ = Frames::kAll;
   RangeRerunOptions range_;
   bool detect_first_ = false;

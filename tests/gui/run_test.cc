@@ -229,7 +229,7 @@ TEST_F(RunTest, InvalidOptionsAreMarkedAndDisableRun) {
   Retype(gate, "4.5");
   EXPECT_TRUE(run->isEnabled());
   EXPECT_TRUE(gate->styleSheet().isEmpty());
-  EXPECT_DOUBLE_EQ(panel()->runOptions().joint.epipolar_threshold_px, 4.5);
+  EXPECT_DOUBLE_EQ(document()->reconstructionOptions().joint.epipolar_threshold_px, 4.5);
 
   // A range that ends before it starts marks the field that was changed.
   auto* frames = qobject_cast<QComboBox*>(panel()->form()->field("frames"));
@@ -290,7 +290,18 @@ TEST_F(RunTest, PanelsAndTheProjectParametersStayEqual) {
   DetectionOptions detection = document()->detectionOptions();
   detection.min_area = detection.min_area + 3;
   document()->setDetectionOptions(detection);
-  EXPECT_EQ(runs()->detectionPanel()->options().min_area, detection.min_area);
+  auto* min_area = runs()->detectionPanel()->form()->findChild<QLineEdit*>("min_area");
+  ASSERT_NE(min_area, nullptr);
+  EXPECT_EQ(min_area->text(), QString::number(detection.min_area));
+  // Run is impossible without a calibration, but a valid option is still
+  // the project's (the form's problems are not all the options' own).
+  document()->replaceContents(DocumentContents());
+  Retype(gate, "3.5");
+  EXPECT_FALSE(panel()->runButton()->isEnabled());
+  EXPECT_DOUBLE_EQ(document()->reconstructionOptions().joint.epipolar_threshold_px, 3.5);
+  // Defaults is an edit like any other: the Document takes the defaults.
+  runs()->detectionPanel()->form()->resetToDefaults();
+  EXPECT_EQ(document()->detectionOptions().min_area, DetectionOptions().min_area);
 }
 
 TEST_F(RunTest, RangeRerunKeepsVerifiedTracksAndPointsOutsideTheRange) {
