@@ -2,7 +2,6 @@
 
 #include "core/base/error.h"
 #include "widgets/document.h"
-#include "widgets/document_commands.h"
 #include "widgets/point_edit_tool.h"
 #include "widgets/stereo_view_panel.h"
 
@@ -325,19 +324,11 @@ void EditActions::updateActions() {
 
 bool EditActions::push(const std::function<TrackEdit()>& make, const QString& text,
                        std::optional<QSet<TrackId>> selection_after) {
-  if (document_->isReadOnly()) {
-    showRefusal(document_->readOnlyText());
+  if (const std::optional<QString> refusal =
+          document_->editTracks(make, text, std::move(selection_after))) {
+    showRefusal(*refusal);
     return false;
   }
-  TrackEdit edit;
-  try {
-    edit = make();
-  } catch (const std::exception& error) {
-    showRefusal(QString::fromStdString(error.what()));
-    return false;
-  }
-  document_->undoStack()->push(
-      new TrackEditCommand(document_, std::move(edit), text, std::move(selection_after)));
   window_->statusBar()->showMessage(text, kStatusMilliseconds);
   return true;
 }

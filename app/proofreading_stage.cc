@@ -4,7 +4,6 @@
 #include "app/main_window.h"
 #include "core/tracks/track_edits.h"
 #include "widgets/document.h"
-#include "widgets/document_commands.h"
 #include "widgets/image_view.h"
 #include "widgets/point_edit_tool.h"
 #include "widgets/stereo_view_panel.h"
@@ -89,13 +88,13 @@ void StageSwap(MainWindow* window, bool fixed) {
   if (approach.a < 0) return;
   // The tracker's mistake, made as an edit so that the history shows it.
   const FrameIndex from = approach.frame + 1;
-  document->undoStack()->push(new TrackEditCommand(
-      document, SwapTracks(document->tracks(), approach.a, approach.b, from),
+  document->editTracks(
+      [&] { return SwapTracks(document->tracks(), approach.a, approach.b, from); },
       QCoreApplication::translate("swarmtrack::ProofreadingStage",
                                   "Identity switch of tracks %1 and %2 at frame %3 (staged)")
           .arg(approach.a)
           .arg(approach.b)
-          .arg(from)));
+          .arg(from));
   document->setSelection({approach.a, approach.b});
   document->setCurrentFrame(from);
   if (fixed) window->findChild<QAction*>("SwapTracksAction")->trigger();
@@ -127,12 +126,11 @@ void StageAddPoint(MainWindow* window) {
   if (!chosen) return;
   const TrackId id = chosen->id;
   const TrackPoint point = *chosen->At(frame);
-  document->undoStack()->push(
-      new TrackEditCommand(document, DeletePoints(document->tracks(), id, frame, frame),
-                           QCoreApplication::translate("swarmtrack::ProofreadingStage",
-                                                       "Delete frame %1 of track %2 (staged)")
-                               .arg(frame)
-                               .arg(id)));
+  document->editTracks([&] { return DeletePoints(document->tracks(), id, frame, frame); },
+                       QCoreApplication::translate("swarmtrack::ProofreadingStage",
+                                                   "Delete frame %1 of track %2 (staged)")
+                           .arg(frame)
+                           .arg(id));
   document->setSelection({id});
   WidenImageViews(window);
   window->findChild<QAction*>("AddPointAction")->trigger();

@@ -163,6 +163,23 @@ void Document::replaceTracks(TrackSet tracks, const QString& command_text) {
   undo_stack_->push(new ReplaceTracksCommand(this, std::move(tracks), command_text));
 }
 
+std::optional<QString> Document::editTracks(const std::function<TrackEdit()>& make,
+                                            const QString& text,
+                                            std::optional<QSet<TrackId>> selection_after,
+                                            qint64 merge_key) {
+  if (isReadOnly()) return readOnlyText();
+  TrackEdit edit;
+  try {
+    edit = make();
+  } catch (const std::exception& error) {
+    return QString::fromStdString(error.what());
+  }
+  auto* command = new TrackEditCommand(this, std::move(edit), text, std::move(selection_after));
+  command->setMergeKey(merge_key);
+  undo_stack_->push(command);
+  return std::nullopt;
+}
+
 void Document::swapTracks(TrackSet& other) {
   std::swap(tracks_, other);
   if (hover_.kind == HoverTarget::Kind::kTrack && !tracks_.Find(hover_.track)) setHover({});

@@ -17,6 +17,7 @@
 #include <QString>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -138,6 +139,17 @@ class Document : public QObject {
 
   // Replaces the tracks as one undoable step (the result of a run).
   void replaceTracks(TrackSet tracks, const QString& command_text);
+
+  // The one way a user edit of the tracks (the Tracks menu, the point-edit
+  // tool, the documentation staging) becomes an undo step: refused while the
+  // document is read-only; otherwise `make` computes the edit from the
+  // current tracks (core/tracks/track_edits.h; a throw is the refusal) and
+  // one TrackEditCommand named `text` is pushed. `selection_after` is set on
+  // redo; steps with the same `merge_key` >= 0 (one drag) merge into one.
+  // Returns the refusal in words, or nullopt when the edit was made.
+  std::optional<QString> editTracks(const std::function<TrackEdit()>& make, const QString& text,
+                                    std::optional<QSet<TrackId>> selection_after = std::nullopt,
+                                    qint64 merge_key = -1);
 
   // For QUndoCommands only: applies an edit and announces it.
   void swapTracks(TrackSet& other);

@@ -2,7 +2,6 @@
 
 #include "core/tracks/track_edits.h"
 #include "widgets/document.h"
-#include "widgets/document_commands.h"
 #include "widgets/image_overlays.h"
 #include "widgets/image_view.h"
 #include "widgets/stereo_view_panel.h"
@@ -238,25 +237,25 @@ void PointEditTool::dragTo(ImageView* view, const QPoint& viewport_point, bool s
   PointEditOptions options;
   options.snap_radius_px = snap ? snapRadius(view) : 0.0;
   const std::vector<Detection>& detections = document_->detectionsAt(view->view(), drag_.frame);
-  PointEditResult result;
-  try {
-    result = CorrectPoint(document_->tracks(), *rig, drag_.track, drag_.frame, view->view(),
-                          Eigen::Vector2d(pixel.x(), pixel.y()), &detections, options);
-  } catch (const std::exception& error) {
-    drag_label_ = tr("cannot triangulate");
-    drag_label_pixel_ = pixel;
-    updateMarks();
-    emit message(QString::fromStdString(error.what()));
-    return;
-  }
   const QString text = tr("Move the %1 point of track %2 at frame %3")
                            .arg(view->view() == View::kLeft ? tr("left") : tr("right"))
                            .arg(drag_.track)
                            .arg(drag_.frame);
-  auto* command =
-      new TrackEditCommand(document_, std::move(result.edit), text, QSet<TrackId>{drag_.track});
-  command->setMergeKey(drag_.key);
-  document_->undoStack()->push(command);
+  PointEditResult result;
+  const std::optional<QString> refusal = document_->editTracks(
+      [&] {
+        result = CorrectPoint(document_->tracks(), *rig, drag_.track, drag_.frame, view->view(),
+                              Eigen::Vector2d(pixel.x(), pixel.y()), &detections, options);
+        return std::move(result.edit);
+      },
+      text, QSet<TrackId>{drag_.track}, drag_.key);
+  if (refusal) {
+    drag_label_ = tr("cannot triangulate");
+    drag_label_pixel_ = pixel;
+    updateMarks();
+    emit message(*refusal);
+    return;
+  }
 
   const Eigen::Vector2d& stored =
       view->view() == View::kLeft ? result.point.left : result.point.right;
@@ -394,22 +393,25 @@ void PointEditTool::clickToAdd(View which, const QPointF& pixel, bool snap) {
   PointEditOptions options;
   options.snap_radius_px = snap ? snapRadius(view) : 0.0;
   options.epipolar_tolerance_px = std::max(document_->epipolarTolerance(), 1.0);
-  PointEditResult result;
-  try {
-    result = AddPoint(document_->tracks(), *rig, target, frame,
-                      Eigen::Vector2d(pending_left_->x(), pending_left_->y()),
-                      Eigen::Vector2d(pixel.x(), pixel.y()),
-                      &document_->detectionsAt(View::kLeft, frame),
-                      &document_->detectionsAt(View::kRight, frame), options);
-  } catch (const std::exception& error) {
-    emit message(QString::fromStdString(error.what()));
-    return;
-  }
-  const TrackId id = target ? *target : result.edit.added.front().id;
+  // AddPoint gives a new track tracks.NextFreeId().
+  const TrackId id = target ? *target : document_->tracks().NextFreeId();
   const QString text = target ? tr("Add a point to track %1 at frame %2").arg(id).arg(frame)
                               : tr("Create track %1 at frame %2").arg(id).arg(frame);
-  document_->undoStack()->push(
-      new TrackEditCommand(document_, std::move(result.edit), text, QSet<TrackId>{id}));
+  PointEditResult result;
+  const std::optional<QString> refusal = document_->editTracks(
+      [&] {
+        result = AddPoint(document_->tracks(), *rig, target, frame,
+                          Eigen::Vector2d(pending_left_->x(), pending_left_->y()),
+                          Eigen::Vector2d(pixel.x(), pixel.y()),
+                          &document_->detectionsAt(View::kLeft, frame),
+                          &document_->detectionsAt(View::kRight, frame), options);
+        return std::move(result.edit);
+      },
+      text, QSet<TrackId>{id});
+  if (refusal) {
+    emit message(*refusal);
+    return;
+  }
   new_track_pending_ = false;
   const QString done = tr("Added track %1 at frame %2: reprojection error %3")
                            .arg(id)

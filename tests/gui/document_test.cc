@@ -114,6 +114,35 @@ TEST(Document, ReplaceTracksIsOneUndoableStep) {
   EXPECT_EQ(changed.count(), 3);
 }
 
+TEST(Document, EditTracksIsTheOneWayAnEditBecomesAnUndoStep) {
+  Document document;
+  document.loadTracks(TwoTracks());
+  EXPECT_FALSE(document.editTracks([&] { return DeletePoints(document.tracks(), 3, 3, 3); },
+                                   "Delete frame 3", QSet<TrackId>{3}));
+  EXPECT_EQ(document.undoStack()->count(), 1);
+  EXPECT_EQ(document.undoStack()->undoText(), "Delete frame 3");
+  EXPECT_EQ(document.selection(), QSet<TrackId>({3}));
+  EXPECT_EQ(document.tracks().Find(3)->points.size(), 3u);
+
+  // A computation that throws is the refusal, in its own words; nothing is pushed.
+  const std::optional<QString> refusal = document.editTracks(
+      [&] { return DeletePoints(document.tracks(), 99, 0, 0); }, "Delete a track that is not");
+  ASSERT_TRUE(refusal.has_value());
+  EXPECT_TRUE(refusal->contains("99")) << refusal->toStdString();
+  EXPECT_EQ(document.undoStack()->count(), 1);
+
+  // The steps of one drag (one merge key) are one undo step.
+  for (FrameIndex frame : {4, 5}) {
+    EXPECT_FALSE(document.editTracks(
+        [&] { return DeletePoints(document.tracks(), 3, frame, frame); }, "Drag", std::nullopt, 7));
+  }
+  EXPECT_EQ(document.undoStack()->count(), 2);
+  document.undoStack()->undo();
+  EXPECT_EQ(document.tracks().Find(3)->points.size(), 3u);
+  document.undoStack()->undo();
+  EXPECT_EQ(document.tracks(), TwoTracks());
+}
+
 TEST(Document, LoadingTracksClearsTheUndoHistory) {
   Document document;
   document.replaceTracks(TwoTracks(), "Run");
