@@ -13,7 +13,7 @@ if(SWARMTRACK_BUILD_GUI)
   set(CMAKE_AUTORCC ON)
   add_library(swarmtrack_app STATIC main_window.cc gui_main.cc resources_init.cc bench_plots.cc
     run_actions.cc
-    edit_actions.cc proofreading_stage.cc
+    edit_actions.cc
     language.cc preferences_dialog.cc main_toolbar.cc
     project_actions.cc export_dialog.cc project_options.cc calibration_wizard.cc
     calibration_sources_page.cc calibration_views_page.cc calibration_report_page.cc
@@ -24,11 +24,13 @@ if(SWARMTRACK_BUILD_GUI)
   vtk_module_autoinit(TARGETS swarmtrack_app MODULES ${VTK_LIBRARIES})
 
   # The catalogues, compiled into the library as :/i18n/swarmtrack_<lang>.qm.
-  # `update_translations` refreshes them from every source of app/ and
-  # widgets/ (scripts/update-translations also lists what is unfinished).
+  # `update_translations` refreshes them from every source of app/,
+  # widgets/ and tools/ (scripts/update-translations also lists what is
+  # unfinished).
   file(GLOB_RECURSE SWARMTRACK_TR_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/app/*.cc ${PROJECT_SOURCE_DIR}/app/*.h
-    ${PROJECT_SOURCE_DIR}/widgets/*.cc ${PROJECT_SOURCE_DIR}/widgets/*.h)
+    ${PROJECT_SOURCE_DIR}/widgets/*.cc ${PROJECT_SOURCE_DIR}/widgets/*.h
+    ${PROJECT_SOURCE_DIR}/tools/*.cc ${PROJECT_SOURCE_DIR}/tools/*.h)
   list(FILTER SWARMTRACK_TR_SOURCES EXCLUDE REGEX "_test\\.cc$")
   # The options tables' GUI texts: SWARMTRACK_TR("Options", ...), read as
   # QT_TRANSLATE_NOOP (core stays Qt-free).

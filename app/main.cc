@@ -1,9 +1,9 @@
 // swarmtrack: the GUI without a subcommand, the command line with one.
+#include "app/cli/commands.h"
+
 #include <cstring>
 #include <iostream>
 #include <string>
-
-#include "app/cli/commands.h"
 #ifndef SWARMTRACK_WITHOUT_GUI
 #include "app/bench_plots.h"
 #include "app/cli/bench_command.h"
@@ -23,7 +23,8 @@ void PrintHelp() {
     std::cout << "  " << name << command.summary << "\n";
   }
   std::cout << "\nRun 'swarmtrack <command> --help' for a command's options.\n"
-               "GUI options: --exit-after MS, --screenshot FILE, --lang NAME, --help-gui.\n";
+               "GUI options: --open-demo, --reconstruct-demo, --project FILE, --lang NAME,\n"
+               "--exit-after MS; --help-gui lists them all.\n";
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ bool ApplyProjectOptions(const QCommandLineParser& parser, MainWindow* window) {
               << restore.toStdString() << "'\n";
     return false;
   }
-  if (parser.isSet("screenshot") || parser.isSet("exit-after") || parser.isSet("dump-tracks")) {
+  if (parser.isSet("exit-after") || parser.isSet("dump-tracks")) {
     project->setPromptOnClose(false);
   }
   const QString project_file = parser.value("project");

@@ -13,8 +13,8 @@ class MainWindow;
 //   --restore-recovery WHAT     ask (default), yes or no: what to do with recovery files
 //   --dump-tracks FILE          once started, write the tracks CSV to FILE and quit
 //                               without asking (tests)
-// Scripted runs (--screenshot, --exit-after, --dump-tracks) close without
-// the unsaved-changes prompt.
+// Scripted runs (--exit-after, --dump-tracks; swarmtrack-docshots) close
+// without the unsaved-changes prompt.
 void AddProjectOptions(QCommandLineParser* parser);
 
 // Applies them to a shown window; false (after a message on stderr) for a bad value.

@@ -1248,7 +1248,7 @@
 <context>
     <name>swarmtrack::Document</name>
     <message>
-        <location filename="../widgets/document.cc" line="+83"/>
+        <location filename="../widgets/document.cc" line="+85"/>
         <source>The project is read-only: its calibration does not fit its images.
 
 %1
@@ -1264,7 +1264,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
 <context>
     <name>swarmtrack::EditActions</name>
     <message>
-        <location filename="../app/edit_actions.cc" line="+114"/>
+        <location filename="../app/edit_actions.cc" line="+113"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
@@ -1463,7 +1463,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         </translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+42"/>
         <source>Edit refused</source>
         <translation>Bearbeitung abgelehnt</translation>
     </message>
@@ -2237,12 +2237,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+530"/>
+        <location line="+524"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-527"/>
+        <location line="-521"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2571,12 +2571,11 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+125"/>
         <source>open the calibration</source>
         <translation>Öffnen der Kalibrierung</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="+8"/>
         <source>The calibration does not fit the images; nothing was changed.</source>
         <translation>Die Kalibrierung passt nicht zu den Bildern; es wurde nichts geändert.</translation>
     </message>
@@ -2701,28 +2700,18 @@ Es wurde nichts geändert.</translation>
         <translation>Öffnen der Ground Truth</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>Could not open the detections</source>
         <translation>Die Detektionen konnten nicht geöffnet werden</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>open the detections</source>
         <translation>Öffnen der Detektionen</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>open the left images</source>
-        <translation>Öffnen der linken Bilder</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>open the right images</source>
-        <translation>Öffnen der rechten Bilder</translation>
-    </message>
-    <message>
-        <location line="+23"/>
+        <location line="+38"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1 (Ground Truth als Spuren angezeigt)</translation>
     </message>
@@ -2838,7 +2827,41 @@ Es wurde nichts geändert.</translation>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-145"/>
+        <source>the left video or image folder</source>
+        <translation>das linke Video oder den linken Bildordner</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the right video or image folder</source>
+        <translation>das rechte Video oder den rechten Bildordner</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the calibration</source>
+        <translation>die Kalibrierung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Could not create the project</source>
+        <translation>Das Projekt konnte nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A new project needs %1.
+
+Nothing was changed.</source>
+        <translation>Ein neues Projekt braucht %1.
+
+Es wurde nichts geändert.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <location line="+143"/>
         <source>tracks</source>
         <translation>Spuren</translation>
     </message>
@@ -2935,7 +2958,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PointEditTool</name>
     <message>
-        <location filename="../widgets/point_edit_tool.cc" line="+30"/>
+        <location filename="../widgets/point_edit_tool.cc" line="+29"/>
         <source>no 3D</source>
         <translation>kein 3D</translation>
     </message>
@@ -2950,12 +2973,12 @@ OpenCV %5</translation>
         <translation>Öffnen Sie zuerst eine Kalibrierung: Punkte werden in beiden Ansichten verschoben.</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+53"/>
         <source>cannot triangulate</source>
         <translation>Triangulation nicht möglich</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-13"/>
         <source>Move the %1 point of track %2 at frame %3</source>
         <translation>Den %1 Punkt von Spur %2 an Frame %3 verschieben</translation>
     </message>
@@ -2970,7 +2993,7 @@ OpenCV %5</translation>
         <translation>rechten</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+24"/>
         <source>  (snapped)</source>
         <translation>  (eingerastet)</translation>
     </message>
@@ -3010,7 +3033,7 @@ OpenCV %5</translation>
         <translation>Klicken Sie zuerst das Objekt in der linken Ansicht an.</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+12"/>
         <source>Add a point to track %1 at frame %2</source>
         <translation>Punkt zu Spur %1 an Frame %2 hinzufügen</translation>
     </message>
@@ -3020,7 +3043,7 @@ OpenCV %5</translation>
         <translation>Spur %1 an Frame %2 anlegen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+17"/>
         <source>Added track %1 at frame %2: reprojection error %3</source>
         <translation>Spur %1 an Frame %2 hinzugefügt: Rückprojektionsfehler %3</translation>
     </message>
@@ -3056,7 +3079,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message>
-        <location filename="../app/project_actions.cc" line="+78"/>
+        <location filename="../app/project_actions.cc" line="+75"/>
         <source>&amp;Open Project...</source>
         <translation>Projekt ö&amp;ffnen...</translation>
     </message>
@@ -3097,12 +3120,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+162"/>
+        <location line="+165"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack-Projekte (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-159"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -3137,7 +3160,7 @@ OpenCV %5</translation>
         <translation>Öffnen von %1 abgebrochen; nichts wurde geändert.</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+21"/>
         <location line="+21"/>
         <source>Could not open the project</source>
         <translation>Projekt konnte nicht geöffnet werden</translation>
@@ -3174,7 +3197,7 @@ Nothing was changed.</source>
 Es wurde nichts geändert.</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+44"/>
         <source>The rig does not fit the images</source>
         <translation>Das Rig passt nicht zu den Bildern</translation>
     </message>
@@ -3230,17 +3253,7 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
         <translation>%1 gespeichert.</translation>
     </message>
     <message>
-        <location line="+88"/>
-        <source>%1: cannot write: %2</source>
-        <translation>%1: Schreiben nicht möglich: %2</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1: writing failed: %2</source>
-        <translation>%1: Schreiben fehlgeschlagen: %2</translation>
-    </message>
-    <message>
-        <location line="+10"/>
+        <location line="+51"/>
         <source>The untitled project</source>
         <translation>Das unbenannte Projekt</translation>
     </message>
@@ -3384,12 +3397,12 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ProofreadingStage</name>
     <message>
-        <location filename="../app/proofreading_stage.cc" line="+94"/>
+        <location filename="../tools/docshots/proofreading_stage.cc" line="+93"/>
         <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
         <translation>Identitätswechsel der Spuren %1 und %2 an Frame %3 (vorgemerkt)</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+37"/>
         <source>Delete frame %1 of track %2 (staged)</source>
         <translation>Frame %1 von Spur %2 löschen (vorgemerkt)</translation>
     </message>
@@ -3397,7 +3410,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+19"/>
+        <location filename="../widgets/reconstruction_options_panel.cc" line="+15"/>
         <source>Frames</source>
         <translation>Frames</translation>
     </message>
@@ -3767,7 +3780,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+76"/>
+        <location filename="../app/run_actions.cc" line="+74"/>
         <source>&amp;Detect...</source>
         <translation>&amp;Detektieren...</translation>
     </message>
@@ -3798,19 +3811,19 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+199"/>
+        <location line="+167"/>
         <source>Detect</source>
         <translation>Detektion</translation>
     </message>
     <message>
-        <location line="-195"/>
-        <location line="+226"/>
-        <location line="+49"/>
+        <location line="-163"/>
+        <location line="+194"/>
+        <location line="+48"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-267"/>
+        <location line="-234"/>
         <source>Run Checks</source>
         <translation>Laufprüfungen</translation>
     </message>
@@ -3820,7 +3833,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>&amp;Schließen</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+49"/>
         <source>%1 stopped: another project was opened.</source>
         <translation>%1 angehalten: Ein anderes Projekt wurde geöffnet.</translation>
     </message>
@@ -3830,7 +3843,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Lauf wird angehalten...</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+26"/>
         <source>A run is going</source>
         <translation>Ein Lauf ist aktiv</translation>
     </message>
@@ -3850,7 +3863,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>%1 läuft im Hintergrund...</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>Cannot detect</source>
         <translation>Detektion nicht möglich</translation>
     </message>
@@ -3875,7 +3888,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Rekonstruktion nicht möglich</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+44"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1 fehlgeschlagen; es wurde nichts geändert.</translation>
     </message>
@@ -3937,7 +3950,7 @@ Es wurde nichts geändert.</translation>
         <translation>%1: siehe Laufprüfungen.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Unreadable frames skipped</source>
         <translation>Unlesbare Frames übersprungen</translation>
     </message>

@@ -15,7 +15,7 @@
 <context>
     <name>swarmtrack::EditActions</name>
     <message numerus="yes">
-        <location filename="../app/edit_actions.cc" line="+299"/>
+        <location filename="../app/edit_actions.cc" line="+298"/>
         <source>&amp;Delete %n Tracks</source>
         <translation>
             <numerusform>&amp;Delete %n Track</numerusform>
@@ -23,7 +23,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+98"/>
+        <location line="+90"/>
         <source>Delete %n tracks</source>
         <translation>
             <numerusform>Delete %n track</numerusform>
@@ -144,7 +144,7 @@
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message numerus="yes">
-        <location filename="../app/project_actions.cc" line="+495"/>
+        <location filename="../app/project_actions.cc" line="+443"/>
         <source>Imported %n track(s) from %1.</source>
         <translation>
             <numerusform>Imported %n track from %1.</numerusform>
@@ -174,7 +174,7 @@
 <context>
     <name>swarmtrack::RunActions</name>
     <message numerus="yes">
-        <location filename="../app/run_actions.cc" line="+371"/>
+        <location filename="../app/run_actions.cc" line="+336"/>
         <source>Reconstructed: %n track(s).</source>
         <translation>
             <numerusform>Reconstructed: %n track.</numerusform>
@@ -198,7 +198,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+24"/>
+        <location line="+23"/>
         <source>%n frame(s) could not be read and have no detections:</source>
         <translation>
             <numerusform>%n frame could not be read and has no detections:</numerusform>

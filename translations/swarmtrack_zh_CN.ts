@@ -1247,7 +1247,7 @@
 <context>
     <name>swarmtrack::Document</name>
     <message>
-        <location filename="../widgets/document.cc" line="+83"/>
+        <location filename="../widgets/document.cc" line="+85"/>
         <source>The project is read-only: its calibration does not fit its images.
 
 %1
@@ -1263,7 +1263,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
 <context>
     <name>swarmtrack::EditActions</name>
     <message>
-        <location filename="../app/edit_actions.cc" line="+114"/>
+        <location filename="../app/edit_actions.cc" line="+113"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
@@ -1461,7 +1461,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         </translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+42"/>
         <source>Edit refused</source>
         <translation>编辑被拒绝</translation>
     </message>
@@ -2230,12 +2230,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+530"/>
+        <location line="+524"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-527"/>
+        <location line="-521"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -2560,12 +2560,11 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+125"/>
         <source>open the calibration</source>
         <translation>打开标定</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="+8"/>
         <source>The calibration does not fit the images; nothing was changed.</source>
         <translation>标定与图像不匹配；未做任何更改。</translation>
     </message>
@@ -2685,28 +2684,18 @@ Nothing was changed.</source>
         <translation>打开真值</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>Could not open the detections</source>
         <translation>无法打开检测结果</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>open the detections</source>
         <translation>打开检测结果</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>open the left images</source>
-        <translation>打开左图像</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>open the right images</source>
-        <translation>打开右图像</translation>
-    </message>
-    <message>
-        <location line="+23"/>
+        <location line="+38"/>
         <source>%1 (ground truth shown as tracks)</source>
         <translation>%1（真值显示为轨迹）</translation>
     </message>
@@ -2822,7 +2811,41 @@ Nothing was changed.</source>
         <translation>项目</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-145"/>
+        <source>the left video or image folder</source>
+        <translation>左侧视频或图像文件夹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the right video or image folder</source>
+        <translation>右侧视频或图像文件夹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the calibration</source>
+        <translation>标定文件</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Could not create the project</source>
+        <translation>无法创建项目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A new project needs %1.
+
+Nothing was changed.</source>
+        <translation>新项目需要%1。
+
+未做任何更改。</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>, </source>
+        <translation>、</translation>
+    </message>
+    <message>
+        <location line="+143"/>
         <source>tracks</source>
         <translation>轨迹</translation>
     </message>
@@ -2919,7 +2942,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PointEditTool</name>
     <message>
-        <location filename="../widgets/point_edit_tool.cc" line="+30"/>
+        <location filename="../widgets/point_edit_tool.cc" line="+29"/>
         <source>no 3D</source>
         <translation>无三维点</translation>
     </message>
@@ -2934,12 +2957,12 @@ OpenCV %5</translation>
         <translation>请先打开标定：点会在两个视图中同时移动。</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+53"/>
         <source>cannot triangulate</source>
         <translation>无法三角化</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-13"/>
         <source>Move the %1 point of track %2 at frame %3</source>
         <translation>移动轨迹 %2 在第 %3 帧的%1点</translation>
     </message>
@@ -2954,7 +2977,7 @@ OpenCV %5</translation>
         <translation>右视图</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+24"/>
         <source>  (snapped)</source>
         <translation>  （已吸附）</translation>
     </message>
@@ -2994,7 +3017,7 @@ OpenCV %5</translation>
         <translation>请先在左视图中点击目标。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+12"/>
         <source>Add a point to track %1 at frame %2</source>
         <translation>在第 %2 帧为轨迹 %1 添加点</translation>
     </message>
@@ -3004,7 +3027,7 @@ OpenCV %5</translation>
         <translation>在第 %2 帧创建轨迹 %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+17"/>
         <source>Added track %1 at frame %2: reprojection error %3</source>
         <translation>已在第 %2 帧添加轨迹 %1：重投影误差 %3</translation>
     </message>
@@ -3040,7 +3063,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message>
-        <location filename="../app/project_actions.cc" line="+78"/>
+        <location filename="../app/project_actions.cc" line="+75"/>
         <source>&amp;Open Project...</source>
         <translation>打开项目(&amp;O)...</translation>
     </message>
@@ -3081,12 +3104,12 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+162"/>
+        <location line="+165"/>
         <source>SwarmTrack projects (*.swarmproj)</source>
         <translation>SwarmTrack 项目 (*.swarmproj)</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-159"/>
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
@@ -3121,7 +3144,7 @@ OpenCV %5</translation>
         <translation>已停止打开 %1；未做任何更改。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+21"/>
         <location line="+21"/>
         <source>Could not open the project</source>
         <translation>无法打开项目</translation>
@@ -3158,7 +3181,7 @@ Nothing was changed.</source>
 未做任何更改。</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+44"/>
         <source>The rig does not fit the images</source>
         <translation>相机组与图像不匹配</translation>
     </message>
@@ -3214,17 +3237,7 @@ The files on disk were not replaced.</source>
         <translation>已保存 %1。</translation>
     </message>
     <message>
-        <location line="+88"/>
-        <source>%1: cannot write: %2</source>
-        <translation>%1：无法写入：%2</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1: writing failed: %2</source>
-        <translation>%1：写入失败：%2</translation>
-    </message>
-    <message>
-        <location line="+10"/>
+        <location line="+51"/>
         <source>The untitled project</source>
         <translation>未命名项目</translation>
     </message>
@@ -3367,12 +3380,12 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ProofreadingStage</name>
     <message>
-        <location filename="../app/proofreading_stage.cc" line="+94"/>
+        <location filename="../tools/docshots/proofreading_stage.cc" line="+93"/>
         <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
         <translation>轨迹 %1 与 %2 在第 %3 帧的身份互换（暂存）</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+37"/>
         <source>Delete frame %1 of track %2 (staged)</source>
         <translation>删除轨迹 %2 的第 %1 帧（暂存）</translation>
     </message>
@@ -3380,7 +3393,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+19"/>
+        <location filename="../widgets/reconstruction_options_panel.cc" line="+15"/>
         <source>Frames</source>
         <translation>帧</translation>
     </message>
@@ -3748,7 +3761,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+76"/>
+        <location filename="../app/run_actions.cc" line="+74"/>
         <source>&amp;Detect...</source>
         <translation>检测(&amp;D)...</translation>
     </message>
@@ -3779,19 +3792,19 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+199"/>
+        <location line="+167"/>
         <source>Detect</source>
         <translation>检测</translation>
     </message>
     <message>
-        <location line="-195"/>
-        <location line="+226"/>
-        <location line="+49"/>
+        <location line="-163"/>
+        <location line="+194"/>
+        <location line="+48"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-267"/>
+        <location line="-234"/>
         <source>Run Checks</source>
         <translation>运行检查</translation>
     </message>
@@ -3801,7 +3814,7 @@ Reviewed: every track involved is verified.</source>
         <translation>关闭(&amp;D)</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+49"/>
         <source>%1 stopped: another project was opened.</source>
         <translation>%1 已停止：打开了另一个项目。</translation>
     </message>
@@ -3811,7 +3824,7 @@ Reviewed: every track involved is verified.</source>
         <translation>正在停止运行...</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+26"/>
         <source>A run is going</source>
         <translation>有任务正在运行</translation>
     </message>
@@ -3831,7 +3844,7 @@ Reviewed: every track involved is verified.</source>
         <translation>%1正在后台运行...</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>Cannot detect</source>
         <translation>无法检测</translation>
     </message>
@@ -3856,7 +3869,7 @@ Reviewed: every track involved is verified.</source>
         <translation>无法重建</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+44"/>
         <source>%1 failed; nothing was changed.</source>
         <translation>%1失败；未做任何更改。</translation>
     </message>
@@ -3915,7 +3928,7 @@ Nothing was changed.</source>
         <translation>%1：请查看运行检查。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Unreadable frames skipped</source>
         <translation>已跳过无法读取的帧</translation>
     </message>

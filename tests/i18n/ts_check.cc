@@ -4,12 +4,11 @@
 //
 // The defaults are the lupdate and the source tree this build was configured
 // with, and every DIR/translations/*.ts.
-// Runs lupdate over DIR/app, DIR/widgets and the options tables into a temporary copy of each
-// .ts file, so the catalogues themselves are never touched, then compares:
-// a message of the sources missing from the catalogue, an unfinished
-// translation, an entry the sources no longer have, and a translation that
-// drops a placeholder (%1, %n) or the accelerator (&X) are each printed with
-// their context and source text. Exit status 1 when anything is printed.
+// Runs lupdate over DIR/app, DIR/widgets, DIR/tools and the options tables into a temporary copy of
+// each .ts file, so the catalogues themselves are never touched, then compares: a message of the
+// sources missing from the catalogue, an unfinished translation, an entry the sources no longer
+// have, and a translation that drops a placeholder (%1, %n) or the accelerator (&X) are each
+// printed with their context and source text. Exit status 1 when anything is printed.
 #include <QCoreApplication>
 #include <QDir>
 #include <QDirIterator>
@@ -110,7 +109,7 @@ bool HasAccelerator(const QString& text) {
 
 QStringList TranslatableSources(const QString& source_dir) {
   QStringList files;
-  for (const char* folder : {"app", "widgets"}) {
+  for (const char* folder : {"app", "widgets", "tools"}) {
     QDirIterator it(source_dir + '/' + folder, {"*.cc", "*.h"}, QDir::Files,
                     QDirIterator::Subdirectories);
     while (it.hasNext()) {
@@ -169,8 +168,14 @@ int main(int argc, char** argv) {
     if (!QFile::copy(ts, copy)) return Fail(ts + ": cannot copy to " + copy);
     QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
     QProcess process;
-    QStringList lupdate_args = {"-silent", "-tr-function-alias", "QT_TRANSLATE_NOOP+=SWARMTRACK_TR",
-                                "-I", source_dir, "@" + list.fileName(), "-ts", copy};
+    QStringList lupdate_args = {"-silent",
+                                "-tr-function-alias",
+                                "QT_TRANSLATE_NOOP+=SWARMTRACK_TR",
+                                "-I",
+                                source_dir,
+                                "@" + list.fileName(),
+                                "-ts",
+                                copy};
     // English is the source language: its catalogue holds only plural forms.
     if (ts.endsWith("_en.ts")) lupdate_args.prepend("-pluralonly");
     process.start(lupdate, lupdate_args);

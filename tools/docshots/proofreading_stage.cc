@@ -1,4 +1,4 @@
-#include "app/proofreading_stage.h"
+#include "tools/docshots/proofreading_stage.h"
 
 #include "app/edit_actions.h"
 #include "app/main_window.h"
