@@ -1,15 +1,14 @@
 #include "app/calibration_wizard.h"
-
 #include "app/calibration_wizard_support.h"
 #include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/io/video_source.h"
-#include "widgets/annotated_image_widget.h"
-#include "widgets/background_task.h"
-#include "widgets/document.h"
-#include "widgets/error_text.h"
-#include "widgets/gray_image.h"
-#include "widgets/local_path.h"
+#include "widgets/document/document.h"
+#include "widgets/document/error_text.h"
+#include "widgets/document/local_path.h"
+#include "widgets/image_views/annotated_image_widget.h"
+#include "widgets/image_views/gray_image.h"
+#include "widgets/tasks/background_task.h"
 
 #include <QBarSeries>
 #include <QBarSet>

@@ -3,7 +3,7 @@
 // What the calibration wizard's pages share (app/calibration_*.cc).
 
 #include "core/calibration/stereo_calibration.h"
-#include "widgets/background_task.h"
+#include "widgets/tasks/background_task.h"
 
 #include <QPointF>
 #include <QString>

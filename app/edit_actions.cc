@@ -1,9 +1,9 @@
 #include "app/edit_actions.h"
 
 #include "core/base/error.h"
-#include "widgets/document.h"
-#include "widgets/point_edit_tool.h"
-#include "widgets/stereo_view_panel.h"
+#include "widgets/document/document.h"
+#include "widgets/image_views/point_edit_tool.h"
+#include "widgets/image_views/stereo_view_panel.h"
 
 #include <QAction>
 #include <QActionGroup>

@@ -5,8 +5,8 @@
 #include "app/project_options.h"
 #include "app/run_actions.h"
 #include "app/version.h"
-#include "widgets/file_read_task.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/scene/vtk_view_widget.h"
+#include "widgets/tasks/file_read_task.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

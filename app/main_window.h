@@ -3,7 +3,7 @@
 #include "core/base/error.h"
 #include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
-#include "widgets/file_read_task.h"
+#include "widgets/tasks/file_read_task.h"
 
 #include <QMainWindow>
 #include <QPointer>

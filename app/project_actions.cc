@@ -6,10 +6,10 @@
 #include "core/base/error.h"
 #include "core/project/options_json.h"
 #include "core/tracks/tracks_csv.h"
-#include "widgets/document.h"
-#include "widgets/error_text.h"
-#include "widgets/local_path.h"
-#include "widgets/scene_view.h"
+#include "widgets/document/document.h"
+#include "widgets/document/error_text.h"
+#include "widgets/document/local_path.h"
+#include "widgets/scene/scene_view.h"
 
 #include <QAction>
 #include <QApplication>

@@ -2,7 +2,7 @@
 
 #include "core/project/project.h"
 #include "core/tracks/track_export.h"
-#include "widgets/document.h"
+#include "widgets/document/document.h"
 
 #include <QObject>
 #include <QString>

@@ -3,8 +3,8 @@
 #include "app/main_window.h"
 #include "app/project_actions.h"
 #include "core/tracks/tracks_csv.h"
-#include "widgets/document.h"
-#include "widgets/local_path.h"
+#include "widgets/document/document.h"
+#include "widgets/document/local_path.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

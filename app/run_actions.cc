@@ -6,11 +6,11 @@
 #include "core/io/video_source.h"
 #include "core/pipeline/run_checks.h"
 #include "core/pipeline/stereo_pipeline.h"
-#include "widgets/background_task.h"
-#include "widgets/detection_options_panel.h"
-#include "widgets/document.h"
-#include "widgets/reconstruction_options_panel.h"
-#include "widgets/run_progress_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/panels/detection_options_panel.h"
+#include "widgets/panels/reconstruction_options_panel.h"
+#include "widgets/panels/run_progress_widget.h"
+#include "widgets/tasks/background_task.h"
 
 #include <QAction>
 #include <QDockWidget>

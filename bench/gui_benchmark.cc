@@ -12,14 +12,14 @@
 #include "core/io/video_source.h"
 #include "core/simulation/renderer.h"
 #include "core/simulation/simulator.h"
-#include "widgets/document.h"
-#include "widgets/image_overlays.h"
-#include "widgets/image_view.h"
-#include "widgets/rig_display.h"
-#include "widgets/scene_view.h"
-#include "widgets/stereo_view_panel.h"
-#include "widgets/track_display.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/image_views/image_overlays.h"
+#include "widgets/image_views/image_view.h"
+#include "widgets/image_views/stereo_view_panel.h"
+#include "widgets/scene/rig_display.h"
+#include "widgets/scene/scene_view.h"
+#include "widgets/scene/track_display.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

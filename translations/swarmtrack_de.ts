@@ -1248,7 +1248,7 @@
 <context>
     <name>swarmtrack::Document</name>
     <message>
-        <location filename="../widgets/document.cc" line="+85"/>
+        <location filename="../widgets/document/document.cc" line="+85"/>
         <source>The project is read-only: its calibration does not fit its images.
 
 %1
@@ -1730,7 +1730,7 @@ Wo beide einen Punkt haben:</translation>
 <context>
     <name>swarmtrack::ErrorText</name>
     <message>
-        <location filename="../widgets/error_text.cc" line="+11"/>
+        <location filename="../widgets/document/error_text.cc" line="+11"/>
         <source>A value or an option is not valid.</source>
         <translation>Ein Wert oder eine Option ist ungültig.</translation>
     </message>
@@ -1805,7 +1805,7 @@ Wo beide einen Punkt haben:</translation>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="+202"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="+202"/>
         <source>Load Ground Truth...</source>
         <translation>Ground Truth laden...</translation>
     </message>
@@ -2156,7 +2156,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::FileReadTask</name>
     <message>
-        <location filename="../widgets/file_read_task.cc" line="+44"/>
+        <location filename="../widgets/tasks/file_read_task.cc" line="+44"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -2174,7 +2174,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ImageView</name>
     <message>
-        <location filename="../widgets/image_view.cc" line="+44"/>
+        <location filename="../widgets/image_views/image_view.cc" line="+44"/>
         <location line="+81"/>
         <source>No images</source>
         <translation>Keine Bilder</translation>
@@ -2915,7 +2915,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsForm</name>
     <message>
-        <location filename="../widgets/options_form.cc" line="+81"/>
+        <location filename="../widgets/panels/options_form.cc" line="+81"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>„%1“ ist keine Zahl</translation>
     </message>
@@ -2958,7 +2958,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PointEditTool</name>
     <message>
-        <location filename="../widgets/point_edit_tool.cc" line="+29"/>
+        <location filename="../widgets/image_views/point_edit_tool.cc" line="+29"/>
         <source>no 3D</source>
         <translation>kein 3D</translation>
     </message>
@@ -3410,7 +3410,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+15"/>
+        <location filename="../widgets/panels/reconstruction_options_panel.cc" line="+15"/>
         <source>Frames</source>
         <translation>Frames</translation>
     </message>
@@ -3468,7 +3468,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReviewActions</name>
     <message>
-        <location filename="../widgets/review_actions.cc" line="+45"/>
+        <location filename="../widgets/panels/review_actions.cc" line="+45"/>
         <source>Review</source>
         <translation>Prüfung</translation>
     </message>
@@ -3526,7 +3526,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReviewQueueModel</name>
     <message>
-        <location filename="../widgets/review_queue_model.cc" line="+20"/>
+        <location filename="../widgets/panels/review_queue_model.cc" line="+20"/>
         <source>Start</source>
         <translation>Anfang</translation>
     </message>
@@ -3601,7 +3601,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::ReviewQueuePanel</name>
     <message>
-        <location filename="../widgets/review_queue_panel.cc" line="+65"/>
+        <location filename="../widgets/panels/review_queue_panel.cc" line="+65"/>
         <source>▲ Previous</source>
         <translation>▲ Vorherige</translation>
     </message>
@@ -3966,7 +3966,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::RunProgressWidget</name>
     <message>
-        <location filename="../widgets/run_progress_widget.cc" line="+19"/>
+        <location filename="../widgets/panels/run_progress_widget.cc" line="+19"/>
         <source>%1 s left</source>
         <translation>noch %1 s</translation>
     </message>
@@ -4067,7 +4067,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::StageText</name>
     <message>
-        <location filename="../widgets/error_text.cc" line="+13"/>
+        <location filename="../widgets/document/error_text.cc" line="+13"/>
         <source>background estimation</source>
         <translation>Hintergrundschätzung</translation>
     </message>
@@ -4095,7 +4095,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::StatisticsPanel</name>
     <message>
-        <location filename="../widgets/statistics_panel.cc" line="+59"/>
+        <location filename="../widgets/panels/statistics_panel.cc" line="+59"/>
         <source>Track lengths</source>
         <translation>Spurlängen</translation>
     </message>
@@ -4189,7 +4189,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TimelinePanel</name>
     <message>
-        <location filename="../widgets/timeline_panel.cc" line="+128"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="+128"/>
         <source>Current frame</source>
         <translation>Aktueller Frame</translation>
     </message>
@@ -4258,7 +4258,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="-495"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="-495"/>
         <source>Complete</source>
         <translation>Vollständig</translation>
     </message>
@@ -4351,7 +4351,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackDisplay</name>
     <message>
-        <location filename="../widgets/track_display.cc" line="+233"/>
+        <location filename="../widgets/scene/track_display.cc" line="+233"/>
         <source>units</source>
         <translation>Einheiten</translation>
     </message>
@@ -4366,7 +4366,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackLanesWidget</name>
     <message>
-        <location filename="../widgets/timeline_panel.cc" line="-147"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="-147"/>
         <source>Select tracks to see when they are present</source>
         <translation>Spuren auswählen, um zu sehen, wann sie vorhanden sind</translation>
     </message>
@@ -4379,7 +4379,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackTableModel</name>
     <message>
-        <location filename="../widgets/track_table_model.cc" line="+206"/>
+        <location filename="../widgets/panels/track_table_model.cc" line="+206"/>
         <source>Id</source>
         <translation>ID</translation>
     </message>
@@ -4457,7 +4457,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackTablePanel</name>
     <message>
-        <location filename="../widgets/track_table_panel.cc" line="+27"/>
+        <location filename="../widgets/panels/track_table_panel.cc" line="+27"/>
         <source>Filter by id, label or flags</source>
         <translation>Nach ID, Name oder Flags filtern</translation>
     </message>

@@ -42,7 +42,7 @@
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/evaluation_panel.cc" line="+502"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="+502"/>
         <source>Ground truth: %n track(s)</source>
         <translation>
             <numerusform>Ground truth: %n track</numerusform>
@@ -155,7 +155,7 @@
 <context>
     <name>swarmtrack::ReviewQueuePanel</name>
     <message numerus="yes">
-        <location filename="../widgets/review_queue_panel.cc" line="+311"/>
+        <location filename="../widgets/panels/review_queue_panel.cc" line="+311"/>
         <source>Verified %1 of %n track(s)  ·  %2 of %3 place(s) left</source>
         <translation>
             <numerusform>Verified %1 of %n track  ·  %2 of %3 place(s) left</numerusform>

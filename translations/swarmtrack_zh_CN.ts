@@ -1247,7 +1247,7 @@
 <context>
     <name>swarmtrack::Document</name>
     <message>
-        <location filename="../widgets/document.cc" line="+85"/>
+        <location filename="../widgets/document/document.cc" line="+85"/>
         <source>The project is read-only: its calibration does not fit its images.
 
 %1
@@ -1726,7 +1726,7 @@ Where both have a point:</source>
 <context>
     <name>swarmtrack::ErrorText</name>
     <message>
-        <location filename="../widgets/error_text.cc" line="+11"/>
+        <location filename="../widgets/document/error_text.cc" line="+11"/>
         <source>A value or an option is not valid.</source>
         <translation>某个数值或选项无效。</translation>
     </message>
@@ -1801,7 +1801,7 @@ Where both have a point:</source>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="+202"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="+202"/>
         <source>Load Ground Truth...</source>
         <translation>加载真值...</translation>
     </message>
@@ -2149,7 +2149,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::FileReadTask</name>
     <message>
-        <location filename="../widgets/file_read_task.cc" line="+44"/>
+        <location filename="../widgets/tasks/file_read_task.cc" line="+44"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -2167,7 +2167,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ImageView</name>
     <message>
-        <location filename="../widgets/image_view.cc" line="+44"/>
+        <location filename="../widgets/image_views/image_view.cc" line="+44"/>
         <location line="+81"/>
         <source>No images</source>
         <translation>无图像</translation>
@@ -2899,7 +2899,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsForm</name>
     <message>
-        <location filename="../widgets/options_form.cc" line="+81"/>
+        <location filename="../widgets/panels/options_form.cc" line="+81"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>“%1”不是数字</translation>
     </message>
@@ -2942,7 +2942,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PointEditTool</name>
     <message>
-        <location filename="../widgets/point_edit_tool.cc" line="+29"/>
+        <location filename="../widgets/image_views/point_edit_tool.cc" line="+29"/>
         <source>no 3D</source>
         <translation>无三维点</translation>
     </message>
@@ -3393,7 +3393,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReconstructionOptionsPanel</name>
     <message>
-        <location filename="../widgets/reconstruction_options_panel.cc" line="+15"/>
+        <location filename="../widgets/panels/reconstruction_options_panel.cc" line="+15"/>
         <source>Frames</source>
         <translation>帧</translation>
     </message>
@@ -3451,7 +3451,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReviewActions</name>
     <message>
-        <location filename="../widgets/review_actions.cc" line="+45"/>
+        <location filename="../widgets/panels/review_actions.cc" line="+45"/>
         <source>Review</source>
         <translation>审查</translation>
     </message>
@@ -3509,7 +3509,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReviewQueueModel</name>
     <message>
-        <location filename="../widgets/review_queue_model.cc" line="+20"/>
+        <location filename="../widgets/panels/review_queue_model.cc" line="+20"/>
         <source>Start</source>
         <translation>起点</translation>
     </message>
@@ -3584,7 +3584,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::ReviewQueuePanel</name>
     <message>
-        <location filename="../widgets/review_queue_panel.cc" line="+65"/>
+        <location filename="../widgets/panels/review_queue_panel.cc" line="+65"/>
         <source>▲ Previous</source>
         <translation>▲ 上一个</translation>
     </message>
@@ -3943,7 +3943,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::RunProgressWidget</name>
     <message>
-        <location filename="../widgets/run_progress_widget.cc" line="+19"/>
+        <location filename="../widgets/panels/run_progress_widget.cc" line="+19"/>
         <source>%1 s left</source>
         <translation>剩余 %1 秒</translation>
     </message>
@@ -4044,7 +4044,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::StageText</name>
     <message>
-        <location filename="../widgets/error_text.cc" line="+13"/>
+        <location filename="../widgets/document/error_text.cc" line="+13"/>
         <source>background estimation</source>
         <translation>背景估计</translation>
     </message>
@@ -4072,7 +4072,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::StatisticsPanel</name>
     <message>
-        <location filename="../widgets/statistics_panel.cc" line="+59"/>
+        <location filename="../widgets/panels/statistics_panel.cc" line="+59"/>
         <source>Track lengths</source>
         <translation>轨迹长度</translation>
     </message>
@@ -4166,7 +4166,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TimelinePanel</name>
     <message>
-        <location filename="../widgets/timeline_panel.cc" line="+128"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="+128"/>
         <source>Current frame</source>
         <translation>当前帧</translation>
     </message>
@@ -4235,7 +4235,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/evaluation_panel.cc" line="-495"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="-495"/>
         <source>Complete</source>
         <translation>完整</translation>
     </message>
@@ -4328,7 +4328,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackDisplay</name>
     <message>
-        <location filename="../widgets/track_display.cc" line="+233"/>
+        <location filename="../widgets/scene/track_display.cc" line="+233"/>
         <source>units</source>
         <translation>单位</translation>
     </message>
@@ -4343,7 +4343,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackLanesWidget</name>
     <message>
-        <location filename="../widgets/timeline_panel.cc" line="-147"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="-147"/>
         <source>Select tracks to see when they are present</source>
         <translation>选择轨迹以查看其出现的时间段</translation>
     </message>
@@ -4356,7 +4356,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackTableModel</name>
     <message>
-        <location filename="../widgets/track_table_model.cc" line="+206"/>
+        <location filename="../widgets/panels/track_table_model.cc" line="+206"/>
         <source>Id</source>
         <translation>编号</translation>
     </message>
@@ -4434,7 +4434,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackTablePanel</name>
     <message>
-        <location filename="../widgets/track_table_panel.cc" line="+27"/>
+        <location filename="../widgets/panels/track_table_panel.cc" line="+27"/>
         <source>Filter by id, label or flags</source>
         <translation>按编号、标签或标记筛选</translation>
     </message>

@@ -15,9 +15,9 @@
 #include "app/main_window.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/tracks/track_edits.h"
-#include "widgets/document.h"
-#include "widgets/document_commands.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/document/document_commands.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <QApplication>
 #include <QTest>

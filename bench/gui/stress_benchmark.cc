@@ -12,8 +12,8 @@
 #include "app/main_window.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/tracks/tracks_csv.h"
-#include "widgets/document.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <QApplication>
 #include <QTest>

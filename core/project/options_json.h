@@ -39,7 +39,7 @@ enum class OptionKind { kNumber, kInteger, kBoolean, kChoice, kNested };
 // One table of the fields of an options struct: its JSON key, command-line
 // flag, help, GUI label and tooltip, type and choices. The project file, the
 // command-line flags (app/cli/options_args.h) and the GUI form
-// (widgets/options_form.h) are all made from it, and Validate() checks the
+// (widgets/panels/options_form.h) are all made from it, and Validate() checks the
 // values, so an option is added in exactly one place (options_json.cc).
 template <typename Options>
 class OptionsTable {

@@ -3,8 +3,8 @@
 #include "core/calibration/rig_io.h"
 #include "core/io/video_source.h"
 #include "core/simulation/board_images.h"
-#include "widgets/annotated_image_widget.h"
-#include "widgets/document.h"
+#include "widgets/document/document.h"
+#include "widgets/image_views/annotated_image_widget.h"
 
 #include <QApplication>
 #include <QCheckBox>

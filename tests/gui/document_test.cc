@@ -1,13 +1,13 @@
 // The Document, its undo command and the track table model, without GL.
-#include "widgets/document.h"
+#include "widgets/document/document.h"
 
 #include "core/base/error.h"
 #include "tests/gui/gui_fixture.h"
-#include "widgets/background_task.h"
-#include "widgets/point_grid.h"
-#include "widgets/statistics_panel.h"
-#include "widgets/track_style.h"
-#include "widgets/track_table_model.h"
+#include "widgets/document/track_style.h"
+#include "widgets/image_views/point_grid.h"
+#include "widgets/panels/statistics_panel.h"
+#include "widgets/panels/track_table_model.h"
+#include "widgets/tasks/background_task.h"
 
 #include <QApplication>
 #include <QBarSeries>

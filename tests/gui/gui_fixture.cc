@@ -2,7 +2,7 @@
 
 #include "core/geometry/protocol_rig.h"
 #include "core/io/video_source.h"
-#include "widgets/document.h"
+#include "widgets/document/document.h"
 
 #include <opencv2/imgproc.hpp>
 

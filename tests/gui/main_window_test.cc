@@ -5,9 +5,9 @@
 #include "app/calibration_wizard.h"
 #include "core/calibration/rig_io.h"
 #include "core/geometry/protocol_rig.h"
-#include "widgets/document.h"
-#include "widgets/scene_view.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/scene/scene_view.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <QApplication>
 #include <QDockWidget>

@@ -15,12 +15,12 @@
 #include "core/project/rig_fit.h"
 #include "core/tracks/tracks_csv.h"
 #include "tests/gui/gui_fixture.h"
-#include "widgets/document.h"
-#include "widgets/evaluation_panel.h"
-#include "widgets/file_read_task.h"
-#include "widgets/review_actions.h"
-#include "widgets/review_queue_model.h"
-#include "widgets/review_queue_panel.h"
+#include "widgets/document/document.h"
+#include "widgets/panels/evaluation_panel.h"
+#include "widgets/panels/review_actions.h"
+#include "widgets/panels/review_queue_model.h"
+#include "widgets/panels/review_queue_panel.h"
+#include "widgets/tasks/file_read_task.h"
 
 #include <QAction>
 #include <QApplication>
@@ -50,12 +50,12 @@
 
 #include <algorithm>
 #include <csignal>
+#include <fcntl.h>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <sys/resource.h>
 #include <sys/stat.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 namespace swarmtrack {
@@ -261,7 +261,8 @@ TEST_F(ProjectGuiTest, AReadThatBlocksNeverFreezesTheWindowAndCancelChangesNothi
   const Eigen::Matrix3d F_before = document->rig()->F;
   FileReadTask* reads = window->fileReads();
 
-  const auto open_blocked = [&](const QString& name, const std::function<bool(const QString&)>& open) {
+  const auto open_blocked = [&](const QString& name,
+                                const std::function<bool(const QString&)>& open) {
     SCOPED_TRACE(name.toStdString());
     const QString fifo = Path(name);
     ASSERT_EQ(::mkfifo(ToPath(fifo).c_str(), 0600), 0);
@@ -293,9 +294,11 @@ TEST_F(ProjectGuiTest, AReadThatBlocksNeverFreezesTheWindowAndCancelChangesNothi
     EXPECT_EQ(document->rig()->F, F_before);
     EXPECT_TRUE(window->projectActions()->projectPath().isEmpty());
   };
-  open_blocked("stalled.swarmproj",
-               [&](const QString& path) { return window->projectActions()->openProjectFile(path); });
-  open_blocked("stalled_rig.yml", [&](const QString& path) { return window->openCalibration(path); });
+  open_blocked("stalled.swarmproj", [&](const QString& path) {
+    return window->projectActions()->openProjectFile(path);
+  });
+  open_blocked("stalled_rig.yml",
+               [&](const QString& path) { return window->openCalibration(path); });
   open_blocked("stalled_tracks.csv", [&](const QString& path) { return window->openTracks(path); });
   open_blocked("stalled_truth.csv",
                [&](const QString& path) { return window->openGroundTruth(path); });

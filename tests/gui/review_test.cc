@@ -6,12 +6,12 @@
 // switch and jumps to a track's first error.
 #include "app/main_window.h"
 #include "core/geometry/protocol_rig.h"
-#include "widgets/document.h"
-#include "widgets/evaluation_panel.h"
-#include "widgets/review_actions.h"
-#include "widgets/review_queue_model.h"
-#include "widgets/review_queue_panel.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/panels/evaluation_panel.h"
+#include "widgets/panels/review_actions.h"
+#include "widgets/panels/review_queue_model.h"
+#include "widgets/panels/review_queue_panel.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <QAction>
 #include <QApplication>

@@ -10,13 +10,13 @@
 #include "core/simulation/simulation_folder.h"
 #include "core/simulation/simulator.h"
 #include "tests/gui/gui_fixture.h"
-#include "widgets/detection_options_panel.h"
-#include "widgets/document.h"
-#include "widgets/reconstruction_options_panel.h"
-#include "widgets/run_progress_widget.h"
-#include "widgets/track_table_model.h"
-#include "widgets/track_table_panel.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/panels/detection_options_panel.h"
+#include "widgets/panels/reconstruction_options_panel.h"
+#include "widgets/panels/run_progress_widget.h"
+#include "widgets/panels/track_table_model.h"
+#include "widgets/panels/track_table_panel.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <QAction>
 #include <QApplication>

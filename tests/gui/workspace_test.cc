@@ -3,17 +3,17 @@
 // epipolar curve on hover, and loaders that reject bad files.
 #include "app/main_window.h"
 #include "tests/gui/gui_fixture.h"
-#include "widgets/document.h"
-#include "widgets/image_overlays.h"
-#include "widgets/image_view.h"
-#include "widgets/scene_view.h"
-#include "widgets/stereo_view_panel.h"
-#include "widgets/timeline_panel.h"
-#include "widgets/track_display.h"
-#include "widgets/track_style.h"
-#include "widgets/track_table_model.h"
-#include "widgets/track_table_panel.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/document.h"
+#include "widgets/document/track_style.h"
+#include "widgets/image_views/image_overlays.h"
+#include "widgets/image_views/image_view.h"
+#include "widgets/image_views/stereo_view_panel.h"
+#include "widgets/panels/timeline_panel.h"
+#include "widgets/panels/track_table_model.h"
+#include "widgets/panels/track_table_panel.h"
+#include "widgets/scene/scene_view.h"
+#include "widgets/scene/track_display.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <Eigen/Core>
 #include <QApplication>

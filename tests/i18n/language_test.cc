@@ -5,8 +5,8 @@
 
 #include "app/main_window.h"
 #include "app/preferences_dialog.h"
-#include "widgets/error_text.h"
-#include "widgets/vtk_view_widget.h"
+#include "widgets/document/error_text.h"
+#include "widgets/scene/vtk_view_widget.h"
 
 #include <QAction>
 #include <QApplication>

@@ -7,8 +7,8 @@
 #include "app/project_actions.h"
 #include "app/project_options.h"
 #include "app/run_actions.h"
-#include "widgets/document.h"
-#include "widgets/review_actions.h"
+#include "widgets/document/document.h"
+#include "widgets/panels/review_actions.h"
 
 #include <QAction>
 #include <QApplication>

@@ -3,10 +3,10 @@
 #include "app/edit_actions.h"
 #include "app/main_window.h"
 #include "core/tracks/track_edits.h"
-#include "widgets/document.h"
-#include "widgets/image_view.h"
-#include "widgets/point_edit_tool.h"
-#include "widgets/stereo_view_panel.h"
+#include "widgets/document/document.h"
+#include "widgets/image_views/image_view.h"
+#include "widgets/image_views/point_edit_tool.h"
+#include "widgets/image_views/stereo_view_panel.h"
 
 #include <QAction>
 #include <QCommandLineParser>
