@@ -445,9 +445,8 @@ TEST_F(ProjectTest, NestedDefaultsComeFromTheEnclosingStruct) {
   EXPECT_NE(ImagePlaneGoaOptions().max_displacement, GoaOptions().max_displacement);
 }
 
-TEST_F(ProjectTest, LoadProjectDataReadsEverythingOrNothing) {
-  const StereoRig rig = MakeProtocolRig();
-  WriteRig(Path("data/rig.yml"), rig);
+// Track 5 with one 3D point at frame 2.
+TrackSet OnePointTrack() {
   TrackSet tracks;
   Track track;
   track.id = 5;
@@ -456,6 +455,13 @@ TEST_F(ProjectTest, LoadProjectDataReadsEverythingOrNothing) {
   point.position = Eigen::Vector3d(0.5, 0.5, 0.5);
   track.points.push_back(point);
   tracks.Add(track);
+  return tracks;
+}
+
+TEST_F(ProjectTest, LoadProjectDataReadsEverythingOrNothing) {
+  const StereoRig rig = MakeProtocolRig();
+  WriteRig(Path("data/rig.yml"), rig);
+  const TrackSet tracks = OnePointTrack();
   WriteTracksCsv(Path("data/tracks.csv"), tracks);
 
   Project project;
@@ -495,14 +501,7 @@ TEST_F(ProjectTest, LoadProjectDataReadsEverythingOrNothing) {
 TEST_F(ProjectTest, SaveProjectDataMirrorsLoadProjectData) {
   const StereoRig rig = MakeProtocolRig();
   WriteRig(Path("data/rig.yml"), rig);
-  TrackSet tracks;
-  Track track;
-  track.id = 5;
-  TrackPoint point;
-  point.frame = 2;
-  point.position = Eigen::Vector3d(0.5, 0.5, 0.5);
-  track.points.push_back(point);
-  tracks.Add(track);
+  const TrackSet tracks = OnePointTrack();
   DetectionSequence left;
   left.frames.resize(3);
   left.frames[1].push_back(Detection{10.5, 20.25, 4.0, 0.5, false});
