@@ -383,6 +383,33 @@ bool EditActions::relabel(TrackId id, std::optional<TrackId> new_id,
 bool EditActions::deleteSelected() {
   const std::vector<TrackId> ids = selectedIds();
   if (ids.empty()) return false;
+  // A person's checked work is not thrown away on one key press.
+  std::vector<TrackId> verified;
+  for (TrackId id : ids) {
+    const Track* track = document_->tracks().Find(id);
+    if (track && std::any_of(track->points.begin(), track->points.end(),
+                             [](const TrackPoint& p) { return p.HasFlag(kFlagVerified); })) {
+      verified.push_back(id);
+    }
+  }
+  if (!verified.empty() && !document_->isReadOnly()) {
+    QMessageBox box(QMessageBox::Question, tr("Delete Verified Tracks"),
+                    verified.size() == 1
+                        ? tr("Track %1 is verified: a person checked it.").arg(verified[0])
+                        : tr("%n of the selected tracks are verified: a person checked them.",
+                             nullptr, static_cast<int>(verified.size())),
+                    QMessageBox::Cancel, window_);
+    box.setObjectName("DeleteVerifiedDialog");
+    box.setInformativeText(tr("Delete anyway? Edit > Undo brings them back."));
+    QPushButton* remove = box.addButton(tr("&Delete"), QMessageBox::DestructiveRole);
+    remove->setObjectName("DeleteButton");
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.exec();
+    if (box.clickedButton() != remove) {
+      window_->statusBar()->showMessage(tr("Nothing was deleted."), kStatusMilliseconds);
+      return false;
+    }
+  }
   const QString text = ids.size() == 1
                            ? tr("Delete track %1").arg(ids[0])
                            : tr("Delete %n tracks", nullptr, static_cast<int>(ids.size()));

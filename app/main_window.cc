@@ -39,6 +39,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -640,7 +641,9 @@ bool MainWindow::openSimulationFolder(const QString& dir) {
 }
 
 QString MainWindow::demoDirectory() {
-  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("demo");
+  // The command line's folder (`swarmtrack demo`, ./run), so the demo is
+  // generated once and projects saved from it point to one place.
+  return QFile::decodeName(DefaultDemoDirectory().c_str());
 }
 
 void MainWindow::openDemo() {

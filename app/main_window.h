@@ -113,6 +113,7 @@ class MainWindow : public QMainWindow {
   // Generates the built-in demo on first use (in a worker thread, with a
   // progress dialog and Cancel), then opens it. demoOpened() tells the end.
   void openDemo();
+  // Where the demo is generated: the command line's DefaultDemoDirectory().
   static QString demoDirectory();
 
   // Shown above the views while the project is read-only (its rig does not

@@ -4,6 +4,9 @@
 #include "core/io/video_source.h"
 #include "widgets/document/document.h"
 
+#include <QApplication>
+#include <QTimer>
+#include <QWidget>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -72,6 +75,19 @@ void LoadFixture(const GuiFixture& fixture, Document* document) {
   document->loadDetections(View::kLeft, fixture.left);
   document->loadDetections(View::kRight, fixture.right);
   document->loadTracks(fixture.tracks);
+}
+
+void AnswerNextModal(const std::function<void(QWidget*)>& answer) {
+  auto* timer = new QTimer;
+  timer->setInterval(20);
+  QObject::connect(timer, &QTimer::timeout, [timer, answer] {
+    if (QWidget* modal = QApplication::activeModalWidget()) {
+      timer->stop();
+      timer->deleteLater();
+      answer(modal);
+    }
+  });
+  timer->start();
 }
 
 }  // namespace swarmtrack

@@ -6,7 +6,10 @@
 
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <vector>
+
+class QWidget;
 
 namespace swarmtrack {
 
@@ -28,5 +31,9 @@ GuiFixture MakeHelixFixture(int num_tracks, int frames, bool with_images);
 // Puts everything into the document: rig, in-memory frame sources,
 // detections and tracks.
 void LoadFixture(const GuiFixture& fixture, Document* document);
+
+// Runs `answer` on the next modal dialog as soon as it shows (a dialog
+// opened with exec() blocks the test until it is answered).
+void AnswerNextModal(const std::function<void(QWidget*)>& answer);
 
 }  // namespace swarmtrack

@@ -5,6 +5,7 @@
 #include "app/calibration_wizard.h"
 #include "core/calibration/rig_io.h"
 #include "core/geometry/protocol_rig.h"
+#include "core/simulation/demo_dataset.h"
 #include "widgets/document/document.h"
 #include "widgets/scene/scene_view.h"
 #include "widgets/scene/vtk_view_widget.h"
@@ -67,6 +68,20 @@ TEST(MainWindow, SceneViewDrawsCubeAndAxes) {
   // The cube's light edges and the coloured axes occupy some pixels, but few.
   EXPECT_GT(stats.bright_fraction, 0.0005);
   EXPECT_LT(stats.bright_fraction, 0.3);
+}
+
+TEST(MainWindow, TheDemoFolderIsTheCommandLines) {
+  // One folder for `swarmtrack demo`, ./run and Help > Open Demo, wherever
+  // the user's data folder is.
+  const QByteArray saved = qgetenv("XDG_DATA_HOME");
+  qputenv("XDG_DATA_HOME", "/data/home");
+  EXPECT_EQ(MainWindow::demoDirectory().toStdString(), DefaultDemoDirectory());
+  EXPECT_EQ(MainWindow::demoDirectory(), "/data/home/SwarmTrack/demo");
+  if (saved.isEmpty()) {
+    qunsetenv("XDG_DATA_HOME");
+  } else {
+    qputenv("XDG_DATA_HOME", saved);
+  }
 }
 
 TEST(MainWindow, HasTheStandardMenus) {

@@ -67,20 +67,6 @@ void WriteText(const QString& path, const std::string& text) {
   std::ofstream(ToPath(path), std::ios::binary) << text;
 }
 
-// Runs `answer` on the next modal dialog as soon as it shows.
-void AnswerNextModal(const std::function<void(QWidget*)>& answer) {
-  auto* timer = new QTimer;
-  timer->setInterval(20);
-  QObject::connect(timer, &QTimer::timeout, [timer, answer] {
-    if (QWidget* modal = QApplication::activeModalWidget()) {
-      timer->stop();
-      timer->deleteLater();
-      answer(modal);
-    }
-  });
-  timer->start();
-}
-
 // A fixture as files, the way a user has them: folder/left and folder/right
 // (PNG frames), folder/rig.yml, folder/left.csv and folder/right.csv
 // (detections) and folder/truth.csv (the fixture's tracks as ground truth).

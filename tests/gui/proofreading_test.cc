@@ -22,6 +22,8 @@
 #include <QApplication>
 #include <QDialog>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QRadioButton>
 #include <QTableWidget>
 #include <QTest>
@@ -234,9 +236,27 @@ TEST_F(Proofreading, DeleteVerifyAndInterpolateAreOneStepEach) {
     }
   }
   EXPECT_TRUE(action("VerifyTrackAction")->isChecked());
+  // Deleting verified tracks asks first; Cancel keeps them.
+  QString asked;
+  AnswerNextModal([&asked](QWidget* modal) {
+    asked = modal->objectName();
+    qobject_cast<QMessageBox*>(modal)->button(QMessageBox::Cancel)->click();
+  });
+  action("DeleteTrackAction")->trigger();
+  EXPECT_EQ(asked, "DeleteVerifiedDialog");
+  EXPECT_NE(tracks().Find(1), nullptr);
+  EXPECT_EQ(stack()->count(), 1);
+  // Delete deletes them, as one undoable step.
+  AnswerNextModal([](QWidget* modal) { modal->findChild<QPushButton*>("DeleteButton")->click(); });
+  action("DeleteTrackAction")->trigger();
+  EXPECT_EQ(tracks().Find(1), nullptr);
+  stack()->undo();
+  ASSERT_NE(tracks().Find(1), nullptr);
+  EXPECT_TRUE(tracks().Find(1)->points.front().HasFlag(kFlagVerified));
+  document()->setSelection({1, 2});
   action("VerifyTrackAction")->trigger();  // again: unverified
   EXPECT_FALSE(tracks().Find(1)->points.front().HasFlag(kFlagVerified));
-  action("DeleteTrackAction")->trigger();
+  action("DeleteTrackAction")->trigger();  // not verified: no question
   EXPECT_EQ(tracks().Find(1), nullptr);
   EXPECT_EQ(tracks().Find(2), nullptr);
   EXPECT_EQ(stack()->count(), 3);
@@ -381,8 +401,12 @@ TEST_F(Proofreading, AddPointSnapsTheRightClickToADetectionOnTheCurve) {
   const TrackPoint& truth = *fixture_.tracks.Find(12)->At(10);
   document()->setSelection({12});
   action("AddPointAction")->trigger();
+  QString said;
+  QObject::connect(tool(), &PointEditTool::message, [&said](const QString& text) { said = text; });
   click(View::kLeft, screenOf(View::kLeft, truth.left) + QPoint(2, 1));
   click(View::kRight, screenOf(View::kRight, truth.right) + QPoint(-3, 2));
+  // It says what it did: a point added to track 12, not a new track.
+  EXPECT_TRUE(said.startsWith("Added a point to track 12 at frame 10")) << said.toStdString();
   const TrackPoint* added = tracks().Find(12)->At(10);
   ASSERT_NE(added, nullptr);
   EXPECT_EQ(added->left, truth.left);

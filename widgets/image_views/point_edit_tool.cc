@@ -413,7 +413,8 @@ void PointEditTool::clickToAdd(View which, const QPointF& pixel, bool snap) {
     return;
   }
   new_track_pending_ = false;
-  const QString done = tr("Added track %1 at frame %2: reprojection error %3")
+  const QString done = (target ? tr("Added a point to track %1 at frame %2: reprojection error %3")
+                               : tr("Created track %1 at frame %2: reprojection error %3"))
                            .arg(id)
                            .arg(frame)
                            .arg(ErrorText(result));
