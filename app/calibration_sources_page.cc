@@ -8,6 +8,7 @@
 #include "widgets/document/local_path.h"
 #include "widgets/image_views/annotated_image_widget.h"
 #include "widgets/image_views/gray_image.h"
+#include "widgets/panels/form_row.h"
 #include "widgets/tasks/background_task.h"
 
 #include <QBarSeries>
@@ -86,7 +87,7 @@ CalibrationSourcesPage::CalibrationSourcesPage(CalibrationWizardState* state, QW
          "A chessboard of 10 × 7 squares has 9 × 6 inner corners.");
   columns_->setToolTip(size_tip);
   rows_->setToolTip(size_tip);
-  form->addRow(tr("Board &size:"), size_row);
+  AddFormRow(form, tr("Board &size:"), size_row, columns_);
   square_ = new QDoubleSpinBox;
   square_->setDecimals(5);
   square_->setRange(0.00001, 1000);
@@ -100,7 +101,7 @@ CalibrationSourcesPage::CalibrationSourcesPage(CalibrationWizardState* state, QW
   square_row->addWidget(square_);
   square_row->addWidget(units_);
   square_row->addStretch();
-  form->addRow(tr("S&quare size:"), square_row);
+  AddFormRow(form, tr("S&quare size:"), square_row, square_);
 
   step_ = new QSpinBox;
   step_->setRange(0, 100000);
@@ -121,7 +122,7 @@ CalibrationSourcesPage::CalibrationSourcesPage(CalibrationWizardState* state, QW
   range_row->addWidget(new QLabel(tr("to")));
   range_row->addWidget(last_);
   range_row->addStretch();
-  form->addRow(tr("&Frames:"), range_row);
+  AddFormRow(form, tr("&Frames:"), range_row, first_);
   setLayout(form);
   for (QLineEdit* edit : {left_edit_, right_edit_}) {
     connect(edit, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);

@@ -1,5 +1,7 @@
 #include "app/export_dialog.h"
 
+#include "widgets/panels/form_row.h"
+
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -77,7 +79,7 @@ ExportDialog::ExportDialog(bool has_rig, bool has_selection, QWidget* parent) : 
   auto* browse = new QPushButton(tr("Browse..."), this);
   file_row->addWidget(path_, 1);
   file_row->addWidget(browse);
-  form->addRow(tr("F&ile:"), file_row);
+  AddFormRow(form, tr("F&ile:"), file_row, path_);
 
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   ok_ = buttons->button(QDialogButtonBox::Ok);

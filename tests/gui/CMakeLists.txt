@@ -3,7 +3,7 @@ if(NOT SWARMTRACK_BUILD_GUI)
 endif()
 set(CMAKE_AUTOMOC ON)
 
-swarmtrack_add_test(main_window_test.cc GL LIBS swarmtrack_app)
+swarmtrack_add_test(main_window_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_main_window_test MODULES ${VTK_LIBRARIES})
 
 # The application opens its window and exits cleanly on its own.

@@ -3,16 +3,22 @@
 #include "app/main_window.h"
 
 #include "app/calibration_wizard.h"
+#include "app/export_dialog.h"
+#include "app/preferences_dialog.h"
 #include "core/calibration/rig_io.h"
 #include "core/geometry/protocol_rig.h"
 #include "core/simulation/demo_dataset.h"
+#include "tests/gui/gui_fixture.h"
 #include "widgets/document/document.h"
 #include "widgets/scene/scene_view.h"
 #include "widgets/scene/vtk_view_widget.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QDialog>
 #include <QDockWidget>
 #include <QImage>
+#include <QLabel>
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QTest>
@@ -82,6 +88,37 @@ TEST(MainWindow, TheDemoFolderIsTheCommandLines) {
   } else {
     qputenv("XDG_DATA_HOME", saved);
   }
+}
+
+// Every label whose text has a mnemonic ('&' not doubled) but no buddy,
+// where the '&' would show as it is ("F&ile:").
+QStringList LiteralAmpersands(const QWidget* root) {
+  QStringList found;
+  for (const QLabel* label : root->findChildren<QLabel*>()) {
+    if (label->textFormat() == Qt::RichText || Qt::mightBeRichText(label->text())) continue;
+    const QString text = QString(label->text()).replace("&&", "");
+    if (text.contains('&') && !label->buddy()) found << label->text();
+  }
+  return found;
+}
+
+TEST(MainWindow, NoLabelShowsALiteralAmpersand) {
+  MainWindow window;
+  EXPECT_EQ(LiteralAmpersands(&window), QStringList());
+  ExportDialog export_dialog(true, true);
+  EXPECT_EQ(LiteralAmpersands(&export_dialog), QStringList());
+  CalibrationWizard wizard;
+  EXPECT_EQ(LiteralAmpersands(&wizard), QStringList());
+  PreferencesDialog preferences;
+  EXPECT_EQ(LiteralAmpersands(&preferences), QStringList());
+  // Dialogs built when they open.
+  QStringList in_new_project = {"not shown"};
+  AnswerNextModal([&in_new_project](QWidget* modal) {
+    in_new_project = LiteralAmpersands(modal);
+    qobject_cast<QDialog*>(modal)->reject();
+  });
+  window.findChild<QAction*>("NewProjectAction")->trigger();
+  EXPECT_EQ(in_new_project, QStringList());
 }
 
 TEST(MainWindow, HasTheStandardMenus) {
