@@ -15,6 +15,7 @@
 #include <QDockWidget>
 #include <QFormLayout>
 #include <QHeaderView>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMainWindow>
@@ -91,6 +92,7 @@ EditActions::EditActions(QMainWindow* window, Document* document, StereoViewPane
   }
   connect(document_, &Document::tracksEdited, this, &EditActions::updateActions);
   connect(document_, &Document::currentFrameChanged, this, &EditActions::updateActions);
+  window_->installEventFilter(this);
   updateActions();
 }
 
@@ -320,6 +322,40 @@ void EditActions::updateActions() {
   new_track_->setEnabled(metric);
   track_start_->setEnabled(one != nullptr);
   track_end_->setEnabled(one != nullptr);
+}
+
+QString EditActions::disabledReason(const QAction* action) const {
+  if (action->isEnabled()) return {};
+  if (document_->isReadOnly()) return document_->readOnlyText();
+  if (action == split_) {
+    return tr("Split needs one selected track that goes on at the current frame.");
+  }
+  if (action == merge_) return tr("Merge needs two selected tracks.");
+  if (action == swap_) {
+    return tr("Swap needs two selected tracks, one of them still present at the current frame.");
+  }
+  if (action == relabel_) return tr("Relabel needs one selected track.");
+  if (action == delete_) return tr("Select the tracks to delete first.");
+  if (action == delete_points_) return tr("Delete Points needs one selected track.");
+  if (action == verify_) return tr("Select the tracks to verify first.");
+  if (action == interpolate_) {
+    return tr("Interpolate needs one selected track with a gap at the current frame.");
+  }
+  return {};
+}
+
+bool EditActions::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == window_ && event->type() == QEvent::KeyPress) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    const QKeySequence pressed(key->keyCombination());
+    for (const QAction* action :
+         {split_, merge_, swap_, relabel_, delete_, delete_points_, verify_, interpolate_}) {
+      if (action->isEnabled() || action->shortcut() != pressed) continue;
+      window_->statusBar()->showMessage(disabledReason(action), kStatusMilliseconds);
+      return true;
+    }
+  }
+  return QObject::eventFilter(watched, event);
 }
 
 bool EditActions::push(const std::function<TrackEdit()>& make, const QString& text,

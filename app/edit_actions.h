@@ -68,7 +68,15 @@ class EditActions : public QObject {
  public slots:
   void showKeyboardShortcuts();
 
+ protected:
+  // A Tracks shortcut pressed while its action is disabled (nothing, or the
+  // wrong number of tracks, selected) says in the status bar what it needs,
+  // instead of doing nothing.
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
+  // Why an edit action is disabled, in words; empty when it is not.
+  QString disabledReason(const QAction* action) const;
   QAction* addAction(QMenu* menu, const QString& text, const char* name, const QKeySequence& key,
                      const char* icon = nullptr);
   void createEditMenu();

@@ -709,7 +709,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_report_page.cc" line="+69"/>
+        <location filename="../app/calibration_report_page.cc" line="+68"/>
         <source>Report</source>
         <translation>Bericht</translation>
     </message>
@@ -1017,7 +1017,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message>
-        <location filename="../app/calibration_views_page.cc" line="+61"/>
+        <location filename="../app/calibration_views_page.cc" line="+60"/>
         <source>Views</source>
         <translation>Ansichten</translation>
     </message>
@@ -1264,7 +1264,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
 <context>
     <name>swarmtrack::EditActions</name>
     <message>
-        <location filename="../app/edit_actions.cc" line="+113"/>
+        <location filename="../app/edit_actions.cc" line="+115"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
@@ -1463,7 +1463,47 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         </translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+31"/>
+        <source>Split needs one selected track that goes on at the current frame.</source>
+        <translation>Teilen braucht eine ausgewählte Spur, die beim aktuellen Bild weitergeht.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Merge needs two selected tracks.</source>
+        <translation>Zusammenführen braucht zwei ausgewählte Spuren.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Swap needs two selected tracks, one of them still present at the current frame.</source>
+        <translation>Tauschen braucht zwei ausgewählte Spuren, von denen eine beim aktuellen Bild noch vorhanden ist.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Relabel needs one selected track.</source>
+        <translation>Umbenennen braucht eine ausgewählte Spur.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select the tracks to delete first.</source>
+        <translation>Wählen Sie zuerst die zu löschenden Spuren aus.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete Points needs one selected track.</source>
+        <translation>Punkte löschen braucht eine ausgewählte Spur.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select the tracks to verify first.</source>
+        <translation>Wählen Sie zuerst die zu prüfenden Spuren aus.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Interpolate needs one selected track with a gap at the current frame.</source>
+        <translation>Interpolieren braucht eine ausgewählte Spur mit einer Lücke beim aktuellen Bild.</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>Edit refused</source>
         <translation>Bearbeitung abgelehnt</translation>
     </message>
@@ -1498,7 +1538,40 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         <translation> „%1“</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+18"/>
+        <source>Delete Verified Tracks</source>
+        <translation>Geprüfte Spuren löschen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Track %1 is verified: a person checked it.</source>
+        <translation>Spur %1 ist geprüft: ein Mensch hat sie kontrolliert.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n of the selected tracks are verified: a person checked them.</source>
+        <translation>
+            <numerusform>%n der ausgewählten Spuren ist geprüft: ein Mensch hat sie kontrolliert.</numerusform>
+            <numerusform>%n der ausgewählten Spuren sind geprüft: ein Mensch hat sie kontrolliert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Delete anyway? Edit &gt; Undo brings them back.</source>
+        <translation>Trotzdem löschen? Bearbeiten &gt; Rückgängig holt sie zurück.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Delete</source>
+        <translation>&amp;Löschen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Nothing was deleted.</source>
+        <translation>Es wurde nichts gelöscht.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Delete track %1</source>
         <translation>Spur %1 löschen</translation>
     </message>
@@ -2077,7 +2150,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ExportDialog</name>
     <message>
-        <location filename="../app/export_dialog.cc" line="+38"/>
+        <location filename="../app/export_dialog.cc" line="+40"/>
         <location line="+72"/>
         <source>Export Tracks</source>
         <translation>Spuren exportieren</translation>
@@ -2196,7 +2269,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+169"/>
+        <location filename="../app/main_window.cc" line="+170"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>Schreibgeschützt, weil die Kalibrierung nicht zu den Bildern passt (%1). Öffnen Sie eine passende Kalibrierung (Datei &gt; Kalibrierung öffnen), um zu bearbeiten, zu importieren oder zu rechnen.</translation>
     </message>
@@ -2237,12 +2310,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+524"/>
+        <location line="+526"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-521"/>
+        <location line="-523"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2716,7 +2789,7 @@ Es wurde nichts geändert.</translation>
         <translation>%1 (Ground Truth als Spuren angezeigt)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
         <source>Preparing the demo...</source>
         <translation>Demo wird vorbereitet...</translation>
     </message>
@@ -2827,7 +2900,7 @@ Es wurde nichts geändert.</translation>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-147"/>
         <source>the left video or image folder</source>
         <translation>das linke Video oder den linken Bildordner</translation>
     </message>
@@ -2861,7 +2934,7 @@ Es wurde nichts geändert.</translation>
         <translation>, </translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+145"/>
         <source>tracks</source>
         <translation>Spuren</translation>
     </message>
@@ -2907,7 +2980,7 @@ OpenCV %5</translation>
         <translation>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;3D-Trajektorien von Schwärmen aus zwei synchronisierten, kalibrierten Kameras, durch gemeinsames Stereo-Matching und Tracking.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/main_window.h" line="+192"/>
+        <location filename="../app/main_window.h" line="+193"/>
         <source>Stopped reading %1; nothing was changed.</source>
         <translation>Lesen von %1 abgebrochen; nichts wurde geändert.</translation>
     </message>
@@ -3044,8 +3117,13 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+17"/>
-        <source>Added track %1 at frame %2: reprojection error %3</source>
-        <translation>Spur %1 an Frame %2 hinzugefügt: Rückprojektionsfehler %3</translation>
+        <source>Added a point to track %1 at frame %2: reprojection error %3</source>
+        <translation>Punkt zu Spur %1 bei Bild %2 hinzugefügt: Rückprojektionsfehler %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Created track %1 at frame %2: reprojection error %3</source>
+        <translation>Spur %1 bei Bild %2 angelegt: Rückprojektionsfehler %3</translation>
     </message>
 </context>
 <context>
@@ -4024,7 +4102,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/scale_check_dialog.cc" line="+57"/>
+        <location filename="../app/scale_check_dialog.cc" line="+56"/>
         <source>Check Scale</source>
         <translation>Maßstab prüfen</translation>
     </message>

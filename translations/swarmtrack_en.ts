@@ -4,7 +4,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message numerus="yes">
-        <location filename="../app/calibration_views_page.cc" line="+274"/>
+        <location filename="../app/calibration_views_page.cc" line="+273"/>
         <source>%n frame(s) looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</source>
         <translation>
             <numerusform>%n frame looked at; the board was found in %1 left and %2 right; in use: %3 with the board in both cameras.</numerusform>
@@ -15,7 +15,7 @@
 <context>
     <name>swarmtrack::EditActions</name>
     <message numerus="yes">
-        <location filename="../app/edit_actions.cc" line="+298"/>
+        <location filename="../app/edit_actions.cc" line="+300"/>
         <source>&amp;Delete %n Tracks</source>
         <translation>
             <numerusform>&amp;Delete %n Track</numerusform>
@@ -23,7 +23,15 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+90"/>
+        <location line="+135"/>
+        <source>%n of the selected tracks are verified: a person checked them.</source>
+        <translation>
+            <numerusform>%n of the selected tracks is verified: a person checked it.</numerusform>
+            <numerusform>%n of the selected tracks are verified: a person checked them.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
         <source>Delete %n tracks</source>
         <translation>
             <numerusform>Delete %n track</numerusform>
@@ -69,7 +77,7 @@
 <context>
     <name>swarmtrack::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/main_window.cc" line="+321"/>
+        <location filename="../app/main_window.cc" line="+322"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n frame</numerusform>

@@ -709,7 +709,7 @@
 <context>
     <name>swarmtrack::CalibrationReportPage</name>
     <message>
-        <location filename="../app/calibration_report_page.cc" line="+69"/>
+        <location filename="../app/calibration_report_page.cc" line="+68"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
@@ -1017,7 +1017,7 @@
 <context>
     <name>swarmtrack::CalibrationViewsPage</name>
     <message>
-        <location filename="../app/calibration_views_page.cc" line="+61"/>
+        <location filename="../app/calibration_views_page.cc" line="+60"/>
         <source>Views</source>
         <translation>视图</translation>
     </message>
@@ -1263,7 +1263,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
 <context>
     <name>swarmtrack::EditActions</name>
     <message>
-        <location filename="../app/edit_actions.cc" line="+113"/>
+        <location filename="../app/edit_actions.cc" line="+115"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
@@ -1461,7 +1461,47 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         </translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+31"/>
+        <source>Split needs one selected track that goes on at the current frame.</source>
+        <translation>拆分需要选中一条在当前帧仍在继续的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Merge needs two selected tracks.</source>
+        <translation>合并需要选中两条轨迹。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Swap needs two selected tracks, one of them still present at the current frame.</source>
+        <translation>交换需要选中两条轨迹，其中一条在当前帧仍然存在。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Relabel needs one selected track.</source>
+        <translation>重新标记需要选中一条轨迹。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select the tracks to delete first.</source>
+        <translation>请先选择要删除的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete Points needs one selected track.</source>
+        <translation>删除点需要选中一条轨迹。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select the tracks to verify first.</source>
+        <translation>请先选择要核验的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Interpolate needs one selected track with a gap at the current frame.</source>
+        <translation>插值需要选中一条在当前帧有缺口的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>Edit refused</source>
         <translation>编辑被拒绝</translation>
     </message>
@@ -1496,7 +1536,39 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         <translation> “%1”</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+18"/>
+        <source>Delete Verified Tracks</source>
+        <translation>删除已核验的轨迹</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Track %1 is verified: a person checked it.</source>
+        <translation>轨迹 %1 已核验：有人检查过它。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n of the selected tracks are verified: a person checked them.</source>
+        <translation>
+            <numerusform>所选轨迹中有 %n 条已核验：有人检查过它们。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Delete anyway? Edit &gt; Undo brings them back.</source>
+        <translation>仍要删除吗？编辑 &gt; 撤销可以恢复。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Delete</source>
+        <translation>删除(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Nothing was deleted.</source>
+        <translation>未删除任何内容。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Delete track %1</source>
         <translation>删除轨迹 %1</translation>
     </message>
@@ -2070,7 +2142,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ExportDialog</name>
     <message>
-        <location filename="../app/export_dialog.cc" line="+38"/>
+        <location filename="../app/export_dialog.cc" line="+40"/>
         <location line="+72"/>
         <source>Export Tracks</source>
         <translation>导出轨迹</translation>
@@ -2189,7 +2261,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+169"/>
+        <location filename="../app/main_window.cc" line="+170"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>只读：标定与图像不匹配（%1）。请打开一个匹配的标定（文件 &gt; 打开标定）后再编辑、导入或运行。</translation>
     </message>
@@ -2230,12 +2302,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+524"/>
+        <location line="+526"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-521"/>
+        <location line="-523"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -2700,7 +2772,7 @@ Nothing was changed.</source>
         <translation>%1（真值显示为轨迹）</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
         <source>Preparing the demo...</source>
         <translation>正在准备演示...</translation>
     </message>
@@ -2811,7 +2883,7 @@ Nothing was changed.</source>
         <translation>项目</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-147"/>
         <source>the left video or image folder</source>
         <translation>左侧视频或图像文件夹</translation>
     </message>
@@ -2845,7 +2917,7 @@ Nothing was changed.</source>
         <translation>、</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+145"/>
         <source>tracks</source>
         <translation>轨迹</translation>
     </message>
@@ -2891,7 +2963,7 @@ OpenCV %5</translation>
         <translation>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;通过联合立体匹配与跟踪，从两台同步且已标定的相机重建群体的三维轨迹。&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/main_window.h" line="+192"/>
+        <location filename="../app/main_window.h" line="+193"/>
         <source>Stopped reading %1; nothing was changed.</source>
         <translation>已停止读取 %1；未做任何更改。</translation>
     </message>
@@ -3028,8 +3100,13 @@ OpenCV %5</translation>
     </message>
     <message>
         <location line="+17"/>
-        <source>Added track %1 at frame %2: reprojection error %3</source>
-        <translation>已在第 %2 帧添加轨迹 %1：重投影误差 %3</translation>
+        <source>Added a point to track %1 at frame %2: reprojection error %3</source>
+        <translation>已在第 %2 帧向轨迹 %1 添加一个点：重投影误差 %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Created track %1 at frame %2: reprojection error %3</source>
+        <translation>已在第 %2 帧创建轨迹 %1：重投影误差 %3</translation>
     </message>
 </context>
 <context>
@@ -4001,7 +4078,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ScaleCheckDialog</name>
     <message>
-        <location filename="../app/scale_check_dialog.cc" line="+57"/>
+        <location filename="../app/scale_check_dialog.cc" line="+56"/>
         <source>Check Scale</source>
         <translation>检查尺度</translation>
     </message>

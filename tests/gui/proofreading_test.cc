@@ -25,6 +25,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTest>
 #include <QTimer>
@@ -225,6 +226,29 @@ TEST_F(Proofreading, RelabelRefusesADuplicateIdAndKeepsTheSelection) {
   stack()->undo();
   EXPECT_EQ(tracks(), fixture_.tracks);
   EXPECT_EQ(document()->selection(), QSet<TrackId>({3}));
+}
+
+TEST_F(Proofreading, AShortcutWithNothingSelectedSaysWhatItNeeds) {
+  document()->clearSelection();
+  const auto said = [this](Qt::Key key) {
+    window_->statusBar()->clearMessage();
+    QTest::keyClick(window_.get(), key);
+    return window_->statusBar()->currentMessage();
+  };
+  EXPECT_TRUE(said(Qt::Key_S).contains("Split needs one selected track"))
+      << said(Qt::Key_S).toStdString();
+  EXPECT_TRUE(said(Qt::Key_M).contains("two selected tracks"));
+  EXPECT_TRUE(said(Qt::Key_W).contains("two selected tracks"));
+  EXPECT_TRUE(said(Qt::Key_F2).contains("one selected track"));
+  EXPECT_TRUE(said(Qt::Key_Delete).contains("to delete"));
+  EXPECT_TRUE(said(Qt::Key_V).contains("to verify"));
+  EXPECT_TRUE(said(Qt::Key_I).contains("gap"));
+  EXPECT_EQ(stack()->count(), 0);
+  // An enabled action's key is left to its shortcut.
+  document()->setSelection({3});
+  document()->setCurrentFrame(20);
+  ASSERT_TRUE(action("SplitTrackAction")->isEnabled());
+  EXPECT_FALSE(said(Qt::Key_S).contains("needs"));
 }
 
 TEST_F(Proofreading, DeleteVerifyAndInterpolateAreOneStepEach) {
