@@ -4539,5 +4539,10 @@ Es wurde nichts geändert.</translation>
         <source>Filter by id, label or flags</source>
         <translation>Nach ID, Name oder Flags filtern</translation>
     </message>
+    <message>
+        <location line="+3"/>
+        <source>Shows only the tracks whose id, label or flags contain the text. Selected tracks stay selected while the filter hides them, so tracks found one after another can be merged or swapped.</source>
+        <translation>Zeigt nur die Spuren, deren Nummer, Bezeichnung oder Markierungen den Text enthalten. Ausgewählte Spuren bleiben ausgewählt, während der Filter sie ausblendet, sodass nacheinander gefundene Spuren zusammengeführt oder getauscht werden können.</translation>
+    </message>
 </context>
 </TS>

@@ -4515,5 +4515,10 @@ Nothing was changed.</source>
         <source>Filter by id, label or flags</source>
         <translation>按编号、标签或标记筛选</translation>
     </message>
+    <message>
+        <location line="+3"/>
+        <source>Shows only the tracks whose id, label or flags contain the text. Selected tracks stay selected while the filter hides them, so tracks found one after another can be merged or swapped.</source>
+        <translation>只显示编号、标签或标记包含该文本的轨迹。被过滤隐藏的已选轨迹仍保持选中，因此可以合并或交换依次找到的轨迹。</translation>
+    </message>
 </context>
 </TS>

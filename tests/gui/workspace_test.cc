@@ -383,6 +383,33 @@ TEST_F(Workspace, TableFilterKeepsMatchingRows) {
   EXPECT_EQ(table()->model()->rowCount(), (kTracks + 2) / 3);
 }
 
+TEST_F(Workspace, TheSelectionSurvivesTheFilterSoTracksCanBeGatheredByTyping) {
+  TrackTablePanel* panel = window_->trackTable();
+  const auto click_row = [&](TrackId id, Qt::KeyboardModifiers modifiers) {
+    const QModelIndex index =
+        panel->proxy()->mapFromSource(panel->model()->index(panel->model()->rowOf(id), 0));
+    ASSERT_TRUE(index.isValid()) << id;
+    QTest::mouseClick(table()->viewport(), Qt::LeftButton, modifiers,
+                      table()->visualRect(index).center());
+  };
+  // Find track 7 by its id, select it; then find track 25 and add it.
+  panel->filterEdit()->setText("7");
+  click_row(7, Qt::NoModifier);
+  EXPECT_EQ(document()->selection(), QSet<TrackId>({7}));
+  panel->filterEdit()->setText("25");
+  ASSERT_FALSE(
+      panel->proxy()->mapFromSource(panel->model()->index(panel->model()->rowOf(7), 0)).isValid());
+  EXPECT_EQ(document()->selection(), QSet<TrackId>({7})) << "hidden by the filter, still selected";
+  click_row(25, Qt::ControlModifier);
+  EXPECT_EQ(document()->selection(), QSet<TrackId>({7, 25}));
+  // Merge and Swap see both.
+  EXPECT_TRUE(window_->findChild<QAction*>("MergeTracksAction")->isEnabled());
+  // Without the filter both rows show selected.
+  panel->filterEdit()->clear();
+  EXPECT_EQ(table()->selectionModel()->selectedRows().size(), 2);
+  EXPECT_EQ(document()->selection(), QSet<TrackId>({7, 25}));
+}
+
 TEST_F(Workspace, WheelZoomKeepsThePointUnderTheCursor) {
   ImageView* view = imageView(View::kLeft);
   const QPoint cursor(view->viewport()->width() / 3, view->viewport()->height() / 3);

@@ -26,7 +26,11 @@ TrackTablePanel::TrackTablePanel(Document* document, QWidget* parent)
   filter_->setObjectName("TrackFilter");
   filter_->setPlaceholderText(tr("Filter by id, label or flags"));
   filter_->setClearButtonEnabled(true);
-  connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
+  filter_->setToolTip(
+      tr("Shows only the tracks whose id, label or flags contain the text. Selected tracks stay "
+         "selected while the filter hides them, so tracks found one after another can be "
+         "merged or swapped."));
+  connect(filter_, &QLineEdit::textChanged, this, &TrackTablePanel::setFilter);
 
   table_ = new QTableView(this);
   table_->setObjectName("TrackTable");
@@ -54,6 +58,16 @@ TrackTablePanel::TrackTablePanel(Document* document, QWidget* parent)
   // A reset drops the view's selection; restore the document's.
   connect(model_, &QAbstractItemModel::modelReset, this, &TrackTablePanel::selectionFromDocument);
   connect(table_, &QAbstractItemView::doubleClicked, this, &TrackTablePanel::activateRow);
+  connect(table_, &QAbstractItemView::clicked, this, &TrackTablePanel::showRow);
+}
+
+void TrackTablePanel::setFilter(const QString& text) {
+  {
+    // Rows the filter hides leave the view's selection, not the Document's.
+    QScopedValueRollback<bool> guard(syncing_, true);
+    proxy_->setFilterFixedString(text);
+  }
+  selectionFromDocument();  // the selected rows still shown, scrolled to
 }
 
 void TrackTablePanel::selectionToDocument() {
@@ -61,6 +75,10 @@ void TrackTablePanel::selectionToDocument() {
   QSet<TrackId> ids;
   for (const QModelIndex& index : table_->selectionModel()->selectedRows()) {
     ids.insert(index.data(TrackTableModel::kTrackIdRole).toLongLong());
+  }
+  // A click changes the rows it can see; selected tracks the filter hides stay.
+  for (TrackId id : document_->selection()) {
+    if (!isShown(id)) ids.insert(id);
   }
   QScopedValueRollback<bool> guard(syncing_, true);
   document_->setSelection(ids);
@@ -79,6 +97,21 @@ void TrackTablePanel::selectionFromDocument() {
   table_->selectionModel()->select(selection,
                                    QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
   if (!selection.isEmpty()) table_->scrollTo(selection.indexes().first());
+}
+
+bool TrackTablePanel::isShown(TrackId id) const {
+  const int row = model_->rowOf(id);
+  return row >= 0 && proxy_->mapFromSource(model_->index(row, 0)).isValid();
+}
+
+void TrackTablePanel::showRow(const QModelIndex& index) {
+  // One click on a track present at this frame brings it into every view.
+  if (!index.isValid() || document_->selection().size() != 1) return;
+  const TrackId id = index.data(TrackTableModel::kTrackIdRole).toLongLong();
+  const Track* track = document_->tracks().Find(id);
+  if (track && document_->isSelected(id) && track->At(document_->currentFrame())) {
+    document_->requestFocus({id});
+  }
 }
 
 void TrackTablePanel::activateRow(const QModelIndex& index) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/tracks/track_set.h"
+
 #include <QWidget>
 
 class QLineEdit;
@@ -12,8 +14,9 @@ class Document;
 class TrackTableModel;
 
 // The track table dock's content: a filter box over a sortable table whose
-// selection follows the Document's. Double-click jumps to the track's first
-// frame and asks every view to frame it.
+// selection follows the Document's; tracks the filter hides stay selected.
+// A click on a track present at the current frame asks every view to frame
+// it; double-click also jumps to the track's first frame.
 class TrackTablePanel : public QWidget {
   Q_OBJECT
 
@@ -28,6 +31,10 @@ class TrackTablePanel : public QWidget {
  private:
   void selectionFromDocument();
   void selectionToDocument();
+  void setFilter(const QString& text);
+  // The track's row passes the filter.
+  bool isShown(TrackId id) const;
+  void showRow(const class QModelIndex& index);
   void activateRow(const class QModelIndex& index);
 
   Document* document_;
