@@ -7,6 +7,7 @@
 #include "core/pipeline/run_checks.h"
 #include "core/pipeline/stereo_pipeline.h"
 #include "widgets/document/document.h"
+#include "widgets/document/document_commands.h"
 #include "widgets/panels/detection_options_panel.h"
 #include "widgets/panels/reconstruction_options_panel.h"
 #include "widgets/panels/run_progress_widget.h"
@@ -25,6 +26,7 @@
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QStringList>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -227,7 +229,37 @@ bool RunActions::startTask(
 // takes the Document's.
 bool RunActions::startDetectionFromPanel() { return startDetection(document_->detectionOptions()); }
 
+int RunActions::HandEditsSinceLastRun(const QUndoStack* stack) {
+  int edits = 0;
+  for (int i = stack->index() - 1; i >= 0; --i) {
+    const QUndoCommand* command = stack->command(i);
+    if (dynamic_cast<const ReplaceTracksCommand*>(command)) break;  // a run or an import
+    if (dynamic_cast<const TrackEditCommand*>(command)) ++edits;
+  }
+  return edits;
+}
+
 bool RunActions::startReconstructionFromPanel() {
+  // A run over every frame replaces the unverified tracks, and with them the
+  // corrections made by hand: say so before, not after.
+  const int edits = HandEditsSinceLastRun(document_->undoStack());
+  const RangeRerunOptions range = reconstruction_panel_->range();
+  if (edits > 0 && range.first == 0 && range.last < 0 && !isRunning()) {
+    QMessageBox box(QMessageBox::Question, tr("Reconstruct All Frames"),
+                    tr("Reconstructing all frames replaces the tracks, and with them %n edit(s) "
+                       "made by hand since the last run.",
+                       nullptr, edits),
+                    QMessageBox::Cancel, window_);
+    box.setObjectName("ReplaceEditsDialog");
+    box.setInformativeText(
+        tr("Verified tracks are kept: mark the ones you checked with Tracks > Mark Verified (V) "
+           "first. Edit > Undo brings the current tracks back after the run."));
+    QPushButton* run = box.addButton(tr("&Reconstruct"), QMessageBox::AcceptRole);
+    run->setObjectName("ReconstructButton");
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.exec();
+    if (box.clickedButton() != run) return false;
+  }
   return startReconstruction(document_->reconstructionOptions(), reconstruction_panel_->range(),
                              reconstruction_panel_->detectFirst(), document_->detectionOptions());
 }

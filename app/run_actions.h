@@ -15,6 +15,7 @@
 #include <vector>
 
 class QAction;
+class QUndoStack;
 class QDockWidget;
 class QLabel;
 class QMainWindow;
@@ -63,6 +64,9 @@ class RunActions : public QObject {
   // The panels' current choices.
   bool startDetectionFromPanel();
   bool startReconstructionFromPanel();
+  // Track edits (split, merge, a moved point, ...) on the undo stack since
+  // the tracks were last replaced (a run, an import); a full re-run loses them.
+  static int HandEditsSinceLastRun(const QUndoStack* stack);
   // The main job of `swarmtrack demo` on what is open: detection (when the
   // images are open) and the joint reconstruction, all with default options.
   bool reconstructWithDefaults();

@@ -3858,7 +3858,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+74"/>
+        <location filename="../app/run_actions.cc" line="+76"/>
         <source>&amp;Detect...</source>
         <translation>&amp;Detektieren...</translation>
     </message>
@@ -3889,19 +3889,19 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+167"/>
+        <location line="+197"/>
         <source>Detect</source>
         <translation>Detektion</translation>
     </message>
     <message>
-        <location line="-163"/>
-        <location line="+194"/>
+        <location line="-193"/>
+        <location line="+224"/>
         <location line="+48"/>
         <source>Reconstruct</source>
         <translation>Rekonstruktion</translation>
     </message>
     <message>
-        <location line="-234"/>
+        <location line="-264"/>
         <source>Run Checks</source>
         <translation>Laufprüfungen</translation>
     </message>
@@ -3942,6 +3942,29 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+25"/>
+        <source>Reconstruct All Frames</source>
+        <translation>Alle Bilder rekonstruieren</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Reconstructing all frames replaces the tracks, and with them %n edit(s) made by hand since the last run.</source>
+        <translation>
+            <numerusform>Das Rekonstruieren aller Bilder ersetzt die Spuren und mit ihnen %n Bearbeitung von Hand seit dem letzten Lauf.</numerusform>
+            <numerusform>Das Rekonstruieren aller Bilder ersetzt die Spuren und mit ihnen %n Bearbeitungen von Hand seit dem letzten Lauf.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Verified tracks are kept: mark the ones you checked with Tracks &gt; Mark Verified (V) first. Edit &gt; Undo brings the current tracks back after the run.</source>
+        <translation>Geprüfte Spuren bleiben erhalten: markieren Sie die kontrollierten zuerst mit Spuren &gt; Als geprüft markieren (V). Bearbeiten &gt; Rückgängig holt die jetzigen Spuren nach dem Lauf zurück.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Reconstruct</source>
+        <translation>&amp;Rekonstruieren</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Cannot detect</source>
         <translation>Detektion nicht möglich</translation>
     </message>

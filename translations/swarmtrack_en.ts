@@ -182,7 +182,15 @@
 <context>
     <name>swarmtrack::RunActions</name>
     <message numerus="yes">
-        <location filename="../app/run_actions.cc" line="+336"/>
+        <location filename="../app/run_actions.cc" line="+249"/>
+        <source>Reconstructing all frames replaces the tracks, and with them %n edit(s) made by hand since the last run.</source>
+        <translation>
+            <numerusform>Reconstructing all frames replaces the tracks, and with them %n edit made by hand since the last run.</numerusform>
+            <numerusform>Reconstructing all frames replaces the tracks, and with them %n edits made by hand since the last run.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+119"/>
         <source>Reconstructed: %n track(s).</source>
         <translation>
             <numerusform>Reconstructed: %n track.</numerusform>

@@ -3838,7 +3838,7 @@ Reviewed: every track involved is verified.</source>
 <context>
     <name>swarmtrack::RunActions</name>
     <message>
-        <location filename="../app/run_actions.cc" line="+74"/>
+        <location filename="../app/run_actions.cc" line="+76"/>
         <source>&amp;Detect...</source>
         <translation>检测(&amp;D)...</translation>
     </message>
@@ -3869,19 +3869,19 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+167"/>
+        <location line="+197"/>
         <source>Detect</source>
         <translation>检测</translation>
     </message>
     <message>
-        <location line="-163"/>
-        <location line="+194"/>
+        <location line="-193"/>
+        <location line="+224"/>
         <location line="+48"/>
         <source>Reconstruct</source>
         <translation>重建</translation>
     </message>
     <message>
-        <location line="-234"/>
+        <location line="-264"/>
         <source>Run Checks</source>
         <translation>运行检查</translation>
     </message>
@@ -3922,6 +3922,28 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+25"/>
+        <source>Reconstruct All Frames</source>
+        <translation>重建所有帧</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Reconstructing all frames replaces the tracks, and with them %n edit(s) made by hand since the last run.</source>
+        <translation>
+            <numerusform>重建所有帧会替换轨迹，以及自上次运行以来手动进行的 %n 处编辑。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Verified tracks are kept: mark the ones you checked with Tracks &gt; Mark Verified (V) first. Edit &gt; Undo brings the current tracks back after the run.</source>
+        <translation>已核验的轨迹会保留：请先用 轨迹 &gt; 标记为已核验 (V) 标记您检查过的轨迹。运行后，编辑 &gt; 撤销 可以恢复当前的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Reconstruct</source>
+        <translation>重建(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Cannot detect</source>
         <translation>无法检测</translation>
     </message>

@@ -9,6 +9,7 @@
 #include "core/io/video_source.h"
 #include "core/simulation/simulation_folder.h"
 #include "core/simulation/simulator.h"
+#include "core/tracks/track_edits.h"
 #include "tests/gui/gui_fixture.h"
 #include "widgets/document/document.h"
 #include "widgets/panels/detection_options_panel.h"
@@ -206,6 +207,38 @@ TEST_F(RunTest, CancelledRunKeepsTheEarlierTracksAndStopsWithinASecond) {
   EXPECT_EQ(document()->undoStack()->count(), steps);
   EXPECT_FALSE(runs()->cancelAction()->isEnabled());
   EXPECT_TRUE(panel()->runButton()->isEnabled());
+}
+
+TEST_F(RunTest, AFullRerunAsksBeforeReplacingEditsMadeByHand) {
+  ASSERT_EQ(RunFromPanel(), RunStatus::kSuccess);
+  EXPECT_EQ(RunActions::HandEditsSinceLastRun(document()->undoStack()), 0);
+  const TrackId id = document()->tracks().tracks().front().id;
+  const FrameIndex first = document()->tracks().tracks().front().FirstFrame();
+  ASSERT_FALSE(document()->editTracks(
+      [&] { return DeletePoints(document()->tracks(), id, first, first); }, "Delete a point"));
+  ASSERT_EQ(RunActions::HandEditsSinceLastRun(document()->undoStack()), 1);
+  const TrackSet edited = document()->tracks();
+
+  // Cancel: nothing starts, the edit stays.
+  QString asked;
+  AnswerNextModal([&asked](QWidget* modal) {
+    asked = modal->objectName();
+    qobject_cast<QMessageBox*>(modal)->button(QMessageBox::Cancel)->click();
+  });
+  EXPECT_FALSE(runs()->startReconstructionFromPanel());
+  EXPECT_EQ(asked, "ReplaceEditsDialog");
+  EXPECT_FALSE(runs()->isRunning());
+  EXPECT_EQ(document()->tracks(), edited);
+
+  // Reconstruct: the run replaces the tracks, and Undo brings the edited ones back.
+  QSignalSpy finished(runs(), &RunActions::runFinished);
+  AnswerNextModal(
+      [](QWidget* modal) { modal->findChild<QPushButton*>("ReconstructButton")->click(); });
+  ASSERT_TRUE(runs()->startReconstructionFromPanel());
+  ASSERT_TRUE(finished.wait(60000));
+  EXPECT_EQ(RunActions::HandEditsSinceLastRun(document()->undoStack()), 0);
+  document()->undoStack()->undo();
+  EXPECT_EQ(document()->tracks(), edited);
 }
 
 TEST_F(RunTest, InvalidOptionsAreMarkedAndDisableRun) {
