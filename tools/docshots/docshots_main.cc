@@ -24,18 +24,19 @@
 namespace swarmtrack {
 namespace {
 
+// Saves what `widget` shows to `path`; false, after saying so, when the
+// file cannot be written.
+bool SaveScreenshot(QWidget* widget, const QString& path) {
+  if (widget->grab().save(path)) return true;
+  std::cerr << "swarmtrack-docshots: cannot write the screenshot " << path.toStdString() << "\n";
+  return false;
+}
+
 // Saves `widget` to `path` after `delay_ms` (the GL views need a few frames
 // to render), then quits: with status 1 when the file cannot be written.
 void GrabLater(QWidget* widget, const QString& path, int delay_ms) {
-  QTimer::singleShot(delay_ms, widget, [widget, path] {
-    if (!widget->grab().save(path)) {
-      std::cerr << "swarmtrack-docshots: cannot write the screenshot " << path.toStdString()
-                << "\n";
-      QApplication::exit(1);
-      return;
-    }
-    QApplication::exit(0);
-  });
+  QTimer::singleShot(delay_ms, widget,
+                     [widget, path] { QApplication::exit(SaveScreenshot(widget, path) ? 0 : 1); });
 }
 
 // Shows `id` as hovered in the left view at `frame`, and selected.
@@ -163,12 +164,9 @@ int Run(int argc, char** argv) {
             return;
           }
           *taken = true;
-          if (!window.grab().save(path)) {
-            std::cerr << "swarmtrack-docshots: cannot write the screenshot " << path.toStdString()
-                      << "\n";
-          }
+          const bool saved = SaveScreenshot(&window, path);
           runs->cancel();
-          QApplication::exit(0);
+          QApplication::exit(saved ? 0 : 1);
         });
   } else if (reconstructing) {
     QObject::connect(runs, &RunActions::runFinished, &window, take_screenshot);
