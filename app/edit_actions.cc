@@ -300,17 +300,10 @@ void EditActions::updateActions() {
   delete_->setText(ids.size() > 1 ? tr("&Delete %n Tracks", nullptr, static_cast<int>(ids.size()))
                                   : tr("&Delete Track"));
   delete_points_->setEnabled(one != nullptr);
-  bool all_verified = !ids.empty();
-  for (TrackId id : ids) {
+  const bool all_verified = !ids.empty() && std::all_of(ids.begin(), ids.end(), [this](TrackId id) {
     const Track* track = document_->tracks().Find(id);
-    for (const TrackPoint& point : track->points) {
-      if (!point.HasFlag(kFlagVerified)) {
-        all_verified = false;
-        break;
-      }
-    }
-    if (!all_verified) break;
-  }
+    return track && track->VerifiedPoints() == Verification::kAll;
+  });
   verify_->setEnabled(!ids.empty());
   verify_->setChecked(all_verified);
   bool in_gap = false;
@@ -423,10 +416,7 @@ bool EditActions::deleteSelected() {
   std::vector<TrackId> verified;
   for (TrackId id : ids) {
     const Track* track = document_->tracks().Find(id);
-    if (track && std::any_of(track->points.begin(), track->points.end(),
-                             [](const TrackPoint& p) { return p.HasFlag(kFlagVerified); })) {
-      verified.push_back(id);
-    }
+    if (track && track->VerifiedPoints() != Verification::kNone) verified.push_back(id);
   }
   if (!verified.empty() && !document_->isReadOnly()) {
     QMessageBox box(QMessageBox::Question, tr("Delete Verified Tracks"),

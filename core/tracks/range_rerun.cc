@@ -61,10 +61,7 @@ int MapIndex(int input_index, const std::vector<int>& original, TrackId id, Fram
 
 }  // namespace
 
-bool IsVerifiedTrack(const Track& track) {
-  return std::any_of(track.points.begin(), track.points.end(),
-                     [](const TrackPoint& point) { return point.HasFlag(kFlagVerified); });
-}
+bool IsVerifiedTrack(const Track& track) { return track.VerifiedPoints() != Verification::kNone; }
 
 std::vector<std::string> RangeRerunOptions::Validate() const {
   std::vector<std::string> problems;

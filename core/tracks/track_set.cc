@@ -48,6 +48,14 @@ TrackPoint* Track::At(FrameIndex frame) {
   return const_cast<TrackPoint*>(static_cast<const Track&>(*this).At(frame));
 }
 
+Verification Track::VerifiedPoints() const {
+  const auto verified = std::count_if(points.begin(), points.end(), [](const TrackPoint& point) {
+    return point.HasFlag(kFlagVerified);
+  });
+  if (verified == 0) return Verification::kNone;
+  return static_cast<size_t>(verified) == points.size() ? Verification::kAll : Verification::kSome;
+}
+
 void Track::SetPoint(const TrackPoint& point) {
   const auto it = std::lower_bound(points.begin(), points.end(), point.frame, FrameLess);
   if (it != points.end() && it->frame == point.frame) {

@@ -43,6 +43,13 @@ struct TrackPoint {
   bool operator!=(const TrackPoint& other) const { return !(*this == other); }
 };
 
+// How much of a track a person checked (kFlagVerified on its points).
+enum class Verification {
+  kNone,  // no point is verified (and every empty track)
+  kSome,  // some points are verified, not all
+  kAll,   // every point is verified (what Mark Verified does to a track)
+};
+
 // One trajectory: points sorted by frame, one per frame, gaps allowed.
 // Points are a plain vector so that an edit (and its undo) can copy or swap
 // whole tracks cheaply and views can binary-search a frame.
@@ -59,6 +66,9 @@ struct Track {
   // The point at a frame, or nullptr. O(log n).
   const TrackPoint* At(FrameIndex frame) const;
   TrackPoint* At(FrameIndex frame);
+  // kAll, kSome or kNone of the points are verified; the one answer to
+  // "is this track verified" for the table, the views, Delete and re-runs.
+  Verification VerifiedPoints() const;
   // Inserts a point, or replaces the one at the same frame; keeps the order.
   void SetPoint(const TrackPoint& point);
   // Removes the point at a frame; false if there was none.

@@ -44,6 +44,22 @@ TEST(Track, LookupInsertAndRemoveKeepOrder) {
   EXPECT_THROW(Track().FirstFrame(), Error);
 }
 
+TEST(Track, VerifiedPointsSaysNoneSomeOrAll) {
+  EXPECT_EQ(Track().VerifiedPoints(), Verification::kNone);  // nothing to have checked
+  Track track = MakeTrack(1, {2, 5, 9});
+  EXPECT_EQ(track.VerifiedPoints(), Verification::kNone);
+  track.points[1].flags = kFlagManual;  // other flags do not count
+  EXPECT_EQ(track.VerifiedPoints(), Verification::kNone);
+  track.points[1].flags |= kFlagVerified;
+  EXPECT_EQ(track.VerifiedPoints(), Verification::kSome);
+  track.points[0].flags = kFlagVerified;
+  EXPECT_EQ(track.VerifiedPoints(), Verification::kSome);
+  track.points[2].flags = kFlagVerified | kFlagInterpolated;
+  EXPECT_EQ(track.VerifiedPoints(), Verification::kAll);
+  track.points[0].flags = 0;
+  EXPECT_EQ(track.VerifiedPoints(), Verification::kSome);
+}
+
 TEST(TrackSet, KeepsIdsSortedAndRejectsDuplicates) {
   TrackSet set;
   EXPECT_EQ(set.NextFreeId(), 0);
