@@ -160,7 +160,11 @@ void ScorePaperMetrics(const TrackSet& truth, const TrackSet& tracks,
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return rec_tracks[a].size() > rec_tracks[b].size(); });
   std::vector<std::vector<char>> credited(truth_tracks.size());
-  for (size_t g = 0; g < truth_tracks.size(); ++g) credited[g].assign(truth_tracks[g].size(), 0);
+  std::vector<std::vector<int>> holder(truth_tracks.size());  // the track credited per frame
+  for (size_t g = 0; g < truth_tracks.size(); ++g) {
+    credited[g].assign(truth_tracks[g].size(), 0);
+    holder[g].assign(truth_tracks[g].size(), -1);
+  }
   const auto truth_point_index = [&](int g, FrameIndex frame) {
     const auto& points = truth_tracks[g].points;
     return static_cast<size_t>(
@@ -174,8 +178,10 @@ void ScorePaperMetrics(const TrackSet& truth, const TrackSet& tracks,
     const int g = correct_for[r];
     TrackDiagnosis& diagnosis = result->diagnoses[r];
     for (const TrackPoint& p : rec_tracks[r].points) {
-      if (credited[g][truth_point_index(g, p.frame)]) {
+      const size_t i = truth_point_index(g, p.frame);
+      if (credited[g][i]) {
         diagnosis.first_error_frame = p.frame;
+        diagnosis.duplicate_of = rec_tracks[holder[g][i]].id;
         break;
       }
     }
@@ -183,7 +189,11 @@ void ScorePaperMetrics(const TrackSet& truth, const TrackSet& tracks,
       diagnosis.verdict = TrackVerdict::kDuplicate;
       continue;
     }
-    for (const TrackPoint& p : rec_tracks[r].points) credited[g][truth_point_index(g, p.frame)] = 1;
+    for (const TrackPoint& p : rec_tracks[r].points) {
+      const size_t i = truth_point_index(g, p.frame);
+      credited[g][i] = 1;
+      holder[g][i] = r;
+    }
     const bool complete = rec_tracks[r].size() == truth_tracks[g].size();
     diagnosis.verdict = complete ? TrackVerdict::kComplete : TrackVerdict::kCorrect;
   }
@@ -208,6 +218,7 @@ void ScorePaperMetrics(const TrackSet& truth, const TrackSet& tracks,
     if (best) {
       g = best->truth;
       diagnosis.truth_id = truth_tracks[g].id;
+      diagnosis.truth_length = static_cast<int64_t>(truth_tracks[g].size());
       diagnosis.matched_frames = best->frames;
       diagnosis.mean_distance = best->distance_sum / best->frames;
     }
@@ -297,6 +308,91 @@ void ScorePaperMetrics(const TrackSet& truth, const TrackSet& tracks,
                 : d.pieces > 1  ? TruthOutcome::kFragmented
                 : d.pieces == 1 ? TruthOutcome::kPartial
                                 : TruthOutcome::kMissed;
+  }
+}
+
+// The verdicts in words (TrackFault): each track's object frame by frame,
+// then what its changes and gaps say. Needs the verdicts and truth_id.
+void DescribeTracks(const TrackSet& truth, const TrackSet& tracks,
+                    const std::vector<std::vector<FramePoint>>& tracks_at,
+                    const std::vector<std::vector<ClosePair>>& pairs_at,
+                    const std::vector<std::vector<PairStats>>& stats, EvaluationResult* result) {
+  const int num_tracks = static_cast<int>(tracks.size());
+  struct Walk {
+    int object = -1;  // truth index the track is on, -1 before the first
+    int switches = 0;
+    int64_t stray_frames = 0;
+    std::optional<FrameIndex> first_switch, first_stray;
+    int switch_from = -1, switch_to = -1;
+  };
+  std::vector<Walk> walks(num_tracks);
+  // This frame's choice per track; reset for the tracks present each frame.
+  std::vector<char> on_object(num_tracks, 0);
+  std::vector<int> nearest(num_tracks, -1);
+  std::vector<double> nearest_distance(num_tracks, kInfinity);
+  for (FrameIndex f = 0; f < static_cast<FrameIndex>(tracks_at.size()); ++f) {
+    for (const ClosePair& pair : pairs_at[f]) {
+      if (pair.truth == walks[pair.track].object) on_object[pair.track] = 1;
+      if (pair.distance < nearest_distance[pair.track] ||
+          (pair.distance == nearest_distance[pair.track] && pair.truth < nearest[pair.track])) {
+        nearest_distance[pair.track] = pair.distance;
+        nearest[pair.track] = pair.truth;
+      }
+    }
+    for (const FramePoint& point : tracks_at[f]) {
+      const int r = point.track;
+      Walk& walk = walks[r];
+      const int object = on_object[r] ? walk.object : nearest[r];
+      if (object < 0) {
+        ++walk.stray_frames;
+        if (!walk.first_stray) walk.first_stray = f;
+      } else {
+        if (walk.object >= 0 && object != walk.object) {
+          ++walk.switches;
+          if (!walk.first_switch) {
+            walk.first_switch = f;
+            walk.switch_from = walk.object;
+            walk.switch_to = object;
+          }
+        }
+        walk.object = object;
+      }
+      on_object[r] = 0;
+      nearest[r] = -1;
+      nearest_distance[r] = kInfinity;
+    }
+  }
+  for (int r = 0; r < num_tracks; ++r) {
+    TrackDiagnosis& d = result->diagnoses[r];
+    const Walk& walk = walks[r];
+    switch (d.verdict) {
+      case TrackVerdict::kComplete:
+      case TrackVerdict::kCorrect:
+        d.fault = TrackFault::kNone;
+        break;
+      case TrackVerdict::kDuplicate:
+        d.fault = TrackFault::kDuplicate;
+        d.fault_frame = d.first_error_frame;
+        break;
+      case TrackVerdict::kFalse:
+        d.switches = walk.switches;
+        d.stray_frames = walk.stray_frames;
+        if (stats[r].empty()) {
+          d.fault = TrackFault::kGhost;
+          d.fault_frame = d.first_error_frame;
+        } else if (walk.first_switch) {
+          d.fault = TrackFault::kSwitch;
+          d.fault_frame = walk.first_switch;
+          d.switch_from = truth.tracks()[walk.switch_from].id;
+          d.switch_to = truth.tracks()[walk.switch_to].id;
+        } else {
+          // On one object and within kappa of it wherever it is near one, so
+          // its other frames are near none.
+          d.fault = TrackFault::kStray;
+          d.fault_frame = walk.first_stray ? walk.first_stray : d.first_error_frame;
+        }
+        break;
+    }
   }
 }
 
@@ -454,6 +550,22 @@ std::string Fixed(double value, int digits) {
 
 }  // namespace
 
+const char* TrackFaultName(TrackFault fault) {
+  switch (fault) {
+    case TrackFault::kNone:
+      return "none";
+    case TrackFault::kDuplicate:
+      return "duplicate";
+    case TrackFault::kSwitch:
+      return "switch";
+    case TrackFault::kStray:
+      return "stray";
+    case TrackFault::kGhost:
+      return "ghost";
+  }
+  return "?";
+}
+
 const char* EvaluationSpaceName(EvaluationSpace space) {
   return space == EvaluationSpace::kWorld ? "world" : "image";
 }
@@ -592,6 +704,7 @@ EvaluationResult Evaluate(const TrackSet& truth, const TrackSet& tracks,
   }
 
   ScorePaperMetrics(truth, tracks, stats, distance, kappa, &result);
+  DescribeTracks(truth, tracks, tracks_at, pairs_at, stats, &result);
   ScoreClearMot(truth_at, tracks_at, pairs_at, num_truth, num_tracks, kappa, &result);
   ScoreIdentity(stats, num_truth, &result);
   return result;
@@ -646,6 +759,8 @@ nlohmann::json EvaluationToJson(const EvaluationResult& r) {
         {"first_error_frame",
          d.first_error_frame ? nlohmann::json(*d.first_error_frame) : nlohmann::json(nullptr)},
         {"mean_distance", d.mean_distance},
+        {"fault", TrackFaultName(d.fault)},
+        {"fault_frame", d.fault_frame ? nlohmann::json(*d.fault_frame) : nlohmann::json(nullptr)},
     });
   }
   return {

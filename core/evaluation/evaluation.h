@@ -46,6 +46,19 @@ enum class TrackVerdict {
 
 const char* TrackVerdictName(TrackVerdict verdict);
 
+// What goes wrong with a track that is not correct, in words a biologist
+// uses: where the verdict says "false", this says whether the track jumps
+// to another object, leaves its object for some frames, or never had one.
+enum class TrackFault {
+  kNone,       // complete or correct: on one object on every frame
+  kDuplicate,  // on one object, on frames another track already holds (duplicate_of)
+  kSwitch,     // on one object, then on another from fault_frame (switch_from -> switch_to)
+  kStray,      // on one object, but near no object on stray_frames frames from fault_frame
+  kGhost,      // near no object on any frame
+};
+
+const char* TrackFaultName(TrackFault fault);
+
 // Per reconstructed track, for the GUI: which truth it follows, where it fails.
 struct TrackDiagnosis {
   TrackId track_id = 0;                         // the reconstructed track
@@ -58,6 +71,19 @@ struct TrackDiagnosis {
   // truth_id absent, or (duplicates) already credited to another track.
   std::optional<FrameIndex> first_error_frame;
   double mean_distance = 0;  // over matched_frames, 0 when none
+  int64_t truth_length = 0;  // frames of truth_id, 0 without one
+
+  // The same verdict in words (TrackFault). An object is a ground-truth
+  // track; on a frame the track is "on" the object within kappa, the one it
+  // was on before while it stays within kappa (as CLEAR-MOT keeps a match),
+  // else the nearest.
+  TrackFault fault = TrackFault::kNone;
+  std::optional<FrameIndex> fault_frame;  // the first frame of the switch, stray or duplicate
+  std::optional<TrackId> switch_from;     // kSwitch: the object before fault_frame
+  std::optional<TrackId> switch_to;       // kSwitch: the object at fault_frame
+  int switches = 0;                       // changes of object over the whole track
+  int64_t stray_frames = 0;               // frames near no object
+  std::optional<TrackId> duplicate_of;    // kDuplicate: the track credited with that frame
 };
 
 // What happened to one ground-truth track, the worst first.

@@ -85,6 +85,97 @@ TEST(EvaluationTest, TruthDiagnosesSayWhyATruthIsNotComplete) {
   EXPECT_NE(table.find("all"), std::string::npos);
 }
 
+TEST(EvaluationTest, FaultsSayWhatGoesWrongInPlainWords) {
+  // Truths far apart in y (0, 100, ..., 400), frames 0-9 each:
+  //   11 follows 1 throughout; 12 covers frames 3-9 of 2; 13 copies frames
+  //   2-5 of 1 (a duplicate of 11); 14 follows 3 but is off it at frames 6
+  //   and 8; 15 is on 4 for frames 0-3, near nothing at 4, then on 5;
+  //   16 is nowhere near any truth.
+  const TrackSet truth = Set({Line(1, 0, 9, 0), Line(2, 0, 9, 100), Line(3, 0, 9, 200),
+                              Line(4, 0, 9, 300), Line(5, 0, 9, 400)});
+  Track stray = Line(14, 0, 9, 200);
+  stray.points[6].position.y() += 5.0;
+  stray.points[8].position.y() += 5.0;
+  Track switched = Line(15, 0, 3, 300);
+  switched.points.push_back(WorldPoint(4, 40, 350));
+  for (const TrackPoint& p : Line(0, 5, 9, 400).points) switched.points.push_back(p);
+  const TrackSet tracks = Set({Line(11, 0, 9, 0), Line(12, 3, 9, 100), Line(13, 2, 5, 0, 0.1),
+                               stray, switched, Line(16, 0, 6, 1000)});
+  const EvaluationResult r = Evaluate(truth, tracks, UnitKappa());
+
+  const TrackDiagnosis& complete = DiagnosisOf(r, 11);
+  EXPECT_EQ(complete.fault, TrackFault::kNone);
+  EXPECT_FALSE(complete.fault_frame.has_value());
+  EXPECT_EQ(complete.truth_length, 10);
+
+  const TrackDiagnosis& incomplete = DiagnosisOf(r, 12);
+  EXPECT_EQ(incomplete.verdict, TrackVerdict::kCorrect);
+  EXPECT_EQ(incomplete.fault, TrackFault::kNone);
+  EXPECT_EQ(incomplete.length, 7);  // "covers 7 of 10 frames"
+  EXPECT_EQ(incomplete.truth_length, 10);
+
+  const TrackDiagnosis& duplicate = DiagnosisOf(r, 13);
+  EXPECT_EQ(duplicate.fault, TrackFault::kDuplicate);
+  EXPECT_EQ(duplicate.duplicate_of, 11);
+  EXPECT_EQ(duplicate.fault_frame, 2);
+
+  // Not "false" like a ghost: on its object on 8 of 10 frames.
+  const TrackDiagnosis& strays = DiagnosisOf(r, 14);
+  EXPECT_EQ(strays.verdict, TrackVerdict::kFalse);
+  EXPECT_EQ(strays.fault, TrackFault::kStray);
+  EXPECT_EQ(strays.fault_frame, 6);
+  EXPECT_EQ(strays.stray_frames, 2);
+  EXPECT_EQ(strays.switches, 0);
+  EXPECT_EQ(strays.matched_frames, 8);
+
+  // The switch is where it is on the other object, after the frame near none.
+  const TrackDiagnosis& switches = DiagnosisOf(r, 15);
+  EXPECT_EQ(switches.fault, TrackFault::kSwitch);
+  EXPECT_EQ(switches.fault_frame, 5);
+  EXPECT_EQ(switches.switch_from, 4);
+  EXPECT_EQ(switches.switch_to, 5);
+  EXPECT_EQ(switches.switches, 1);
+  EXPECT_EQ(switches.stray_frames, 1);
+
+  const TrackDiagnosis& ghost = DiagnosisOf(r, 16);
+  EXPECT_EQ(ghost.fault, TrackFault::kGhost);
+  EXPECT_FALSE(ghost.truth_id.has_value());
+  EXPECT_EQ(ghost.truth_length, 0);
+  EXPECT_EQ(ghost.fault_frame, 0);
+
+  const nlohmann::json json = EvaluationToJson(r);
+  for (const nlohmann::json& d : json.at("diagnoses")) {
+    if (d.at("track_id") == 15) {
+      EXPECT_EQ(d.at("fault"), "switch");
+      EXPECT_EQ(d.at("fault_frame"), 5);
+    }
+    if (d.at("track_id") == 11) {
+      EXPECT_TRUE(d.at("fault_frame").is_null());
+    }
+  }
+}
+
+TEST(EvaluationTest, SwitchKeepsTheObjectWhileStillClose) {
+  // Truths 1 (y = 0) and 2 (y = 1.5) run side by side. The track is on 1 at
+  // frames 0-2, passes nearer to 2 at frames 3-4 while still within kappa of
+  // 1, and is near 2 only from frame 5 on: one switch, at frame 5 (not at 3,
+  // where the nearest object changed).
+  const TrackSet truth = Set({Line(1, 0, 9, 0), Line(2, 0, 9, 1.5)});
+  Track track = Line(9, 0, 9, 0);
+  for (int f : {3, 4}) track.points[f].position.y() = 0.8;
+  for (int f : {5, 6}) track.points[f].position.y() = 1.2;
+  for (int f = 7; f <= 9; ++f) track.points[f].position.y() = 1.5;
+  const EvaluationResult r = Evaluate(truth, Set({track}), UnitKappa());
+  const TrackDiagnosis& d = DiagnosisOf(r, 9);
+  EXPECT_EQ(d.verdict, TrackVerdict::kFalse);
+  EXPECT_EQ(d.fault, TrackFault::kSwitch);
+  EXPECT_EQ(d.fault_frame, 5);
+  EXPECT_EQ(d.switch_from, 1);
+  EXPECT_EQ(d.switch_to, 2);
+  EXPECT_EQ(d.switches, 1);
+  EXPECT_EQ(d.stray_frames, 0);
+}
+
 TEST(EvaluationTest, PerfectReconstructionScoresOne) {
   const TrackSet truth = Set({Line(1, 0, 9, 0), Line(2, 3, 7, 100)});
   const EvaluationResult r = Evaluate(truth, truth, UnitKappa());
