@@ -151,6 +151,34 @@ std::string XyzName(int column) {
 
 }  // namespace
 
+std::string DltdvPrefix(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t name_start = slash == std::string::npos ? 0 : slash + 1;
+  std::string prefix = path;
+  const auto strip = [&](std::string_view suffix) {
+    if (prefix.size() - name_start < suffix.size()) return false;
+    if (prefix.compare(prefix.size() - suffix.size(), suffix.size(), suffix) != 0) return false;
+    prefix.resize(prefix.size() - suffix.size());
+    return true;
+  };
+  strip(".csv");
+  for (const char* name : {"xypts", "xyzpts", "xyzres", "offsets", "track_ids"}) {
+    if (strip(name)) {
+      if (!strip("_")) strip("-");
+      break;
+    }
+  }
+  return prefix;
+}
+
+DltdvFiles DltdvFileNames(const std::string& prefix) {
+  // A bare folder ("out/") gets DLTdv8's own names without a separator.
+  const bool bare = prefix.empty() || prefix.back() == '/';
+  const std::string start = bare ? prefix : prefix + "_";
+  return {start + "xypts.csv", start + "xyzpts.csv", start + "xyzres.csv", start + "offsets.csv",
+          start + "track_ids.csv"};
+}
+
 Eigen::Vector2d ToDltPixel(const Eigen::Vector2d& pixel, int image_height) {
   return {pixel.x(), image_height - pixel.y()};
 }
@@ -187,6 +215,56 @@ void WriteDltdvXyzpts(const std::string& path, const TrackSet& tracks) {
     WriteRows(out, tracks, header, [&](CsvWriter& csv, const TrackPoint* point) {
       for (int i = 0; i < 3; ++i) WriteValue(csv, point != nullptr ? point->position[i] : kNaN);
     });
+  });
+}
+
+void WriteDltdvXyzres(const std::string& path, const TrackSet& tracks, const StereoRig* rig) {
+  CheckWritable(path, tracks);
+  std::vector<std::string> header;
+  for (size_t k = 0; k < tracks.size(); ++k)
+    header.push_back("pt" + std::to_string(k + 1) + "_dltres");
+  const bool metric = rig != nullptr && rig->HasMetric();
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    WriteRows(out, tracks, header, [&](CsvWriter& csv, const TrackPoint* point) {
+      double residual = kNaN;
+      if (metric && point != nullptr && point->HasPosition() && point->HasLeft() &&
+          point->HasRight() && rig->left.IsInFront(point->position) &&
+          rig->right.IsInFront(point->position)) {
+        const double left = (rig->left.Project(point->position) - point->left).squaredNorm();
+        const double right = (rig->right.Project(point->position) - point->right).squaredNorm();
+        residual = std::sqrt((left + right) / 2);
+      }
+      WriteValue(csv, residual);
+    });
+  });
+}
+
+void WriteDltdvOffsets(const std::string& path, const TrackSet& tracks) {
+  CheckWritable(path, tracks);
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    CsvWriter csv(out);
+    csv.Field(std::string_view("cam1_offset")).Field(std::string_view("cam2_offset"));
+    csv.EndRow();
+    for (FrameIndex frame = 0; frame <= tracks.MaxFrame(); ++frame) {
+      csv.Field(0).Field(0);
+      csv.EndRow();
+    }
+  });
+}
+
+void WriteDltdvTrackIds(const std::string& path, const TrackSet& tracks) {
+  CheckWritable(path, tracks);
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    CsvWriter csv(out);
+    csv.Field(std::string_view("point")).Field(std::string_view("track_id"));
+    csv.Field(std::string_view("label"));
+    csv.EndRow();
+    int k = 0;
+    for (const Track& track : tracks.tracks()) {
+      csv.Field("pt" + std::to_string(++k)).Field(static_cast<int64_t>(track.id));
+      csv.Field(track.label);
+      csv.EndRow();
+    }
   });
 }
 

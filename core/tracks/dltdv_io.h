@@ -27,6 +27,27 @@ namespace swarmtrack {
 // agree: x is unchanged and y grows upwards from the bottom edge,
 // y_dlt = image_height - y (y = our top-left, OpenCV-style pixel).
 
+// DLTdv8 saves and loads a set of files that share a prefix:
+// <prefix>xypts.csv, <prefix>xyzpts.csv, <prefix>xyzres.csv and
+// <prefix>offsets.csv. We write them as <prefix>_xypts.csv and so on, with
+// <prefix>_track_ids.csv beside them: which track pt1, pt2, ... are.
+struct DltdvFiles {
+  std::string xypts;      // image points, pt<k>_cam<c>_X/Y
+  std::string xyzpts;     // 3D points, pt<k>_X/Y/Z
+  std::string xyzres;     // reprojection residual per point, pt<k>_dltres
+  std::string offsets;    // frame offset per camera, cam<c>_offset (all 0: synchronized)
+  std::string track_ids;  // point,track_id,label: pt<k> to the SwarmTrack track
+};
+
+// The prefix of a DLTdv8 file set from a name the user typed: a trailing
+// ".csv", then a trailing DLTdv8 file name (xypts, xyzpts, xyzres, offsets,
+// track_ids) and the '_' or '-' before it are removed, so "run1",
+// "run1.csv" and "run1_xypts.csv" all give "run1". Only the file name is
+// looked at, never the folders.
+std::string DltdvPrefix(const std::string& path);
+// The names of the set with `prefix` (as DltdvPrefix returns it).
+DltdvFiles DltdvFileNames(const std::string& prefix);
+
 // Our pixel (top-left origin) to a DLT pixel and back, for a camera of the given height.
 Eigen::Vector2d ToDltPixel(const Eigen::Vector2d& pixel, int image_height);
 Eigen::Vector2d FromDltPixel(const Eigen::Vector2d& dlt_pixel, int image_height);
@@ -37,6 +58,18 @@ Eigen::Vector2d FromDltPixel(const Eigen::Vector2d& dlt_pixel, int image_height)
 void WriteDltdvXypts(const std::string& path, const TrackSet& tracks, const StereoRig& rig);
 // Writes the 3D positions (NaN where unknown). Atomic.
 void WriteDltdvXyzpts(const std::string& path, const TrackSet& tracks);
+// Writes each point's residual in pixels, the root mean square over the two
+// cameras of the distance between its image positions and the projections
+// of its 3D position (DLTdv's column for the DLT residual, pt<k>_dltres).
+// NaN where the point lacks a 3D or an image position, or `rig` is null or
+// weak. Atomic; the same rows as WriteDltdvXypts.
+void WriteDltdvXyzres(const std::string& path, const TrackSet& tracks, const StereoRig* rig);
+// Writes cam1_offset,cam2_offset with 0 on every row (the two cameras are
+// synchronized frame by frame), the same rows as WriteDltdvXypts. Atomic.
+void WriteDltdvOffsets(const std::string& path, const TrackSet& tracks);
+// Writes `point,track_id,label`, one row per track in column order: pt1 is
+// the first track of `tracks` (id order). Atomic.
+void WriteDltdvTrackIds(const std::string& path, const TrackSet& tracks);
 
 // Reads an xypts file. A point needs X and Y of a camera together. With a
 // metric rig, points seen by both cameras are triangulated (their 3D

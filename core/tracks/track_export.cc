@@ -29,29 +29,40 @@ const char* TracksFormatName(TracksFormat format) {
   return "?";
 }
 
-void ExportTracks(const std::string& path, TracksFormat format, const TrackSet& tracks,
-                  const TrackSelection& selection, const TracksMetadata& metadata) {
+std::vector<std::string> ExportTracks(const std::string& path, TracksFormat format,
+                                      const TrackSet& tracks, const TrackSelection& selection,
+                                      const TracksMetadata& metadata) {
   const TrackSet selected = SelectTracks(tracks, selection);
   switch (format) {
     case TracksFormat::kCsv:
       WriteTracksCsv(path, selected);
-      return;
-    case TracksFormat::kXypts:
+      return {path};
+    case TracksFormat::kXypts: {
+      const DltdvFiles files = DltdvFileNames(DltdvPrefix(path));
       if (!metadata.rig) {
         throw Error(ErrorCode::kInvalidArgument,
                     "the xypts export needs the rig (its image heights flip y to DLT's "
                     "bottom-left origin)",
-                    {path, 0, ""});
+                    {files.xypts, 0, ""});
       }
-      WriteDltdvXypts(path, selected, *metadata.rig);
-      return;
-    case TracksFormat::kXyzpts:
-      WriteDltdvXyzpts(path, selected);
-      return;
+      WriteDltdvXypts(files.xypts, selected, *metadata.rig);
+      WriteDltdvXyzpts(files.xyzpts, selected);
+      WriteDltdvXyzres(files.xyzres, selected, &*metadata.rig);
+      WriteDltdvOffsets(files.offsets, selected);
+      WriteDltdvTrackIds(files.track_ids, selected);
+      return {files.xypts, files.xyzpts, files.xyzres, files.offsets, files.track_ids};
+    }
+    case TracksFormat::kXyzpts: {
+      const DltdvFiles files = DltdvFileNames(DltdvPrefix(path));
+      WriteDltdvXyzpts(files.xyzpts, selected);
+      WriteDltdvTrackIds(files.track_ids, selected);
+      return {files.xyzpts, files.track_ids};
+    }
     case TracksFormat::kJson:
       WriteTracksJson(path, selected, metadata);
-      return;
+      return {path};
   }
+  return {};
 }
 
 TrackSet ImportTracks(const std::string& path, TracksFormat format, const StereoRig* rig) {

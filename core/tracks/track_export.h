@@ -6,6 +6,7 @@
 #include "core/tracks/tracks_json.h"
 
 #include <string>
+#include <vector>
 
 namespace swarmtrack {
 
@@ -21,10 +22,17 @@ enum class TracksFormat {
 TracksFormat ParseTracksFormat(const std::string& name);
 const char* TracksFormatName(TracksFormat format);
 
-// Writes the selected tracks. metadata.rig is required for kXypts (throws
-// Error(kInvalidArgument) without it) and written into kJson.
-void ExportTracks(const std::string& path, TracksFormat format, const TrackSet& tracks,
-                  const TrackSelection& selection, const TracksMetadata& metadata);
+// Writes the selected tracks and returns the files written. metadata.rig is
+// required for kXypts (throws Error(kInvalidArgument) without it) and written
+// into kJson. For the DLTdv8 formats `path` names the set (DltdvPrefix,
+// dltdv_io.h: "run1", "run1.csv" and "run1_xypts.csv" all mean "run1"):
+// kXypts writes what DLTdv8 loads together, <prefix>_xypts.csv,
+// _xyzpts.csv, _xyzres.csv and _offsets.csv; kXyzpts writes
+// <prefix>_xyzpts.csv; both add <prefix>_track_ids.csv, the track of each
+// pt<k> column.
+std::vector<std::string> ExportTracks(const std::string& path, TracksFormat format,
+                                      const TrackSet& tracks, const TrackSelection& selection,
+                                      const TracksMetadata& metadata);
 
 // Reads tracks; the rig (may be null) triangulates xypts and projects
 // xyzpts, and is required for xypts. Throws the reader's located errors; a

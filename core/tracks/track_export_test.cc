@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -169,6 +170,81 @@ TEST_F(TrackExportTest, XyptsFollowsTheDltdvLayoutAndRoundTrips) {
     }
   }
   EXPECT_THROW(ExportTracks(path, TracksFormat::kXypts, tracks_, {}, TracksMetadata{}), Error);
+}
+
+TEST_F(TrackExportTest, DltdvPrefixDropsWhatTheUserTypedOfDltdvsNames) {
+  for (const char* typed :
+       {"out/run1", "out/run1.csv", "out/run1_xypts.csv", "out/run1_xyzpts.csv",
+        "out/run1-xypts.csv", "out/run1xypts.csv", "out/run1_track_ids.csv", "out/run1_offsets"}) {
+    EXPECT_EQ(DltdvPrefix(typed), "out/run1") << typed;
+  }
+  EXPECT_EQ(DltdvPrefix("xypts.d/run1.csv"), "xypts.d/run1") << "folders are left alone";
+  EXPECT_EQ(DltdvPrefix("run.final"), "run.final");
+  const DltdvFiles files = DltdvFileNames("out/run1");
+  EXPECT_EQ(files.xypts, "out/run1_xypts.csv");
+  EXPECT_EQ(files.xyzpts, "out/run1_xyzpts.csv");
+  EXPECT_EQ(files.xyzres, "out/run1_xyzres.csv");
+  EXPECT_EQ(files.offsets, "out/run1_offsets.csv");
+  EXPECT_EQ(files.track_ids, "out/run1_track_ids.csv");
+  EXPECT_EQ(DltdvFileNames(DltdvPrefix("out/xypts.csv")).xypts, "out/xypts.csv");
+}
+
+TEST_F(TrackExportTest, XyptsExportWritesDltdvsFileSetAndTheTrackIds) {
+  const std::string typed = TempPath("set1.csv");
+  const std::string prefix = TempPath("set1");
+  for (const char* name :
+       {"_xypts.csv", "_xyzpts.csv", "_xyzres.csv", "_offsets.csv", "_track_ids.csv"}) {
+    fs::remove(prefix + name);
+  }
+  const std::vector<std::string> written =
+      ExportTracks(typed, TracksFormat::kXypts, tracks_, {}, metadata_);
+  EXPECT_EQ(written, (std::vector<std::string>{prefix + "_xypts.csv", prefix + "_xyzpts.csv",
+                                               prefix + "_xyzres.csv", prefix + "_offsets.csv",
+                                               prefix + "_track_ids.csv"}));
+  EXPECT_FALSE(fs::exists(typed)) << "the name as typed is not written";
+  // pt1 is track 3 (label with a comma, quoted), pt2 track 8.
+  EXPECT_EQ(ReadText(prefix + "_track_ids.csv"),
+            "point,track_id,label\npt1,3,\"fly, big\"\npt2,8,\n");
+  // The same rows as xypts: frames 0..6.
+  const std::string offsets = ReadText(prefix + "_offsets.csv");
+  EXPECT_EQ(offsets.substr(0, offsets.find('\n')), "cam1_offset,cam2_offset");
+  EXPECT_EQ(std::count(offsets.begin(), offsets.end(), '\n'), 8);
+  EXPECT_NE(offsets.find("\n0,0\n"), std::string::npos);
+  // Residuals: exact projections give 0; NaN where the track is absent.
+  std::istringstream res(ReadText(prefix + "_xyzres.csv"));
+  std::string header, row0, row1;
+  std::getline(res, header);
+  std::getline(res, row0);
+  std::getline(res, row1);
+  EXPECT_EQ(header, "pt1_dltres,pt2_dltres");
+  EXPECT_EQ(row0.substr(0, 4), "NaN,") << row0;
+  const double residual = std::stod(row1.substr(0, row1.find(',')));
+  EXPECT_LT(residual, 1e-6);
+  // The xyzpts file of the set reads back as the xyzpts export does.
+  EXPECT_EQ(ImportTracks(prefix + "_xyzpts.csv", TracksFormat::kXyzpts, &rig_), AsDltdv(tracks_));
+  // A moved image point has its distance as residual.
+  TrackSet moved = tracks_;
+  Track track = *moved.Find(8);
+  track.points[0].left += Eigen::Vector2d(3, 4);  // 5 px in the left view, 0 in the right
+  moved.Remove(8);
+  moved.Add(track);
+  WriteDltdvXyzres(prefix + "_xyzres.csv", moved, &rig_);
+  std::istringstream moved_res(ReadText(prefix + "_xyzres.csv"));
+  std::getline(moved_res, header);
+  std::getline(moved_res, row0);
+  EXPECT_NEAR(std::stod(row0.substr(row0.find(',') + 1)), std::sqrt(25.0 / 2), 1e-9);
+  WriteDltdvXyzres(prefix + "_xyzres.csv", moved, nullptr);
+  EXPECT_EQ(ReadText(prefix + "_xyzres.csv").find("0."), std::string::npos) << "no rig: NaN";
+}
+
+TEST_F(TrackExportTest, XyzptsExportWritesTheTrackIdsBeside) {
+  const std::string prefix = TempPath("set2");
+  const std::vector<std::string> written =
+      ExportTracks(prefix + "_xyzpts.csv", TracksFormat::kXyzpts, tracks_,
+                   TrackSelection::Parse("ids:8"), metadata_);
+  EXPECT_EQ(written, (std::vector<std::string>{prefix + "_xyzpts.csv", prefix + "_track_ids.csv"}));
+  EXPECT_EQ(ReadText(prefix + "_track_ids.csv"), "point,track_id,label\npt1,8,\n");
+  EXPECT_FALSE(fs::exists(prefix + "_xyzpts_xyzpts.csv"));
 }
 
 TEST_F(TrackExportTest, DltPixelConventionMatchesTheCalibrationDoc) {
