@@ -16,6 +16,7 @@ const std::vector<Command>& Commands() {
       {"project", "create a project from the command line, or show one's files and options", &RunProjectCommand},
       {"detect", "detect blobs in stereo videos or image folders", &RunDetectCommand},
       {"reconstruct", "reconstruct 3D trajectories from stereo detections (joint matching and tracking)", &RunReconstructCommand},
+      {"review", "list the places most likely to hold a tracking error; with --truth, score them", &RunReviewCommand},
       {"export", "export tracks as tracks CSV, DLTdv8 xypts/xyzpts or JSON", &RunExportCommand},
       {"bench", "run the paper's experiments on simulated swarms: CSV tables and plots", &RunBenchCommand},
       {"demo", "run detection, reconstruction and evaluation on the built-in demo swarm", &RunDemoCommand},

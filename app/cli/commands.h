@@ -33,5 +33,6 @@ int RunDemoCommand(int argc, char** argv);
 int RunCalibrateCommand(int argc, char** argv);
 int RunCheckScaleCommand(int argc, char** argv);
 int RunProjectCommand(int argc, char** argv);
+int RunReviewCommand(int argc, char** argv);
 
 }  // namespace swarmtrack::cli
