@@ -1,5 +1,7 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "core/base/error.h"
+#include "core/calibration/rig_io.h"
 #include "core/simulation/board_images.h"
 #include "core/simulation/simulation_folder.h"
 #include "core/simulation/simulator.h"
@@ -25,6 +27,33 @@ int RunSimulateCommand(int argc, char** argv) {
   args.Add("--miss", &options.miss_fraction, "P", "fraction of detections dropped");
   args.Add("--clutter", &options.clutter_per_frame, "C",
            "mean number of false detections per frame and camera");
+  args.Add("--blob-diameter", &options.blob_diameter_px, "PX",
+           "objects whose projections lie closer than this merge into one blob");
+  args.Add("--hide-rate", &options.hide_rate, "R",
+           "per camera and frame, probability that a visible object starts a hidden spell "
+           "(behind another, or too faint)");
+  args.Add("--hide-min-frames", &options.hide_min_frames, "F", "shortest hidden spell, frames");
+  args.Add("--hide-max-frames", &options.hide_max_frames, "F", "longest hidden spell, frames");
+  args.Add("--border-miss", &options.border_miss_px, "PX",
+           "objects within this many pixels of an image edge are not detected");
+  args.Add("--saccade-rate", &options.saccade_rate, "R",
+           "per frame, probability that an object starts a saccade (a sharp turn)");
+  args.Add("--saccade-min-deg", &options.saccade_min_deg, "DEG", "smallest saccade turn");
+  args.Add("--saccade-max-deg", &options.saccade_max_deg, "DEG", "largest saccade turn");
+  args.Add("--saccade-min-frames", &options.saccade_min_frames, "F",
+           "fewest frames a saccade turn is spread over");
+  args.Add("--saccade-max-frames", &options.saccade_max_frames, "F",
+           "most frames a saccade turn is spread over");
+  args.Add("--saccade-min-speed", &options.saccade_min_speed_ratio, "RATIO",
+           "after a saccade the cruise speed is the object's own times at least this");
+  args.Add("--saccade-max-speed", &options.saccade_max_speed_ratio, "RATIO",
+           "... and at most this");
+  args.Add("--speed-spread", &options.speed_spread, "S",
+           "each object cruises at v times a factor drawn from [1 - S, 1 + S]");
+  std::string rig_path;
+  args.Add("--rig", &rig_path, "FILE",
+           "simulate on this metric rig (any file swarmtrack reads) instead of the protocol's; "
+           "the objects fly in the unit cube, so place the cameras around it");
   args.AddFlag("--render", &options.render, "also write left/ and right/ PNG frames");
   int board_views = 0;
   args.Add("--board-views", &board_views, "N",
@@ -45,7 +74,13 @@ int RunSimulateCommand(int argc, char** argv) {
     return kExitUsage;
   }
 
-  const SimulationResult result = Simulate(options);
+  SimulationResult result;
+  try {
+    result = rig_path.empty() ? Simulate(options) : Simulate(options, ReadRig(rig_path));
+  } catch (const Error& error) {
+    std::cerr << "swarmtrack simulate: " << error.what() << "\n";
+    return error.code() == ErrorCode::kInvalidArgument ? kExitUsage : kExitFailure;
+  }
   bool rendering = false;
   const RunStatus status =
       WriteSimulationFolder(out_dir, result, options, [&](const Progress& progress) {

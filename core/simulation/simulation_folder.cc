@@ -25,6 +25,7 @@ nlohmann::json CountsJson(const CameraSimulationCounts& counts) {
           {"merged_detections", counts.merged_detections},
           {"objects_in_merges", counts.objects_in_merges},
           {"missed", counts.missed},
+          {"hidden", counts.hidden},
           {"clutter", counts.clutter}};
 }
 
@@ -60,6 +61,18 @@ nlohmann::json ScenarioJson(const SimulationResult& result, const SimulationOpti
       {"blob_diameter_px", options.blob_diameter_px},
       {"miss_fraction", options.miss_fraction},
       {"clutter_per_frame", options.clutter_per_frame},
+      {"hide_rate", options.hide_rate},
+      {"hide_min_frames", options.hide_min_frames},
+      {"hide_max_frames", options.hide_max_frames},
+      {"border_miss_px", options.border_miss_px},
+      {"saccade_rate", options.saccade_rate},
+      {"saccade_min_deg", options.saccade_min_deg},
+      {"saccade_max_deg", options.saccade_max_deg},
+      {"saccade_min_frames", options.saccade_min_frames},
+      {"saccade_max_frames", options.saccade_max_frames},
+      {"saccade_min_speed_ratio", options.saccade_min_speed_ratio},
+      {"saccade_max_speed_ratio", options.saccade_max_speed_ratio},
+      {"speed_spread", options.speed_spread},
       {"render", options.render},
       {"render_options",
        {{"background_level", render.background_level},
@@ -71,7 +84,9 @@ nlohmann::json ScenarioJson(const SimulationResult& result, const SimulationOpti
       {"engine", "std::mt19937_64"},
       {"uniform", "53-bit (x >> 11) * 2^-53"},
       {"normal", "Marsaglia polar"},
-      {"streams", "SplitMix64(seed, stream, index): motion, noise, miss, clutter, render per view"},
+      {"streams",
+       "SplitMix64(seed, stream, index): motion, manoeuvres, speeds; noise, miss, clutter, "
+       "hide, render per view"},
   };
   json["merging"] =
       "single-linkage clusters of noise-free projected centres closer than blob_diameter_px; "
@@ -116,8 +131,7 @@ RunStatus WriteSimulationFolder(const std::string& dir, const SimulationResult& 
   WriteTracksCsv((root / L::kTruth).string(), result.truth);
   Report(progress, "write", 4, file_count, L::kScenario);
   const std::string scenario = ScenarioJson(result, options).dump(2) + "\n";
-  WriteFileAtomically((root / L::kScenario).string(),
-                      [&](std::ostream& out) { out << scenario; });
+  WriteFileAtomically((root / L::kScenario).string(), [&](std::ostream& out) { out << scenario; });
   Report(progress, "write", file_count, file_count, "");
   if (!options.render) return RunStatus::kSuccess;
 
@@ -144,7 +158,8 @@ RunStatus WriteSimulationFolder(const std::string& dir, const SimulationResult& 
       const int frame = begin + job / 2;
       const View view = job % 2 == 0 ? View::kLeft : View::kRight;
       const cv::Mat image = RenderSimulationFrame(result, options, frame, view);
-      const std::string path = FramePath(root, view == View::kLeft ? L::kLeftFrames : L::kRightFrames, frame);
+      const std::string path =
+          FramePath(root, view == View::kLeft ? L::kLeftFrames : L::kRightFrames, frame);
       bool written = false;
       try {
         written = cv::imwrite(path, image);

@@ -4,6 +4,8 @@
 #include "core/geometry/protocol_rig.h"
 #include "core/simulation/random.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -18,6 +20,9 @@ enum Stream : uint64_t {
   kNoiseStream = 10,    // + view
   kMissStream = 20,     // + view
   kClutterStream = 30,  // + view
+  kHideStream = 40,     // + view
+  kManoeuvreStream = 50,
+  kSpeedStream = 60,
 };
 
 void Require(bool ok, const std::string& problem, std::vector<std::string>* problems) {
@@ -29,6 +34,11 @@ std::string Text(double value) {
   while (text.size() > 1 && text.back() == '0') text.pop_back();
   if (!text.empty() && text.back() == '.') text.pop_back();
   return text;
+}
+
+// A whole number drawn uniformly from [low, high].
+int UniformInt(Random& random, int low, int high) {
+  return low + static_cast<int>(random.UniformIndex(static_cast<uint64_t>(high - low) + 1));
 }
 
 // Union-find over the visible objects of one image.
@@ -61,7 +71,8 @@ class DetectionMaker {
         camera_(camera),
         noise_(StreamSeed(static_cast<uint64_t>(options.seed), kNoiseStream + view)),
         miss_(StreamSeed(static_cast<uint64_t>(options.seed), kMissStream + view)),
-        clutter_(StreamSeed(static_cast<uint64_t>(options.seed), kClutterStream + view)) {}
+        clutter_(StreamSeed(static_cast<uint64_t>(options.seed), kClutterStream + view)),
+        hide_(StreamSeed(static_cast<uint64_t>(options.seed), kHideStream + view)) {}
 
   // projections[i] is object i's noise-free projection; visible[i] says
   // whether it is in the image.
@@ -70,11 +81,18 @@ class DetectionMaker {
                               CameraSimulationCounts* counts) {
     const size_t n = projections.size();
     detection_of->assign(n, -1);
-    std::vector<size_t> members;  // visible objects, ascending
+    std::vector<size_t> members;  // visible objects that can be detected, ascending
+    if (hidden_until_.size() < n) hidden_until_.resize(n, 0);
     for (size_t i = 0; i < n; ++i) {
-      if (visible[i]) members.push_back(i);
+      if (!visible[i]) continue;
+      ++counts->visible;
+      if (Undetectable(i, projections[i])) {
+        ++counts->hidden;
+        continue;
+      }
+      members.push_back(i);
     }
-    counts->visible += static_cast<int64_t>(members.size());
+    ++frame_;
 
     // Single-linkage clusters of noise-free centres closer than one blob
     // diameter: overlapping blobs form one connected dark region. Sweep in x.
@@ -161,11 +179,31 @@ class DetectionMaker {
   }
 
  private:
+  // A visible object that this camera does not detect now: on the image's
+  // edge, or in a hidden spell (which it may start now).
+  bool Undetectable(size_t object, const Eigen::Vector2d& projection) {
+    const double margin = options_.border_miss_px;
+    if (margin > 0 &&
+        (projection.x() < margin - 0.5 || projection.x() > camera_.width - 0.5 - margin ||
+         projection.y() < margin - 0.5 || projection.y() > camera_.height - 0.5 - margin)) {
+      return true;
+    }
+    if (options_.hide_rate <= 0) return false;
+    if (frame_ < hidden_until_[object]) return true;
+    if (hide_.Uniform() >= options_.hide_rate) return false;
+    hidden_until_[object] =
+        frame_ + UniformInt(hide_, options_.hide_min_frames, options_.hide_max_frames);
+    return true;
+  }
+
   const SimulationOptions& options_;
   const Camera& camera_;
   Random noise_;
   Random miss_;
   Random clutter_;
+  Random hide_;
+  int64_t frame_ = 0;                  // frames made so far
+  std::vector<int64_t> hidden_until_;  // per object: first frame after its hidden spell
 };
 
 Eigen::Vector3d RandomUnitVector(Random& random) {
@@ -176,16 +214,59 @@ Eigen::Vector3d RandomUnitVector(Random& random) {
   }
 }
 
-// Advances one object by one frame (benchmark-protocol.md, "Motion").
-void Step(const SimulationOptions& options, Random& random, ObjectState* state) {
+// An object's manoeuvres: its own cruise speed, and a saccade in progress,
+// which turns the direction by `step_radians` about `axis` for `frames_left`
+// more frames.
+struct Turn {
+  double base_speed = 0;  // v, or the object's share of a speed spread
+  int frames_left = 0;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double step_radians = 0;
+};
+
+// Starts a saccade with probability saccade_rate (never during one).
+void MaybeStartTurn(const SimulationOptions& options, Random& random, ObjectState* state,
+                    Turn* turn) {
+  if (options.saccade_rate <= 0 || turn->frames_left > 0) return;
+  if (random.Uniform() >= options.saccade_rate) return;
+  constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180;
+  const double angle =
+      random.Uniform(options.saccade_min_deg, options.saccade_max_deg) * kRadiansPerDegree;
+  turn->frames_left = UniformInt(random, options.saccade_min_frames, options.saccade_max_frames);
+  turn->step_radians = angle / turn->frames_left;
+  Eigen::Vector3d axis;
+  do {
+    axis = RandomUnitVector(random).cross(state->direction);
+  } while (axis.norm() < 1e-6);
+  turn->axis = axis.normalized();
+  state->cruise_speed = turn->base_speed * random.Uniform(options.saccade_min_speed_ratio,
+                                                          options.saccade_max_speed_ratio);
+}
+
+// Advances one object by one frame (benchmark-protocol.md, "Motion"), with
+// the turn of a saccade in progress on top.
+void Step(const SimulationOptions& options, Random& random, ObjectState* state, Turn* turn) {
   const double theta = options.smoothness;
   const Eigen::Vector3d dn(random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1));
   const Eigen::Vector3d blended = theta * state->direction + (1 - theta) * dn;
   const double norm = blended.norm();
   // A zero blend (theta = 0 and dn = 0) has no direction: keep the old one.
   if (norm > 0) state->direction = blended / norm;
-  const double v = options.speed;
-  state->speed = std::clamp(state->speed + random.Normal(0, 0.05 * v), 0.5 * v, 1.5 * v);
+  const double v = state->cruise_speed;
+  double speed = state->speed;
+  state->turning = turn->frames_left > 0;
+  if (state->turning) {
+    // Rodrigues' rotation about the turn's axis, kept perpendicular to the direction.
+    const Eigen::Vector3d& n = state->direction;
+    Eigen::Vector3d axis = turn->axis - turn->axis.dot(n) * n;
+    if (axis.norm() > 1e-6) turn->axis = axis.normalized();
+    const double c = std::cos(turn->step_radians);
+    const double s = std::sin(turn->step_radians);
+    state->direction = (c * n + s * turn->axis.cross(n)).normalized();
+    speed += (v - speed) / turn->frames_left;  // reach the new cruise speed by the turn's end
+    --turn->frames_left;
+  }
+  state->speed = std::clamp(speed + random.Normal(0, 0.05 * v), 0.5 * v, 1.5 * v);
   state->position += state->speed * state->direction;
   state->bounced = false;
   for (int axis = 0; axis < 3; ++axis) {
@@ -200,17 +281,28 @@ void Step(const SimulationOptions& options, Random& random, ObjectState* state) 
 
 std::vector<std::vector<ObjectState>> SimulateMotion(const SimulationOptions& options) {
   Random random(StreamSeed(static_cast<uint64_t>(options.seed), kMotionStream));
+  Random manoeuvres(StreamSeed(static_cast<uint64_t>(options.seed), kManoeuvreStream));
+  Random speeds(StreamSeed(static_cast<uint64_t>(options.seed), kSpeedStream));
   std::vector<std::vector<ObjectState>> states(options.frames);
   std::vector<ObjectState>& first = states[0];
   first.resize(options.num_objects);
   for (ObjectState& state : first) {
     state.position = Eigen::Vector3d(random.Uniform(), random.Uniform(), random.Uniform());
     state.direction = RandomUnitVector(random);
-    state.speed = options.speed;
+    state.cruise_speed = options.speed;
+    if (options.speed_spread > 0) {
+      state.cruise_speed *= speeds.Uniform(1 - options.speed_spread, 1 + options.speed_spread);
+    }
+    state.speed = state.cruise_speed;
   }
+  std::vector<Turn> turns(options.num_objects);
+  for (int i = 0; i < options.num_objects; ++i) turns[i].base_speed = first[i].cruise_speed;
   for (int frame = 1; frame < options.frames; ++frame) {
     states[frame] = states[frame - 1];
-    for (ObjectState& state : states[frame]) Step(options, random, &state);
+    for (int i = 0; i < options.num_objects; ++i) {
+      MaybeStartTurn(options, manoeuvres, &states[frame][i], &turns[i]);
+      Step(options, random, &states[frame][i], &turns[i]);
+    }
   }
   return states;
 }
@@ -256,6 +348,32 @@ std::vector<std::string> SimulationOptions::Validate() const {
       clutter_per_frame >= 0 && clutter_per_frame <= 10000,
       "clutter must be in [0, 10000] false detections per frame, got " + Text(clutter_per_frame),
       &problems);
+  Require(hide_rate >= 0 && hide_rate <= 1,
+          "hide rate must be in [0, 1] per frame, got " + Text(hide_rate), &problems);
+  Require(hide_min_frames >= 1 && hide_min_frames <= hide_max_frames && hide_max_frames <= 100000,
+          "hidden spells must last 1 <= min <= max <= 100000 frames, got " +
+              std::to_string(hide_min_frames) + " to " + std::to_string(hide_max_frames),
+          &problems);
+  Require(border_miss_px >= 0 && border_miss_px <= 1000,
+          "border miss must be in [0, 1000] pixels, got " + Text(border_miss_px), &problems);
+  Require(saccade_rate >= 0 && saccade_rate <= 1,
+          "saccade rate must be in [0, 1] per frame, got " + Text(saccade_rate), &problems);
+  Require(saccade_min_deg >= 0 && saccade_min_deg <= saccade_max_deg && saccade_max_deg <= 180,
+          "saccade angles must be 0 <= min <= max <= 180 degrees, got " + Text(saccade_min_deg) +
+              " to " + Text(saccade_max_deg),
+          &problems);
+  Require(saccade_min_frames >= 1 && saccade_min_frames <= saccade_max_frames &&
+              saccade_max_frames <= 1000,
+          "saccades must last 1 <= min <= max <= 1000 frames, got " +
+              std::to_string(saccade_min_frames) + " to " + std::to_string(saccade_max_frames),
+          &problems);
+  Require(saccade_min_speed_ratio > 0 && saccade_min_speed_ratio <= saccade_max_speed_ratio &&
+              saccade_max_speed_ratio <= 10,
+          "saccade speed ratios must be 0 < min <= max <= 10, got " +
+              Text(saccade_min_speed_ratio) + " to " + Text(saccade_max_speed_ratio),
+          &problems);
+  Require(speed_spread >= 0 && speed_spread < 1,
+          "speed spread must be in [0, 1), got " + Text(speed_spread), &problems);
   for (std::string& problem : render_options.Validate()) problems.push_back(std::move(problem));
   return problems;
 }

@@ -35,8 +35,39 @@ struct SimulationOptions {
   double blob_diameter_px = 5.0;  // projected centres closer than this merge
   double miss_fraction = 0;       // probability that a detection is dropped
   double clutter_per_frame = 0;   // mean number of false detections per frame and camera
-  bool render = false;            // also draw the PNG frames
-  RenderOptions render_options;   // how frames are drawn when render is set
+
+  // Correlated misses (an object hidden behind another, or too faint, for a
+  // while): per camera, a visible object starts a hidden spell with this
+  // probability per frame; a spell lasts a number of frames drawn uniformly
+  // from [hide_min_frames, hide_max_frames]. 0 = never.
+  double hide_rate = 0;
+  int hide_min_frames = 2;
+  int hide_max_frames = 8;
+  // Objects whose projected centre lies within this many pixels of the image
+  // edge are not detected (a disc cut by the edge is too small). 0 = none.
+  double border_miss_px = 0;
+
+  // Manoeuvres (fly-like saccades): per frame, an object not already turning
+  // starts a turn with this probability. The turn rotates its direction by an
+  // angle drawn from [saccade_min_deg, saccade_max_deg] about a random axis
+  // perpendicular to it, in equal steps over a number of frames drawn from
+  // [saccade_min_frames, saccade_max_frames]; at its start the object's
+  // cruise speed becomes v times a factor drawn from
+  // [saccade_min_speed_ratio, saccade_max_speed_ratio]. 0 = never.
+  double saccade_rate = 0;
+  double saccade_min_deg = 60;
+  double saccade_max_deg = 120;
+  int saccade_min_frames = 5;
+  int saccade_max_frames = 5;
+  double saccade_min_speed_ratio = 1;
+  double saccade_max_speed_ratio = 1;
+  // Heterogeneous speeds: each object's cruise speed is v times a factor
+  // drawn uniformly from [1 - speed_spread, 1 + speed_spread]; its speed
+  // wanders around that cruise speed as the protocol's does around v.
+  double speed_spread = 0;
+
+  bool render = false;           // also draw the PNG frames
+  RenderOptions render_options;  // how frames are drawn when render is set
 
   std::vector<std::string> Validate() const;
 };
@@ -46,7 +77,9 @@ struct ObjectState {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();    // world, inside [0,1]^3
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit n_t, after any bounce
   double speed = 0;                                      // v_t, metres per frame
-  bool bounced = false;  // a wall reflected the step that led to this frame
+  double cruise_speed = 0;  // the speed v_t wanders around (v, unless spread or a saccade set it)
+  bool bounced = false;     // a wall reflected the step that led to this frame
+  bool turning = false;     // a saccade turned the direction in the step that led to this frame
 };
 
 // What happened in one camera over the whole sequence.
@@ -56,6 +89,7 @@ struct CameraSimulationCounts {
   int64_t merged_detections = 0;  // blobs of two or more objects (before misses)
   int64_t objects_in_merges = 0;  // visible objects in those blobs
   int64_t missed = 0;             // blobs dropped by miss_fraction
+  int64_t hidden = 0;             // (object, frame) pairs not detected: hidden spell or border
   int64_t clutter = 0;            // false detections added
 };
 

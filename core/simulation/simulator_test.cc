@@ -371,5 +371,145 @@ TEST(Simulator, SameSeedSameScenarioDifferentSeedDifferent) {
   EXPECT_NE(Simulate(other).truth, a.truth);
 }
 
+TEST(SimulationOptions, ScenarioFamilyKnobsAreChecked) {
+  SimulationOptions bad;
+  bad.hide_rate = 1.5;
+  bad.hide_min_frames = 5;
+  bad.hide_max_frames = 2;
+  bad.border_miss_px = -1;
+  bad.saccade_rate = -0.1;
+  bad.saccade_min_deg = 120;
+  bad.saccade_max_deg = 60;
+  bad.saccade_min_frames = 0;
+  bad.saccade_min_speed_ratio = 0;
+  bad.speed_spread = 1;
+  const std::vector<std::string> problems = bad.Validate();
+  ASSERT_EQ(problems.size(), 8u);
+  EXPECT_NE(problems[0].find("hide rate"), std::string::npos);
+  EXPECT_NE(problems[1].find("hidden spells"), std::string::npos);
+  EXPECT_NE(problems[2].find("border"), std::string::npos);
+  EXPECT_NE(problems[3].find("saccade rate"), std::string::npos);
+  EXPECT_NE(problems[4].find("120 to 60"), std::string::npos);
+  EXPECT_NE(problems[5].find("saccades must last"), std::string::npos);
+  EXPECT_NE(problems[6].find("speed ratios"), std::string::npos);
+  EXPECT_NE(problems[7].find("speed spread"), std::string::npos);
+}
+
+TEST(Simulator, NeutralFamilyKnobsKeepTheProtocolScenario) {
+  SimulationOptions options = Options(60, 0.02, 0.7, 30, 3);
+  const SimulationResult protocol = Simulate(options);
+  // Knobs whose rate is zero draw nothing, whatever their other settings.
+  options.saccade_min_deg = 10;
+  options.saccade_max_frames = 9;
+  options.hide_max_frames = 20;
+  const SimulationResult same = Simulate(options);
+  EXPECT_EQ(protocol.truth, same.truth);
+  EXPECT_EQ(protocol.left.frames.size(), same.left.frames.size());
+  for (size_t t = 0; t < protocol.left.frames.size(); ++t) {
+    ASSERT_EQ(protocol.left.frames[t].size(), same.left.frames[t].size());
+    for (size_t k = 0; k < protocol.left.frames[t].size(); ++k) {
+      EXPECT_EQ(protocol.left.frames[t][k].x, same.left.frames[t][k].x);
+    }
+  }
+}
+
+double AngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
+}
+
+TEST(Simulator, SaccadesTurnByTheirAngleOverTheirFramesAndChangeSpeed) {
+  SimulationOptions options = Options(80, 0.01, 1.0, 200, 4);  // straight lines between turns
+  options.saccade_rate = 0.03;
+  options.saccade_min_deg = options.saccade_max_deg = 90;
+  options.saccade_min_frames = options.saccade_max_frames = 3;
+  options.saccade_min_speed_ratio = options.saccade_max_speed_ratio = 2;
+  const SimulationResult result = Simulate(options);
+  int turns = 0;
+  for (int i = 0; i < options.num_objects; ++i) {
+    for (int t = 1; t + 3 < options.frames; ++t) {
+      const ObjectState& before = result.states[t - 1][i];
+      if (!result.states[t][i].turning || before.turning) continue;
+      bool bounced = false;
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_TRUE(result.states[t + k][i].turning);
+        bounced = bounced || result.states[t + k][i].bounced;
+      }
+      if (bounced) continue;  // a wall reflected part of the direction
+      ++turns;
+      EXPECT_NEAR(AngleDegrees(before.direction, result.states[t + 2][i].direction), 90, 1e-6);
+      EXPECT_NEAR(AngleDegrees(before.direction, result.states[t][i].direction), 30, 1e-6);
+      // The new cruise speed is reached by the turn's end, and the speed
+      // wanders around it afterwards.
+      EXPECT_NEAR(result.states[t][i].cruise_speed, 2 * options.speed, 1e-12);
+      EXPECT_NEAR(result.states[t + 2][i].speed, 2 * options.speed, 0.35 * options.speed);
+    }
+  }
+  EXPECT_GT(turns, 100);  // about 80 objects x 200 frames x 0.03 / (1 + 3 x 0.03)
+}
+
+TEST(Simulator, SpeedSpreadGivesEachObjectItsOwnCruiseSpeed) {
+  SimulationOptions options = Options(200, 0.02, 0.7, 2, 6);
+  options.speed_spread = 0.5;
+  const SimulationResult result = Simulate(options);
+  double lowest = 1, highest = 0;
+  for (const ObjectState& state : result.states[0]) {
+    EXPECT_GE(state.cruise_speed, 0.5 * options.speed);
+    EXPECT_LT(state.cruise_speed, 1.5 * options.speed);
+    EXPECT_EQ(state.speed, state.cruise_speed);
+    lowest = std::min(lowest, state.cruise_speed);
+    highest = std::max(highest, state.cruise_speed);
+  }
+  EXPECT_LT(lowest, 0.6 * options.speed);
+  EXPECT_GT(highest, 1.4 * options.speed);
+}
+
+TEST(Simulator, HiddenSpellsLastTheirFramesAndStayInTheGroundTruth) {
+  SimulationOptions options = Options(100, 0.02, 0.7, 120, 7);
+  options.hide_rate = 0.02;
+  options.hide_min_frames = options.hide_max_frames = 4;
+  const SimulationResult result = Simulate(options);
+  const SimulationResult protocol = Simulate(Options(100, 0.02, 0.7, 120, 7));
+  EXPECT_EQ(result.truth.size(), protocol.truth.size());  // visibility, not detection
+  std::map<int, int> runs;  // run length -> count, runs inside a truth track only
+  for (const Track& track : result.truth.tracks()) {
+    int run = 0;
+    for (size_t j = 0; j < track.points.size(); ++j) {
+      if (track.points[j].left_index < 0) {
+        ++run;
+        continue;
+      }
+      if (run > 0 && static_cast<int>(j) > run) ++runs[run];  // not at the track's start
+      run = 0;
+    }
+  }
+  ASSERT_FALSE(runs.empty());
+  for (const auto& [length, count] : runs) {
+    EXPECT_EQ(length % 4, 0) << count << " runs of " << length;
+  }
+  for (const CameraSimulationCounts* counts : {&result.left_counts, &result.right_counts}) {
+    EXPECT_NEAR(static_cast<double>(counts->hidden) / counts->visible, 0.02 * 4 / (1 + 0.02 * 3),
+                0.015);
+    EXPECT_EQ(counts->detections, counts->visible - counts->hidden - counts->objects_in_merges +
+                                      counts->merged_detections - counts->missed + counts->clutter);
+  }
+}
+
+TEST(Simulator, ObjectsOnTheImageEdgeAreNotDetected) {
+  SimulationOptions options = Options(300, 0.02, 0.7, 20, 8);
+  options.noise_px = 0;
+  options.border_miss_px = 60;
+  const SimulationResult result = Simulate(options);
+  EXPECT_GT(result.left_counts.hidden, 0);
+  const Camera& camera = result.rig.left;
+  for (const auto& frame : result.left.frames) {
+    for (const Detection& detection : frame) {
+      EXPECT_GE(detection.x, 60 - 0.5);
+      EXPECT_LE(detection.x, camera.width - 0.5 - 60);
+      EXPECT_GE(detection.y, 60 - 0.5);
+      EXPECT_LE(detection.y, camera.height - 0.5 - 60);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swarmtrack
