@@ -17,6 +17,13 @@ std::string Format(const char* format, double value) {
   return buffer;
 }
 
+// A measured amount: one decimal below 10 of a unit, none above; three
+// significant digits when the unit is unknown (world units without a rig).
+std::string Amount(double value, const std::string& unit) {
+  if (unit.empty()) return Format("%.3g", value);
+  return Format(std::abs(value) < 10 ? "%.1f" : "%.0f", value);
+}
+
 std::string Ids(const std::vector<TrackId>& ids) {
   std::string text;
   for (TrackId id : ids) text += (text.empty() ? "" : " and ") + std::to_string(id);
@@ -299,7 +306,7 @@ std::string Frames(long long count) { return CountWords(count, "frame", "frames"
 std::string Describe(const ReviewItem& item) {
   const std::string name = "track " + std::to_string(item.track_ids.front());
   const std::string at = " at frame " + std::to_string(item.frame);
-  const std::string amount = Format(item.value < 10 ? "%.1f" : "%.0f", item.value);
+  const std::string amount = Amount(item.value, item.unit);
   const std::string value = item.unit.empty() ? amount : amount + " " + item.unit;
   switch (item.kind) {
     case ReviewKind::kTrackStart:
@@ -367,7 +374,7 @@ std::string FormatLength(double value, const std::string& unit, double* shown_va
   }
   if (shown_value) *shown_value = shown;
   if (shown_unit) *shown_unit = shown_as;
-  const std::string amount = Format(std::abs(shown) < 10 ? "%.1f" : "%.0f", shown);
+  const std::string amount = Amount(shown, shown_as);
   return shown_as.empty() ? amount : amount + " " + shown_as;
 }
 

@@ -219,7 +219,7 @@ TEST(ReviewFormat, LengthsAndCounts) {
   EXPECT_EQ(FormatLength(0.015, "m"), "15 mm");
   EXPECT_EQ(FormatLength(1.25, "m"), "1.2 m");
   EXPECT_EQ(FormatLength(0.5, "cm"), "0.5 cm");
-  EXPECT_EQ(FormatLength(3, ""), "3.0");
+  EXPECT_EQ(FormatLength(0.0042, ""), "0.0042");
   EXPECT_EQ(CountWords(1, "point", "points"), "1 point");
   EXPECT_EQ(CountWords(0, "point", "points"), "0 points");
   EXPECT_EQ(CountWords(2, "frame", "frames"), "2 frames");
