@@ -67,6 +67,7 @@ namespace {
 constexpr const char* kGeometryKey = "mainWindow/geometry";
 constexpr const char* kStateKey = "mainWindow/state";
 constexpr const char* kRecentKey = "mainWindow/recentFiles";
+constexpr const char* kDimUnselectedKey = "view3d/dimUnselected";
 constexpr int kMaxRecentFiles = 10;
 
 QString ToQString(const std::string& text) { return QString::fromStdString(text); }
@@ -351,6 +352,18 @@ void MainWindow::createViewMenu(QMenu* view_menu) {
   connect(by_speed, &QAction::toggled, this, [this](bool on) {
     track_display_->setColorMode(on ? TrackDisplay::ColorMode::kBySpeed
                                     : TrackDisplay::ColorMode::kById);
+  });
+  // On by default; a user who turns it off keeps it off in the next session.
+  QAction* dim = scene->addAction(tr("&Dim Unselected Tracks"));
+  dim->setObjectName("DimUnselectedAction");
+  dim->setCheckable(true);
+  dim->setToolTip(
+      tr("While tracks are selected, draw the other tracks faint, so the selection stands out"));
+  dim->setChecked(QSettings().value(kDimUnselectedKey, true).toBool());
+  track_display_->setDimUnselected(dim->isChecked());
+  connect(dim, &QAction::toggled, this, [this](bool on) {
+    track_display_->setDimUnselected(on);
+    QSettings().setValue(kDimUnselectedKey, on);
   });
   QMenu* window_menu = scene->addMenu(tr("Time &Window"));
   auto* window_group = new QActionGroup(this);

@@ -13,6 +13,9 @@ QColor TrackColor(TrackId id);
 // The colour every view uses to highlight selected tracks.
 inline QColor SelectionColor() { return QColor(255, 221, 0); }
 
+// The colour of the marks of verified points and tracks in every view.
+inline QColor VerifiedColor() { return QColor(70, 220, 110); }
+
 // The colour of hovered items and their epipolar curves.
 inline QColor HoverColor() { return QColor(0, 230, 255); }
 

@@ -150,7 +150,7 @@ void MarkerLayer::rebuild() {
     const std::optional<QPointF> pixel = PointPixel(*document_, view_, *point);
     if (!pixel) continue;
     grid_.Insert(*pixel, static_cast<int>(markers_.size()));
-    markers_.push_back({track.id, *pixel, TrackColor(track.id)});
+    markers_.push_back({track.id, *pixel, TrackColor(track.id), point->HasFlag(kFlagVerified)});
     if (!labels_.contains(track.id)) {
       QStaticText label(QString::number(track.id));
       label.setPerformanceHint(QStaticText::AggressiveCaching);
@@ -168,6 +168,11 @@ void MarkerLayer::setShowLabels(bool show) {
 TrackId MarkerLayer::trackAt(const QPointF& point, double radius) const {
   const int index = grid_.Nearest(point, radius);
   return index >= 0 ? markers_[index].id : -1;
+}
+
+int MarkerLayer::verifiedCount() const {
+  return static_cast<int>(std::count_if(markers_.begin(), markers_.end(),
+                                        [](const Marker& marker) { return marker.verified; }));
 }
 
 std::optional<QPointF> MarkerLayer::markerOf(TrackId id) const {
@@ -190,11 +195,27 @@ void MarkerLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
   const QPen selected_pen(SelectionColor(), 2.5);
   const QPen hover_pen(HoverColor(), 2);
   const QPen label_shadow(QColor(0, 0, 0, 200));
+  QPen tick_pen(VerifiedColor(), 2.2);
+  tick_pen.setCapStyle(Qt::RoundCap);
+  tick_pen.setJoinStyle(Qt::RoundJoin);
+  QPen tick_shadow = tick_pen;
+  tick_shadow.setColor(QColor(0, 0, 0, 200));
+  tick_shadow.setWidthF(4);
   for (const Marker& marker : markers_) {
     if (!exposed.contains(marker.pixel)) continue;
     const QPointF center = transform.map(marker.pixel);
     const bool selected = document_->isSelected(marker.id);
     rings_.Draw(painter, center, marker.color, kMarkerRadius, 2);
+    if (marker.verified) {
+      // A check mark, the table's sign for verified, dark-edged to read on any image.
+      const QPointF tick[] = {center + QPointF(kMarkerRadius + 1, kMarkerRadius + 1),
+                              center + QPointF(kMarkerRadius + 4, kMarkerRadius + 4),
+                              center + QPointF(kMarkerRadius + 10, kMarkerRadius - 3)};
+      painter->setPen(tick_shadow);
+      painter->drawPolyline(tick, 3);
+      painter->setPen(tick_pen);
+      painter->drawPolyline(tick, 3);
+    }
     if (selected) {
       painter->setPen(selected_pen);
       painter->drawEllipse(center, kMarkerRadius + 3, kMarkerRadius + 3);

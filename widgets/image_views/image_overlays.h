@@ -77,7 +77,8 @@ class DetectionLayer : public OverlayLayer {
   RingSprites rings_;
 };
 
-// The current frame's tracks as coloured markers with their ids.
+// The current frame's tracks as coloured markers with their ids; a verified
+// point's marker carries a green check mark below and right of its ring.
 class MarkerLayer : public OverlayLayer {
  public:
   using OverlayLayer::OverlayLayer;
@@ -90,12 +91,15 @@ class MarkerLayer : public OverlayLayer {
   // The marker of a track in this frame, if it has one.
   std::optional<QPointF> markerOf(TrackId id) const;
   int count() const { return static_cast<int>(markers_.size()); }
+  // Markers of points a person verified: they carry a check mark.
+  int verifiedCount() const;
 
  private:
   struct Marker {
     TrackId id;
     QPointF pixel;
     QColor color;
+    bool verified;  // this frame's point is flagged verified
   };
   std::vector<Marker> markers_;
   QHash<TrackId, QStaticText> labels_;

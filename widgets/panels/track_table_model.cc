@@ -5,6 +5,7 @@
 #include "widgets/document/track_style.h"
 
 #include <QBrush>
+#include <QFont>
 
 #include <algorithm>
 #include <cmath>
@@ -52,6 +53,7 @@ TrackSummary SummarizeTrack(const Track& track, const StereoRig* rig) {
   summary.length = static_cast<int>(track.size());
   summary.mean_speed = kNaN;
   summary.mean_reprojection_error = kNaN;
+  summary.verification = track.VerifiedPoints();
   if (track.empty()) return summary;
   summary.first_frame = track.FirstFrame();
   summary.last_frame = track.LastFrame();
@@ -59,6 +61,7 @@ TrackSummary SummarizeTrack(const Track& track, const StereoRig* rig) {
   int frames = 0;
   for (size_t i = 0; i < track.points.size(); ++i) {
     summary.flags |= track.points[i].flags;
+    if (track.points[i].HasFlag(kFlagVerified)) ++summary.verified_points;
     if (i == 0) continue;
     const TrackPoint& a = track.points[i - 1];
     const TrackPoint& b = track.points[i];
@@ -148,6 +151,7 @@ QVariant TrackTableModel::data(const QModelIndex& index, int role) const {
   const TrackSummary& s = summaries_[index.row()];
   if (role == kTrackIdRole) return QVariant::fromValue<qlonglong>(s.id);
   if (role == Qt::DecorationRole && index.column() == kId) return TrackColor(s.id);
+  if (index.column() == kVerified) return verifiedData(s, role);
   if (role == Qt::TextAlignmentRole && index.column() != kLabel && index.column() != kFlags) {
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   }
@@ -198,12 +202,59 @@ QVariant TrackTableModel::data(const QModelIndex& index, int role) const {
   }
 }
 
+QVariant TrackTableModel::verifiedData(const TrackSummary& s, int role) const {
+  switch (role) {
+    case Qt::DisplayRole:
+      switch (s.verification) {
+        case Verification::kAll:
+          return QStringLiteral("\u2713");
+        case Verification::kSome:
+          return QStringLiteral("(\u2713)");
+        case Verification::kNone:
+          return QString();
+      }
+      return {};
+    case kSortRole:  // verified first in descending order
+      return s.verification == Verification::kAll ? 2 : s.verification == Verification::kSome;
+    case Qt::TextAlignmentRole:
+      return QVariant(Qt::AlignCenter);
+    case Qt::ForegroundRole:
+      if (s.verification == Verification::kAll) return QBrush(QColor(30, 140, 60));
+      if (s.verification == Verification::kSome) return QBrush(QColor(130, 130, 130));
+      return {};
+    case Qt::FontRole:
+      if (s.verification == Verification::kAll) {
+        QFont font;
+        font.setBold(true);
+        return font;
+      }
+      return {};
+    case Qt::ToolTipRole:
+      switch (s.verification) {
+        case Verification::kAll:
+          return tr("Track %1 is verified: a person checked all of its points.").arg(s.id);
+        case Verification::kSome:
+          return tr("Track %1 is partly verified: %2 of its %3 points are checked.")
+              .arg(s.id)
+              .arg(s.verified_points)
+              .arg(s.length);
+        case Verification::kNone:
+          return tr("Track %1 is not verified yet.").arg(s.id);
+      }
+      return {};
+    default:
+      return {};
+  }
+}
+
 QVariant TrackTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal) return {};
   if (role == Qt::DisplayRole) {
     switch (section) {
       case kId:
         return tr("Id");
+      case kVerified:
+        return QStringLiteral("\u2713");
       case kLabel:
         return tr("Label");
       case kFirstFrame:
@@ -226,6 +277,10 @@ QVariant TrackTableModel::headerData(int section, Qt::Orientation orientation, i
     switch (section) {
       case kId:
         return tr("Track id, stable across edits");
+      case kVerified:
+        return tr(
+            "Verified: \u2713 when a person checked every point (Tracks > Mark Verified, V), "
+            "a faint (\u2713) when only some points are checked. Re-runs keep verified tracks.");
       case kFirstFrame:
         return tr("First frame in which the track is present");
       case kLastFrame:

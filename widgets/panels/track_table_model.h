@@ -24,6 +24,8 @@ struct TrackSummary {
   double mean_speed = 0;               // world units per frame; NaN without 3D positions
   double mean_reprojection_error = 0;  // pixels; NaN without a rig or 2D positions
   uint8_t flags = 0;                   // union of the points' flags
+  Verification verification = Verification::kNone;  // how much a person checked
+  int verified_points = 0;                          // points flagged verified
 };
 
 // The reprojection error needs a metric rig; it stays NaN without one.
@@ -38,6 +40,7 @@ class TrackTableModel : public QAbstractTableModel {
  public:
   enum Column {
     kId,
+    kVerified,  // a check mark: every point verified; a faint one: some
     kLabel,
     kFirstFrame,
     kLastFrame,
@@ -66,6 +69,7 @@ class TrackTableModel : public QAbstractTableModel {
 
  private:
   void rebuild();
+  QVariant verifiedData(const TrackSummary& summary, int role) const;
   // Updates, inserts or removes only the rows of these tracks (one edit).
   void applyEdit(const QSet<TrackId>& ids);
 

@@ -39,6 +39,15 @@ constexpr const char* kSphereSplatShader =
     "if (r2 > 1.0) discard;\n"
     "diffuseColor *= sqrt(1.0 - r2);\n";
 
+// A verified point's ring: the outer band of a splat larger than the sphere.
+constexpr const char* kRingSplatShader =
+    "//VTK::Color::Impl\n"
+    "float r2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+    "if (r2 > 1.0 || r2 < 0.5) discard;\n";
+// The ring's radius in sphere radii, and the unselected lines' opacity while dimmed.
+constexpr double kRingScale = 2.0;
+constexpr double kDimmedOpacity = 0.12;
+
 // Speed at point i in world units per frame: from the previous point, or to
 // the next one for the first point; 0 when neither has a position.
 double PointSpeed(const Track& track, size_t i) {
@@ -160,6 +169,22 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
   spheres_actor_->GetProperty()->SetAmbient(0.3);
   spheres_actor_->GetProperty()->SetDiffuse(0.8);
 
+  verified_centers_ = vtkSmartPointer<vtkPolyData>::New();
+  ResetPolyData(verified_centers_);
+  verified_mapper_ = vtkSmartPointer<vtkPointGaussianMapper>::New();
+  verified_mapper_->SetInputData(verified_centers_);
+  verified_mapper_->ScalarVisibilityOff();
+  verified_mapper_->EmissiveOff();
+  verified_mapper_->SetSplatShaderCode(kRingSplatShader);
+  verified_mapper_->SetTriangleScale(1.0f);
+  verified_actor_ = vtkSmartPointer<vtkActor>::New();
+  verified_actor_->SetMapper(verified_mapper_);
+  const QColor verified = VerifiedColor();
+  verified_actor_->GetProperty()->SetColor(verified.redF(), verified.greenF(), verified.blueF());
+  verified_actor_->GetProperty()->SetAmbient(1.0);
+  verified_actor_->GetProperty()->SetDiffuse(0.0);
+  verified_actor_->PickableOff();
+
   scalar_bar_ = vtkSmartPointer<vtkScalarBarActor>::New();
   scalar_bar_->SetLookupTable(speed_lut_);
   scalar_bar_->SetNumberOfLabels(5);
@@ -183,6 +208,7 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
   for (LineChunk& chunk : chunks_) renderer->AddActor(chunk.actor);
   renderer->AddActor(selected_actor_);
   renderer->AddActor(spheres_actor_);
+  renderer->AddActor(verified_actor_);
   renderer->AddActor2D(scalar_bar_);
 
   connect(document_, &Document::tracksChanged, this, &TrackDisplay::onTracksChanged);
@@ -190,6 +216,7 @@ TrackDisplay::TrackDisplay(Document* document, SceneView* view, QObject* parent)
   connect(document_, &Document::selectionChanged, this, [this] {
     rebuildSelection();
     rebuildSpheres();
+    applyDimming();
     view_->requestRender();
   });
   connect(document_, &Document::currentFrameChanged, this, &TrackDisplay::onFrameChanged);
@@ -204,6 +231,7 @@ TrackDisplay::~TrackDisplay() {
   for (LineChunk& chunk : chunks_) renderer->RemoveActor(chunk.actor);
   renderer->RemoveActor(selected_actor_);
   renderer->RemoveActor(spheres_actor_);
+  renderer->RemoveActor(verified_actor_);
   renderer->RemoveActor2D(scalar_bar_);
 }
 
@@ -233,6 +261,20 @@ void TrackDisplay::applyColorMode() {
   const QString units = view_->units().isEmpty() ? tr("units") : view_->units();
   scalar_bar_->SetTitle(tr("Speed\n(%1/frame)").arg(units).toUtf8().constData());
   scalar_bar_->SetVisibility(by_speed);
+}
+
+void TrackDisplay::setDimUnselected(bool dim) {
+  if (dim == dim_unselected_) return;
+  dim_unselected_ = dim;
+  applyDimming();
+  view_->requestRender();
+}
+
+void TrackDisplay::applyDimming() {
+  const bool dimmed = dim_unselected_ && !document_->selection().isEmpty();
+  for (LineChunk& chunk : chunks_) {
+    chunk.actor->GetProperty()->SetOpacity(dimmed ? kDimmedOpacity : 1.0);
+  }
 }
 
 void TrackDisplay::setTimeWindow(int half_width) {
@@ -311,6 +353,7 @@ void TrackDisplay::rebuildSelection() {
 
 void TrackDisplay::rebuildSpheres() {
   ResetPolyData(sphere_centers_);
+  ResetPolyData(verified_centers_);
   sphere_tracks_.clear();
   const FrameIndex frame = document_->currentFrame();
   for (const Track& track : document_->tracks().tracks()) {
@@ -320,13 +363,16 @@ void TrackDisplay::rebuildSpheres() {
     const QColor color = document_->isSelected(track.id) ? SelectionColor() : TrackColor(track.id);
     AppendPoint(sphere_centers_, point->position, color, PointSpeed(track, index));
     sphere_tracks_.push_back(track.id);
+    if (point->HasFlag(kFlagVerified)) {
+      AppendPoint(verified_centers_, point->position, VerifiedColor(), 0);
+    }
   }
-  vtkNew<vtkCellArray> vertices;
-  for (vtkIdType i = 0; i < sphere_centers_->GetNumberOfPoints(); ++i) {
-    vertices->InsertNextCell(1, &i);
+  for (vtkPolyData* centers : {sphere_centers_.Get(), verified_centers_.Get()}) {
+    vtkNew<vtkCellArray> vertices;
+    for (vtkIdType i = 0; i < centers->GetNumberOfPoints(); ++i) vertices->InsertNextCell(1, &i);
+    centers->SetVerts(vertices);
+    centers->Modified();
   }
-  sphere_centers_->SetVerts(vertices);
-  sphere_centers_->Modified();
 }
 
 void TrackDisplay::onTracksChanged() {
@@ -356,6 +402,7 @@ void TrackDisplay::onTracksChanged() {
                 std::pow(volume[5] - volume[4], 2));
   sphere_radius_ = std::max(1e-9, 0.004 * diagonal);
   sphere_mapper_->SetScaleFactor(sphere_radius_);
+  verified_mapper_->SetScaleFactor(kRingScale * sphere_radius_);
   applyColorMode();
   rebuildLines();
   rebuildSelection();
@@ -448,6 +495,14 @@ int TrackDisplay::lineCount() const {
   for (const LineChunk& chunk : chunks_) count += chunk.cell_tracks.size();
   return static_cast<int>(count);
 }
+double TrackDisplay::unselectedOpacity() const {
+  return chunks_[0].actor->GetProperty()->GetOpacity();
+}
+
+int TrackDisplay::verifiedMarkerCount() const {
+  return static_cast<int>(verified_centers_->GetNumberOfPoints());
+}
+
 int TrackDisplay::sphereCount() const { return static_cast<int>(sphere_tracks_.size()); }
 int TrackDisplay::selectedLineCount() const {
   return static_cast<int>(selected_line_tracks_.size());
