@@ -35,6 +35,9 @@ vtk_module_autoinit(TARGETS gui_run_test MODULES ${VTK_LIBRARIES})
 swarmtrack_add_test(proofreading_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_proofreading_test MODULES ${VTK_LIBRARIES})
 
+swarmtrack_add_test(proofreading_display_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_proofreading_display_test MODULES ${VTK_LIBRARIES})
+
 swarmtrack_add_test(project_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
 vtk_module_autoinit(TARGETS gui_project_test MODULES ${VTK_LIBRARIES})
 # The recovery test starts the real program.

@@ -25,6 +25,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace swarmtrack {
@@ -35,18 +36,42 @@ constexpr int kEvaluateDelayMs = 400;
 
 QString Percent(double ratio) { return QString::number(100.0 * ratio, 'f', 1) + " %"; }
 
-QColor VerdictColor(TrackVerdict verdict) {
-  switch (verdict) {
-    case TrackVerdict::kComplete:
-      return QColor(30, 130, 60);
-    case TrackVerdict::kCorrect:
-      return {};
-    case TrackVerdict::kDuplicate:
-      return QColor(190, 110, 0);
-    case TrackVerdict::kFalse:
+// Green for a track that is right, amber for one that is mostly right
+// (a duplicate, a few stray points), red for a switch or a ghost.
+QColor OutcomeColor(const TrackDiagnosis& d) {
+  switch (d.fault) {
+    case TrackFault::kNone:
+      return d.verdict == TrackVerdict::kComplete ? QColor(30, 130, 60) : QColor();
+    case TrackFault::kDuplicate:
+    case TrackFault::kStray:
+      return QColor(180, 100, 0);
+    case TrackFault::kSwitch:
+    case TrackFault::kGhost:
       return QColor(190, 40, 40);
   }
   return {};
+}
+
+// From right to wrong: complete, incomplete, duplicate, stray, switch, ghost.
+int OutcomeRank(const TrackDiagnosis& d) {
+  switch (d.fault) {
+    case TrackFault::kNone:
+      return d.verdict == TrackVerdict::kComplete ? 0 : 1;
+    case TrackFault::kDuplicate:
+      return 2;
+    case TrackFault::kStray:
+      return 3;
+    case TrackFault::kSwitch:
+      return 4;
+    case TrackFault::kGhost:
+      return 5;
+  }
+  return 6;
+}
+
+QString Id(const std::optional<TrackId>& id) { return id ? QString::number(*id) : QString("?"); }
+QString Frame(const std::optional<FrameIndex>& frame) {
+  return frame ? QString::number(*frame) : QString("?");
 }
 
 }  // namespace
@@ -63,6 +88,124 @@ QString TrackVerdictText(TrackVerdict verdict) {
       return TrackDiagnosisModel::tr("False");
   }
   return {};
+}
+
+QString TrackOutcomeText(const TrackDiagnosis& d) {
+  switch (d.fault) {
+    case TrackFault::kNone:
+      if (d.verdict == TrackVerdict::kComplete)
+        return TrackDiagnosisModel::tr("Follows one object throughout");
+      return TrackDiagnosisModel::tr("Incomplete: covers %1 of %2 frames")
+          .arg(d.length)
+          .arg(d.truth_length);
+    case TrackFault::kDuplicate:
+      return TrackDiagnosisModel::tr("Duplicate of track %1").arg(Id(d.duplicate_of));
+    case TrackFault::kSwitch:
+      return TrackDiagnosisModel::tr("Switches objects at frame %1").arg(Frame(d.fault_frame));
+    case TrackFault::kStray:
+      return TrackDiagnosisModel::tr("Strays from its object on %n frame(s), first at frame %1",
+                                     nullptr, static_cast<int>(d.stray_frames))
+          .arg(Frame(d.fault_frame));
+    case TrackFault::kGhost:
+      return TrackDiagnosisModel::tr("Ghost: no object");
+  }
+  return {};
+}
+
+QString TrackOutcomeDetails(const TrackDiagnosis& d) {
+  QString what;
+  switch (d.fault) {
+    case TrackFault::kNone:
+      what = d.verdict == TrackVerdict::kComplete
+                 ? TrackDiagnosisModel::tr(
+                       "Track %1 follows object %2 on every frame, from the object's first "
+                       "frame to its last.")
+                       .arg(d.track_id)
+                       .arg(Id(d.truth_id))
+                 : TrackDiagnosisModel::tr(
+                       "Track %1 follows object %2 on every frame it has, but has only %3 of "
+                       "the object's %4 frames: the rest is missing or in other tracks.")
+                       .arg(d.track_id)
+                       .arg(Id(d.truth_id))
+                       .arg(d.length)
+                       .arg(d.truth_length);
+      break;
+    case TrackFault::kDuplicate:
+      what = TrackDiagnosisModel::tr(
+                 "Track %1 follows object %2, but from frame %3 on, those frames of the "
+                 "object already belong to track %4.")
+                 .arg(d.track_id)
+                 .arg(Id(d.truth_id))
+                 .arg(Frame(d.fault_frame))
+                 .arg(Id(d.duplicate_of));
+      break;
+    case TrackFault::kSwitch:
+      what = TrackDiagnosisModel::tr(
+                 "Track %1 follows object %2, then object %3 from frame %4 (%n change(s) of "
+                 "object in all).",
+                 nullptr, d.switches)
+                 .arg(d.track_id)
+                 .arg(Id(d.switch_from))
+                 .arg(Id(d.switch_to))
+                 .arg(Frame(d.fault_frame));
+      break;
+    case TrackFault::kStray:
+      what = TrackDiagnosisModel::tr(
+                 "Track %1 is on object %2 on %3 of its %4 frames. On %n frame(s), first at "
+                 "frame %5, it is near no object: a wrong point there, often a wrong stereo "
+                 "pairing.",
+                 nullptr, static_cast<int>(d.stray_frames))
+                 .arg(d.track_id)
+                 .arg(Id(d.truth_id))
+                 .arg(d.matched_frames)
+                 .arg(d.length)
+                 .arg(Frame(d.fault_frame));
+      break;
+    case TrackFault::kGhost:
+      what = TrackDiagnosisModel::tr(
+                 "Track %1 is near no object of the ground truth on any of its frames: it "
+                 "follows something that is not there.")
+                 .arg(d.track_id);
+      break;
+  }
+  QString verdict;
+  switch (d.verdict) {
+    case TrackVerdict::kComplete:
+      verdict = TrackDiagnosisModel::tr(
+          "Paper's verdict: Complete (correct, and on exactly its object's frames).");
+      break;
+    case TrackVerdict::kCorrect:
+      verdict = TrackDiagnosisModel::tr(
+          "Paper's verdict: Correct (within kappa of one object on every frame), not complete.");
+      break;
+    case TrackVerdict::kDuplicate:
+      verdict = TrackDiagnosisModel::tr(
+          "Paper's verdict: Duplicate (each frame of an object counts for one track only), "
+          "scored as false.");
+      break;
+    case TrackVerdict::kFalse:
+      verdict = TrackDiagnosisModel::tr(
+          "Paper's verdict: False (not within kappa of one object on every frame), however "
+          "many frames are right.");
+      break;
+  }
+  QString text = what + "\n" + verdict;
+  if (d.fault_frame)
+    text += "\n" + TrackDiagnosisModel::tr("Click to go to frame %1.").arg(*d.fault_frame);
+  return text;
+}
+
+DisplayDistance DisplayUnitOf(const QString& unit) {
+  // Matches are within kappa, a few object sizes: metres would read 0.000415.
+  if (unit == QLatin1String("m")) return {1000.0, QStringLiteral("mm")};
+  return {1.0, unit};
+}
+
+QString FormatDistance(double value, const DisplayDistance& unit) {
+  const double shown = unit.scale * value;
+  const int decimals = std::abs(shown) < 10 ? 2 : std::abs(shown) < 100 ? 1 : 0;
+  const QString number = QString::number(shown, 'f', decimals);
+  return unit.unit.isEmpty() ? number : number + ' ' + unit.unit;
 }
 
 // --- TrackDiagnosisModel ------------------------------------------------------
@@ -84,17 +227,17 @@ QVariant TrackDiagnosisModel::data(const QModelIndex& index, int role) const {
     case kTrackIdRole:
       return QVariant::fromValue<qlonglong>(d.track_id);
     case kJumpFrameRole:
-      return d.first_error_frame ? *d.first_error_frame : first_frames_[index.row()];
+      return d.fault_frame ? *d.fault_frame : first_frames_[index.row()];
     case kHasErrorRole:
-      return d.first_error_frame.has_value();
+      return d.fault_frame.has_value();
     case Qt::DisplayRole:
     case kSortRole:
       switch (index.column()) {
         case kTrack:
           return QVariant::fromValue<qlonglong>(d.track_id);
-        case kVerdict:
-          if (role == kSortRole) return static_cast<int>(d.verdict);
-          return TrackVerdictText(d.verdict);
+        case kOutcome:
+          if (role == kSortRole) return OutcomeRank(d);
+          return TrackOutcomeText(d);
         case kTruth:
           if (!d.truth_id) return role == kSortRole ? QVariant(-1) : QVariant(tr("none"));
           return QVariant::fromValue<qlonglong>(*d.truth_id);
@@ -104,30 +247,25 @@ QVariant TrackDiagnosisModel::data(const QModelIndex& index, int role) const {
           }
           return tr("%1 / %2").arg(d.matched_frames).arg(d.length);
         case kFirstError:
-          if (!d.first_error_frame) return role == kSortRole ? QVariant(-1) : QVariant(QString());
-          return *d.first_error_frame;
+          if (!d.fault_frame) return role == kSortRole ? QVariant(-1) : QVariant(QString());
+          return *d.fault_frame;
         case kMeanDistance:
           if (role == kSortRole) return d.mean_distance;
           if (d.matched_frames == 0) return QString();
-          return QString::number(d.mean_distance, 'g', 3);
+          return FormatDistance(d.mean_distance, {unit_.scale, QString()});
       }
       return {};
     case Qt::ForegroundRole:
-      if (index.column() == kVerdict) {
-        const QColor color = VerdictColor(d.verdict);
+      if (index.column() == kOutcome) {
+        const QColor color = OutcomeColor(d);
         if (color.isValid()) return color;
       }
       return {};
     case Qt::TextAlignmentRole:
-      if (index.column() != kVerdict) return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
+      if (index.column() != kOutcome) return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
       return {};
     case Qt::ToolTipRole:
-      if (d.first_error_frame) {
-        return tr("Track %1 is first wrong at frame %2: click to go there")
-            .arg(d.track_id)
-            .arg(*d.first_error_frame);
-      }
-      return tr("Track %1 follows its ground truth on every frame").arg(d.track_id);
+      return TrackOutcomeDetails(d);
   }
   return {};
 }
@@ -138,30 +276,39 @@ QVariant TrackDiagnosisModel::headerData(int section, Qt::Orientation orientatio
     switch (section) {
       case kTrack:
         return tr("Track");
-      case kVerdict:
-        return tr("Verdict");
+      case kOutcome:
+        return tr("What it does");
       case kTruth:
-        return tr("Truth");
+        return tr("Object");
       case kMatched:
         return tr("Matched");
       case kFirstError:
         return tr("First error");
       case kMeanDistance:
-        return unit_.isEmpty() ? tr("Mean dist.") : tr("Mean dist. (%1)").arg(unit_);
+        return unit_.unit.isEmpty() ? tr("Mean dist.") : tr("Mean dist. (%1)").arg(unit_.unit);
     }
   }
   if (role == Qt::ToolTipRole) {
     switch (section) {
+      case kOutcome:
+        return tr(
+            "What the track does against the ground truth, whose tracks are the objects. "
+            "Hover over a row for details and the paper's verdict: Correct means within "
+            "kappa of one object on every frame, Complete also on exactly that object's "
+            "frames; any other track is False, or Duplicate when another track already "
+            "holds those frames.");
       case kTruth:
         return tr(
-            "The ground-truth track it follows (for false tracks: the one it is most often "
-            "close to)");
+            "The ground-truth object (track) it follows; for a track with errors, the one it "
+            "is close to on most frames");
       case kMatched:
-        return tr("Frames within kappa of that truth / frames of the track");
+        return tr("Frames within kappa of that object / frames of the track");
+      case kMeanDistance:
+        return tr("Mean distance to the object over the matched frames");
       case kFirstError:
         return tr(
-            "First frame where the track is not credited: too far from its truth, the "
-            "truth absent, or already credited to another track");
+            "Where the track goes wrong: the frame of its first switch, its first point near "
+            "no object, or the first frame another track already holds");
     }
   }
   return {};
@@ -169,7 +316,7 @@ QVariant TrackDiagnosisModel::headerData(int section, Qt::Orientation orientatio
 
 void TrackDiagnosisModel::setDiagnoses(std::vector<TrackDiagnosis> diagnoses,
                                        std::vector<FrameIndex> first_frames,
-                                       const QString& distance_unit) {
+                                       const DisplayDistance& distance_unit) {
   beginResetModel();
   diagnoses_ = std::move(diagnoses);
   first_frames_ = std::move(first_frames);
@@ -367,20 +514,38 @@ QWidget* EvaluationPanel::createMetricTiles() {
     bool large;
   };
   const Tile tiles[] = {
-      {"CT", tr("CT"), tr("Correctness: frames of correct tracks / frames of ground truth"), true},
-      {"CP", tr("CP"), tr("Completeness: complete tracks / ground-truth tracks"), true},
-      {"PR", tr("PR"), tr("Precision: frames of correct tracks / frames of all tracks"), true},
-      {"MOTA", tr("MOTA"),
-       tr("CLEAR-MOT accuracy: 1 - (misses + false positives + ID switches) "
-          "/ ground-truth points"),
+      {"CT", tr("CT"),
+       tr("Correctness (CT): the share of the ground truth's frames that correct tracks hold "
+          "(L_c / L_g). A track is correct when it stays within kappa of one object on every "
+          "frame."),
        true},
-      {"IDF1", tr("IDF1"), tr("Identity F1 score of the best one-to-one track matching"), true},
-      {"IDSW", tr("ID switches"), tr("A truth matched to another track than at its last match"),
+      {"CP", tr("CP"),
+       tr("Completeness (CP): the share of objects followed by one complete track, that is "
+          "a correct track on exactly the object's frames (n_c / n_g)."),
+       true},
+      {"PR", tr("PR"),
+       tr("Precision (PR): the share of all track frames that belong to correct tracks "
+          "(L_c / L_r). Switches, stray points, duplicates and ghosts lower it."),
+       true},
+      {"MOTA", tr("MOTA"),
+       tr("Multiple-object tracking accuracy (CLEAR-MOT): 1 - (missed object points + track "
+          "points on no object + identity switches) / object points. 100 % is perfect; it "
+          "can drop below 0."),
+       true},
+      {"IDF1", tr("IDF1"),
+       tr("Identity F1: how much of the time each object keeps one track, after the best "
+          "one-to-one pairing of tracks and objects (2 IDTP / (L_g + L_r))."),
+       true},
+      {"IDSW", tr("ID switches"),
+       tr("Identity switches: an object followed by another track than at its last match"), false},
+      {"FRAG", tr("Fragments"),
+       tr("Fragmentations: an object that was followed, lost, then followed again"), false},
+      {"FP", tr("False pos."), tr("False positives: track points near no object"), false},
+      {"FN", tr("Misses"), tr("Misses (false negatives): object points near no track"), false},
+      {"MOTP", tr("MOTP"),
+       tr("Multiple-object tracking precision (CLEAR-MOT): the mean distance between the "
+          "matched track points and their objects; lower is better, at most kappa."),
        false},
-      {"FRAG", tr("Fragments"), tr("A truth that was tracked, lost, then tracked again"), false},
-      {"FP", tr("False pos."), tr("Track points without a ground-truth match"), false},
-      {"FN", tr("Misses"), tr("Ground-truth points without a track match"), false},
-      {"MOTP", tr("MOTP"), tr("Mean distance of the matched points"), false},
   };
   auto* box = new QWidget(this);
   box->setObjectName("EvaluationMetrics");
@@ -531,24 +696,38 @@ void EvaluationPanel::showResult(std::vector<FrameIndex> first_frames) {
   metrics_["FP"]->setText(QString::number(r.false_positives));
   metrics_["FN"]->setText(QString::number(r.misses));
   const bool world = r.space == EvaluationSpace::kWorld;
-  const QString unit =
-      world ? (document_->rig() ? QString::fromStdString(document_->rig()->units) : tr("units"))
-            : tr("px");
-  metrics_["MOTP"]->setText(QString::number(r.motp, 'g', 3) + ' ' + unit);
+  const DisplayDistance unit = DisplayUnitOf(
+      world ? (document_->rig() ? QString::fromStdString(document_->rig()->units) : QString())
+            : tr("px"));
+  metrics_["MOTP"]->setText(FormatDistance(r.motp, unit));
+  int errors = 0, ghosts = 0;
+  for (const TrackDiagnosis& d : r.diagnoses) {
+    if (d.fault == TrackFault::kSwitch || d.fault == TrackFault::kStray) ++errors;
+    if (d.fault == TrackFault::kGhost) ++ghosts;
+  }
   counts_label_->setText(
-      tr("%n track(s): %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks",
+      tr("%n track(s). On one object throughout: %1 \u00b7 on part of one: %2 \u00b7 "
+         "duplicates: %3 \u00b7 switches or stray points: %4 \u00b7 ghosts: %5. Objects in the "
+         "ground truth: %6.",
          nullptr, static_cast<int>(r.tracks))
           .arg(r.complete_tracks)
           .arg(r.correct_tracks - r.complete_tracks)
           .arg(r.duplicate_tracks)
-          .arg(r.false_tracks)
+          .arg(errors)
+          .arg(ghosts)
           .arg(r.truth_tracks));
+  counts_label_->setToolTip(
+      tr("In the paper's terms: %1 complete, %2 correct but not complete, %3 duplicate and "
+         "%4 false tracks.")
+          .arg(r.complete_tracks)
+          .arg(r.correct_tracks - r.complete_tracks)
+          .arg(r.duplicate_tracks)
+          .arg(r.false_tracks));
   model_->setDiagnoses(r.diagnoses, std::move(first_frames), unit);
-  status_label_->setText(tr("Evaluated in %1 s, kappa %2 %3 (%4). Click a track to see its first "
-                            "error.")
+  status_label_->setText(tr("Evaluated in %1 s, kappa %2 (%3). Click a track to see where it "
+                            "goes wrong.")
                              .arg(timer_.elapsed() / 1000.0, 0, 'f', 2)
-                             .arg(r.kappa)
-                             .arg(unit)
+                             .arg(FormatDistance(r.kappa, unit))
                              .arg(world ? tr("3D") : tr("images")));
   emit evaluated();
 }

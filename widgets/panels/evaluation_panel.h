@@ -24,19 +24,35 @@ namespace swarmtrack {
 class BackgroundRecompute;
 class Document;
 
-// Translated name of a verdict, for the GUI.
+// Translated name of the paper's verdict (Complete, Correct, Duplicate, False).
 QString TrackVerdictText(TrackVerdict verdict);
+// What a track does, in words a biologist uses: "Follows one object
+// throughout", "Switches objects at frame 25", "Ghost: no object", ...
+QString TrackOutcomeText(const TrackDiagnosis& diagnosis);
+// The outcome's details with the paper's verdict and what it means (a tooltip).
+QString TrackOutcomeDetails(const TrackDiagnosis& diagnosis);
 
-// One row per reconstructed track of an evaluation: its verdict, the truth
-// it follows, how many frames match, and its first error frame.
+// A distance for display: metres become millimetres ("0.42 mm"), other
+// units ("px", "mm", ...) stay; `unit` is the rig's or "px".
+struct DisplayDistance {
+  double scale = 1;  // display value = scale * value
+  QString unit;
+};
+DisplayDistance DisplayUnitOf(const QString& unit);
+// "0.42 mm": two decimals below 10, one below 100, none above.
+QString FormatDistance(double value, const DisplayDistance& unit);
+
+// One row per reconstructed track of an evaluation: what it does in words
+// (its outcome, coloured by how bad), the object (truth) it follows, how
+// many frames match, and its first error frame.
 class TrackDiagnosisModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { kTrack, kVerdict, kTruth, kMatched, kFirstError, kMeanDistance, kColumnCount };
+  enum Column { kTrack, kOutcome, kTruth, kMatched, kFirstError, kMeanDistance, kColumnCount };
   enum Role {
     kTrackIdRole = Qt::UserRole + 1,  // TrackId (qlonglong) of the row
-    kJumpFrameRole,                   // int: the first error frame, else the track's first frame
+    kJumpFrameRole,                   // int: where it goes wrong, else the track's first frame
     kHasErrorRole,                    // bool: the track has a first error frame
     kSortRole,                        // numeric or text value for sorting
   };
@@ -52,7 +68,7 @@ class TrackDiagnosisModel : public QAbstractTableModel {
   // first_frames[i]: the first frame of diagnoses[i]'s track (the jump
   // target of a track without errors).
   void setDiagnoses(std::vector<TrackDiagnosis> diagnoses, std::vector<FrameIndex> first_frames,
-                    const QString& distance_unit);
+                    const DisplayDistance& distance_unit);
   // The row of a track id, or -1.
   int rowOf(TrackId id) const;
   const TrackDiagnosis& diagnosis(int row) const { return diagnoses_[row]; }
@@ -60,7 +76,7 @@ class TrackDiagnosisModel : public QAbstractTableModel {
  private:
   std::vector<TrackDiagnosis> diagnoses_;
   std::vector<FrameIndex> first_frames_;
-  QString unit_;
+  DisplayDistance unit_;
 };
 
 // The evaluation dock's content: the tracks scored against the document's
