@@ -326,6 +326,23 @@ const OptionsTable<ReconstructionOptions>& ReconstructionOptionsTable() {
                SWARMTRACK_TR("Options", "Join only tracks of at least (points)"),
                SWARMTRACK_TR("Options",
                              "Short pieces are mostly ghosts and their velocity is unreliable.")})
+          .Integer(
+              "bridge_max_trim", &O::bridge_max_trim,
+              {"--bridge-max-trim", "N",
+               "points a join may drop from each piece's end, where a ghost pairing sits "
+               "when the object was lost in one view; the dropped frames are filled",
+               SWARMTRACK_TR("Options", "Join may drop end points"),
+               SWARMTRACK_TR("Options",
+                             "When an animal is lost in one camera, its last point before the gap "
+                             "is often a wrong pairing. A join may drop this many points at each "
+                             "end and fill them like the gap.")})
+          .Number("bridge_ambiguity_ratio", &O::bridge_ambiguity_ratio,
+                  {"--bridge-ambiguity-ratio", "R",
+                   "a join must fit R times better than the next candidate, or it is not made",
+                   SWARMTRACK_TR("Options", "Join only when unambiguous (ratio)"),
+                   SWARMTRACK_TR("Options",
+                                 "A join is made only when it fits this many times better than "
+                                 "any other track that could continue there.")})
           .Section(SWARMTRACK_TR("Options", "Shared blobs"))
           .Choice("blob_sharing", &O::blob_sharing,
                   {BlobSharing::kAny, BlobSharing::kMerged, BlobSharing::kNone}, &BlobSharingName,

@@ -1,6 +1,6 @@
 swarmtrack_core_library(reconstruction
   SOURCES reconstruction_options.cc frame_pairings.cc cost_terms.cc stereo_detection_source.cc
-          joint_optimizer.cc local_refiner.cc track_bridger.cc track_smoothing.cc reconstruction_controller.cc
+          joint_optimizer.cc local_refiner.cc track_bridger.cc gap_evidence.cc track_smoothing.cc reconstruction_controller.cc
           baseline_goa.cc baseline_stereo.cc baseline_rt.cc baseline_tr.cc baseline_trs.cc
   DEPS swarmtrack_io swarmtrack_geometry swarmtrack_tracks swarmtrack_assignment TBB::tbb
        Eigen3::Eigen)

@@ -18,6 +18,10 @@
 namespace swarmtrack {
 namespace {
 
+// Points a new trajectory has when the bridger judges whether it continues
+// one that ended: three give its velocity from a slope, not from two noisy points.
+constexpr size_t kBridgeJudgeLength = 3;
+
 using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) {
@@ -222,13 +226,28 @@ void ReconstructionController::RunFrames() {
   bridge.max_gap = options_.bridge_max_gap;
   bridge.gate = options_.bridge_gate_ratio * kinetic_threshold;
   bridge.min_length = options_.bridge_min_length;
+  bridge.judge_length = kBridgeJudgeLength;
+  bridge.max_trim = options_.bridge_max_trim;
+  bridge.ambiguity_ratio = options_.bridge_ambiguity_ratio;
   bridge.metric = IsMetricModel(options_.kinetic_model);
   bridge.left_width = rig_.left.width;
   bridge.left_height = rig_.left.height;
   bridge.right_width = rig_.right.width;
   bridge.right_height = rig_.right.height;
+  TrackBridger::GapEvidence place;
+  evidence_.reset();
+  if (bridge.max_gap >= 0 && bridge.metric && rig_.HasMetric()) {
+    // The frames a join can reach back to: the gap, the trims and the new
+    // piece's judged points.
+    const int kept = bridge.max_gap + 2 * bridge.max_trim + kBridgeJudgeLength + 2;
+    evidence_ = std::make_unique<GapEvidence>(rig_, 2 * eps_e, kinetic_threshold, kept);
+    place = [this](TrackPoint* point, const TrackPoint* trimmed) {
+      return evidence_->Place(point, trimmed);
+    };
+  }
   bridger_ = std::make_unique<TrackBridger>(
-      bridge, [this](std::vector<TrackPoint>&& points) { EmitTrack(std::move(points)); });
+      bridge, [this](std::vector<TrackPoint>&& points) { EmitTrack(std::move(points)); },
+      std::move(place));
   SlotPairings start_slots;
   if (options_.reverse_start_frames > 1 && window.size() >= 2) {
     start_slots = ReverseStartConfiguration(options_, cost_parameters, window,
@@ -274,6 +293,7 @@ void ReconstructionController::RunFrames() {
   bridger_->Finish();
   stats_.bridges = bridger_->Bridges();
   stats_.interpolated_points = bridger_->FilledFrames();
+  stats_.one_view_points = bridger_->OneViewFrames();
   stats_.refine_moves = refiner.AcceptedMoves();
   stats_.refine_cost_reduction = refiner.CostReduction();
   stats_.num_slots = optimizer.NumSlots();
@@ -283,6 +303,7 @@ void ReconstructionController::RunFrames() {
 }
 
 void ReconstructionController::EmitFrame(const FramePairings& frame, const SlotPairings& slots) {
+  if (evidence_) evidence_->AddFrame(frame, slots);
   if (open_tracks_.size() < slots.size()) open_tracks_.resize(slots.size());
   for (size_t s = 0; s < open_tracks_.size(); ++s) {
     const int32_t p = SlotAt(slots, s);
@@ -308,7 +329,7 @@ void ReconstructionController::EmitFrame(const FramePairings& frame, const SlotP
     }
     open_tracks_[s].push_back(point);
     ++open_points_;
-    if (open_tracks_[s].size() == 2) {
+    if (open_tracks_[s].size() == kBridgeJudgeLength) {
       const size_t before = open_tracks_[s].size();
       if (bridger_->Continue(&open_tracks_[s])) {
         open_points_ += static_cast<int64_t>(open_tracks_[s].size() - before);
@@ -324,6 +345,8 @@ void ReconstructionController::CloseTrack(size_t slot) {
   open_points_ -= static_cast<int64_t>(open_tracks_[slot].size());
   std::vector<TrackPoint> points = std::move(open_tracks_[slot]);
   open_tracks_[slot].clear();
+  // A piece that ends before it was judged may still continue one that waits.
+  if (points.size() >= 2 && points.size() < kBridgeJudgeLength) bridger_->Continue(&points);
   bridger_->Ended(std::move(points));
 }
 

@@ -4,6 +4,7 @@
 #include "core/base/progress.h"
 #include "core/geometry/stereo_rig.h"
 #include "core/reconstruction/frame_pairings.h"
+#include "core/reconstruction/gap_evidence.h"
 #include "core/reconstruction/reconstruction_options.h"
 #include "core/reconstruction/stereo_detection_source.h"
 #include "core/reconstruction/track_bridger.h"
@@ -46,6 +47,7 @@ struct ReconstructionStats {
   int64_t refine_moves = 0;          // moves the local refinement accepted
   int64_t bridges = 0;               // interrupted trajectories joined (TrackBridger)
   int64_t interpolated_points = 0;   // frames those joins filled
+  int64_t one_view_points = 0;       // of those, placed on what one camera saw
   double refine_cost_reduction = 0;  // total cost E those moves removed
   double seconds = 0;                // wall time of Run()
   double cpu_seconds = 0;            // process CPU time of Run() (all threads)
@@ -106,6 +108,7 @@ class ReconstructionController {
   // yet emitted: SmoothTrackPositions treats them as outliers.
   std::map<std::tuple<int64_t, int, int>, int> merged_points_;
   std::unique_ptr<TrackBridger> bridger_;  // ended trajectories waiting for a join
+  std::unique_ptr<GapEvidence> evidence_;  // the blobs of the frames a join may fill
   TrackId next_track_id_ = 0;
 };
 

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 namespace swarmtrack {
 namespace {
@@ -304,6 +305,74 @@ TEST(ReconstructionControllerTest, TracksStreamOutAndHistoryStaysBounded) {
   EXPECT_LE(stats.peak_live_nodes,
             static_cast<int64_t>(options.num_configurations) * (options.commit_delay + 3));
   EXPECT_EQ(stats.frames, 160);
+}
+
+// Removes object `object`'s blob from one view over [first, last] of a
+// simulated recording (the simulator's truth names each object's blob).
+void HideInOneView(SimulationResult* sim, int object, int view, int first, int last) {
+  DetectionSequence& sequence = view == 0 ? sim->left : sim->right;
+  for (size_t k = 0; k < sim->truth.size(); ++k) {
+    if (sim->truth_objects[k] != object) continue;
+    for (const TrackPoint& point : sim->truth.tracks()[k].points) {
+      if (point.frame < first || point.frame > last) continue;
+      const int index = view == 0 ? point.left_index : point.right_index;
+      ASSERT_GE(index, 0);
+      std::vector<Detection>& blobs = sequence.frames[point.frame];
+      // Move it far outside the image rather than erase it, so the other
+      // objects' truth indices stay valid.
+      blobs[index].x = -1e6;
+      blobs[index].y = -1e6;
+    }
+  }
+}
+
+// The reconstructed track that holds `object` at `frame`, or null.
+const Track* TrackOf(const TrackSet& tracks, const SimulationResult& sim, int object, int frame) {
+  Eigen::Vector3d truth = Eigen::Vector3d::Constant(NAN);
+  for (size_t k = 0; k < sim.truth.size(); ++k) {
+    if (sim.truth_objects[k] != object) continue;
+    if (const TrackPoint* point = sim.truth.tracks()[k].At(frame)) truth = point->position;
+  }
+  for (const Track& track : tracks.tracks()) {
+    const TrackPoint* point = track.At(frame);
+    if (point != nullptr && (point->position - truth).norm() < 0.01) return &track;
+  }
+  return nullptr;
+}
+
+TEST(ReconstructionControllerTest, ATrackCoastsThroughFramesSeenByOneCameraOnly) {
+  // One object of a sparse swarm loses its right blob for 3 frames, and
+  // another for 5: with joins on, each stays one track, and the frames in
+  // between lie on the left camera's ray (flag one_view), near the truth.
+  SimulationResult sim = ProtocolScenario(12, 40, 21);
+  ASSERT_EQ(sim.truth.size(), 12u);  // every object visible throughout
+  HideInOneView(&sim, 3, 1, 15, 17);
+  HideInOneView(&sim, 7, 1, 20, 24);
+  ReconstructionOptions options;
+  options.num_threads = 1;
+  const RunResult before = Reconstruct(sim.left, sim.right, sim.rig, options);
+  // Without joins each object is cut in two (this is what failed before).
+  EXPECT_NE(TrackOf(before.tracks, sim, 3, 14), TrackOf(before.tracks, sim, 3, 18));
+  options.bridge_max_gap = 5;
+  options.bridge_min_length = 3;
+  const RunResult run = Reconstruct(sim.left, sim.right, sim.rig, options);
+  for (const auto& [object, first, last] : {std::tuple{3, 15, 17}, std::tuple{7, 20, 24}}) {
+    const Track* track = TrackOf(run.tracks, sim, object, first - 1);
+    ASSERT_NE(track, nullptr) << "object " << object;
+    EXPECT_EQ(track, TrackOf(run.tracks, sim, object, last + 1)) << "object " << object;
+    const Track& truth = sim.truth.tracks()[object];
+    for (int frame = first; frame <= last; ++frame) {
+      const TrackPoint* point = track->At(frame);
+      ASSERT_NE(point, nullptr) << "object " << object << " frame " << frame;
+      EXPECT_TRUE(point->HasFlag(kFlagOneView)) << "object " << object << " frame " << frame;
+      EXPECT_GE(point->left_index, 0);
+      EXPECT_EQ(point->right_index, -1);
+      // Within the protocol's match distance kappa.
+      EXPECT_LT((point->position - truth.At(frame)->position).norm(), 0.015)
+          << "object " << object << " frame " << frame;
+    }
+  }
+  EXPECT_GE(run.stats.one_view_points, 8);
 }
 
 }  // namespace

@@ -118,6 +118,11 @@ std::vector<std::string> ReconstructionOptions::Validate() const {
   RequireRange(bridge_max_gap, -1, 1000, "bridge_max_gap", &problems);
   RequirePositive(bridge_gate_ratio, "bridge_gate_ratio", &problems);
   RequireRange(bridge_min_length, 2, 1000000, "bridge_min_length", &problems);
+  RequireRange(bridge_max_trim, 0, 3, "bridge_max_trim", &problems);
+  if (!(bridge_ambiguity_ratio >= 1)) {
+    problems.push_back("bridge_ambiguity_ratio must be >= 1, got " +
+                       std::to_string(bridge_ambiguity_ratio));
+  }
   RequireNonNegative(merged_epipolar_margin_px, "merged_epipolar_margin_px", &problems);
   RequireNonNegative(sharing_price, "sharing_price", &problems);
   RequireRange(pricing_rounds, 0, 100, "pricing_rounds", &problems);

@@ -101,6 +101,12 @@ struct ReconstructionOptions {
   // Fewest points a trajectory must have to be continued by a join (short
   // pieces are mostly ghosts, and their velocity is unreliable).
   int bridge_min_length = 8;
+  // Points a join may drop from each side (the last of the ended piece, the
+  // first of the new one), where a ghost pairing sits when the object was
+  // lost in one view; the dropped frames are filled like the gap.
+  int bridge_max_trim = 1;
+  // A join must beat the new piece's next candidate by this factor.
+  double bridge_ambiguity_ratio = 1.5;
   // Smooth each emitted trajectory's 3D positions over neighbouring frames
   // with the weight its own noise calls for (SmoothTrackPositions: less
   // triangulation noise); image positions stay the blobs'.

@@ -44,8 +44,9 @@ BridgeSettings Settings(int max_gap, double gate) {
 
 TEST(TrackBridgerTest, DoesNotFillAGapWhereTheObjectLeftAnImage) {
   // Left image x = 100 (0.01 (t - 5)^2 - 0.01) + shift px: 0 at frames 4 and
-  // 6, and at the missing frame 5 the interpolation gives -1.5 px, past the
-  // image's left edge at -0.5 (the object left the view), unless shifted in.
+  // 6, and at the missing frame 5 the interpolation (tangents -4 px/frame,
+  // the slope over frames 2-4, and 3) gives -1.75 px, past the image's left
+  // edge at -0.5 (the object left the view), unless shifted in.
   const Eigen::Vector3d velocity(-0.1, 0, 0.01), acceleration(0.02, 0, 0);
   for (const double shift : {0.0, 5.0}) {
     const Eigen::Vector3d start(0.24 + shift / 100, 0.2, 0.3);
@@ -59,7 +60,7 @@ TEST(TrackBridgerTest, DoesNotFillAGapWhereTheObjectLeftAnImage) {
     const bool inside = shift > 0;
     ASSERT_EQ(run.bridger.Continue(&born), inside) << "shift " << shift;
     EXPECT_EQ(run.bridger.Bridges(), inside ? 1 : 0);
-    if (inside) EXPECT_NEAR(born[5].left.x(), shift - 1.5, 1e-9);
+    if (inside) EXPECT_NEAR(born[5].left.x(), shift - 1.75, 1e-9);
   }
 }
 
@@ -170,6 +171,72 @@ TEST(TrackBridgerTest, WeakRigComparesBothImages) {
   EXPECT_TRUE(born[5].HasFlag(kFlagInterpolated));
   EXPECT_FALSE(born[5].HasPosition());
   EXPECT_NEAR(born[5].left.x(), 100.0 * 0.02 * 5, 1e-9);
+}
+
+TEST(TrackBridgerTest, DropsAGhostPointAtTheEndAndFillsItsFrame) {
+  // The last point before the gap is 0.04 off the line (a wrong pairing made
+  // when the object was lost in one view): untrimmed, the join misses the
+  // gate; with one point trimmed it fits, and frames 9 and 10 are filled on
+  // the line.
+  const Eigen::Vector3d velocity(0.02, 0, 0);
+  std::vector<TrackPoint> ended = Piece(0, 9, Eigen::Vector3d::Zero(), velocity);
+  ended.back().position.y() += 0.04;
+  ended.back().left.y() += 4;
+  for (const int trim : {0, 1}) {
+    BridgeSettings settings = Settings(2, 0.005);
+    settings.max_trim = trim;
+    BridgeRun run(settings);
+    run.bridger.Ended(std::vector<TrackPoint>(ended));
+    std::vector<TrackPoint> born = Piece(11, 13, Eigen::Vector3d::Zero(), velocity);
+    ASSERT_EQ(run.bridger.Continue(&born), trim == 1) << "trim " << trim;
+    if (trim == 0) continue;
+    ASSERT_EQ(born.size(), 14u);
+    for (int t = 0; t <= 13; ++t) {
+      EXPECT_EQ(born[t].frame, t);
+      EXPECT_LT((born[t].position - velocity * t).norm(), 1e-9) << t;
+      EXPECT_EQ(born[t].HasFlag(kFlagInterpolated), t == 9 || t == 10) << t;
+    }
+    EXPECT_EQ(run.bridger.TrimmedPoints(), 1);
+    EXPECT_EQ(run.bridger.FilledFrames(), 2);
+  }
+}
+
+TEST(TrackBridgerTest, LeavesAnAmbiguousJoinUnmade) {
+  // Two waiting pieces continue into the new one almost equally well: with
+  // an ambiguity ratio of 2 neither is joined; with 1 the nearer is.
+  const Eigen::Vector3d velocity(0.02, 0, 0);
+  for (const double ratio : {2.0, 1.0}) {
+    BridgeSettings settings = Settings(1, 0.05);
+    settings.ambiguity_ratio = ratio;
+    BridgeRun run(settings);
+    run.bridger.Ended(Piece(0, 4, Eigen::Vector3d(0, 0.004, 0), velocity));
+    run.bridger.Ended(Piece(0, 4, Eigen::Vector3d(0, -0.006, 0), velocity));
+    std::vector<TrackPoint> born = Piece(6, 8, Eigen::Vector3d::Zero(), velocity);
+    ASSERT_EQ(run.bridger.Continue(&born), ratio == 1.0) << "ratio " << ratio;
+    if (ratio == 1.0) EXPECT_EQ(born.front().position.y(), 0.004);
+  }
+}
+
+TEST(TrackBridgerTest, EvidenceMayPlaceAFilledPoint) {
+  // The callback sees every filled point and the point a trim removed there.
+  const Eigen::Vector3d velocity(0.02, 0, 0);
+  std::vector<FrameIndex> seen;
+  BridgeSettings settings = Settings(2, 0.01);
+  std::vector<std::vector<TrackPoint>> emitted;
+  TrackBridger bridger(
+      settings, [&](std::vector<TrackPoint>&& points) { emitted.push_back(points); },
+      [&](TrackPoint* point, const TrackPoint* trimmed) {
+        EXPECT_EQ(trimmed, nullptr);
+        seen.push_back(point->frame);
+        point->flags = kFlagOneView;
+        return true;
+      });
+  bridger.Ended(Piece(0, 4, Eigen::Vector3d::Zero(), velocity));
+  std::vector<TrackPoint> born = Piece(7, 9, Eigen::Vector3d::Zero(), velocity);
+  ASSERT_TRUE(bridger.Continue(&born));
+  EXPECT_EQ(seen, (std::vector<FrameIndex>{5, 6}));
+  EXPECT_TRUE(born[5].HasFlag(kFlagOneView));
+  EXPECT_EQ(bridger.OneViewFrames(), 2);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace swarmtrack {
 namespace {
@@ -159,9 +160,26 @@ std::string FormatPointFlags(uint8_t flags) {
   const auto append = [&](const char* word) {
     text += (text.empty() ? "" : "|") + std::string(word);
   };
-  if (flags & kFlagManual) append("manual");
-  if (flags & kFlagInterpolated) append("interpolated");
-  if (flags & kFlagVerified) append("verified");
+  for (const PointFlagWord& word : kPointFlagWords) {
+    if (flags & word.flag) append(word.word);
+  }
+  return text;
+}
+
+std::optional<PointFlag> ParsePointFlag(std::string_view word) {
+  for (const PointFlagWord& known : kPointFlagWords) {
+    if (word == known.word) return known.flag;
+  }
+  return std::nullopt;
+}
+
+std::string PointFlagWordList() {
+  std::string text;
+  constexpr size_t kCount = std::size(kPointFlagWords);
+  for (size_t i = 0; i < kCount; ++i) {
+    text += i == 0 ? "" : (i + 1 == kCount ? " or " : ", ");
+    text += kPointFlagWords[i].word;
+  }
   return text;
 }
 

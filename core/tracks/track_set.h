@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace swarmtrack {
@@ -19,6 +21,7 @@ enum PointFlag : uint8_t {
   kFlagManual = 1,        // placed or moved by hand
   kFlagInterpolated = 2,  // filled in between observed frames
   kFlagVerified = 4,      // checked by a person
+  kFlagOneView = 8,       // seen by one camera only: on its ray, nearest the prediction
 };
 
 // One frame of one track.
@@ -118,7 +121,21 @@ class TrackSet {
   std::vector<Track> tracks_;
 };
 
-// Flag words of formats.md: "manual|interpolated|verified" (empty for none).
+// The flags as formats.md writes them, e.g. "manual|interpolated" (empty for none).
 std::string FormatPointFlags(uint8_t flags);
+
+// The words of the point flags in the tracks CSV and JSON, in written order.
+struct PointFlagWord {
+  PointFlag flag;
+  const char* word;
+};
+inline constexpr PointFlagWord kPointFlagWords[] = {{kFlagManual, "manual"},
+                                                    {kFlagInterpolated, "interpolated"},
+                                                    {kFlagOneView, "one_view"},
+                                                    {kFlagVerified, "verified"}};
+// The flag a word names, or nothing.
+std::optional<PointFlag> ParsePointFlag(std::string_view word);
+// "manual, interpolated, one_view or verified", for error messages.
+std::string PointFlagWordList();
 
 }  // namespace swarmtrack

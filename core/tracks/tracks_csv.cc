@@ -13,7 +13,7 @@
 namespace swarmtrack {
 namespace {
 
-constexpr uint8_t kKnownFlags = kFlagManual | kFlagInterpolated | kFlagVerified;
+constexpr uint8_t kKnownFlags = kFlagManual | kFlagInterpolated | kFlagOneView | kFlagVerified;
 
 // Column indices of an optional group of number columns, e.g. x,y,z.
 template <int N>
@@ -70,15 +70,11 @@ uint8_t ParseFlags(const CsvReader& csv, int column) {
     std::string_view word = text.substr(0, bar);
     while (!word.empty() && word.front() == ' ') word.remove_prefix(1);
     while (!word.empty() && word.back() == ' ') word.remove_suffix(1);
-    if (word == "manual") {
-      flags |= kFlagManual;
-    } else if (word == "interpolated") {
-      flags |= kFlagInterpolated;
-    } else if (word == "verified") {
-      flags |= kFlagVerified;
+    if (const std::optional<PointFlag> flag = ParsePointFlag(word)) {
+      flags |= *flag;
     } else {
-      csv.Fail(column, "unknown flag '" + std::string(word) +
-                           "'; expected words manual, interpolated, verified separated by '|'");
+      csv.Fail(column, "unknown flag '" + std::string(word) + "'; expected words " +
+                           PointFlagWordList() + " separated by '|'");
     }
     if (bar == std::string_view::npos) break;
     text.remove_prefix(bar + 1);

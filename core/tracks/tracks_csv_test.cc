@@ -240,7 +240,7 @@ TEST(TracksCsv, WriterRefusesWhatTheReaderWouldReject) {
   EXPECT_THROW(WriteTracksCsv(path, set), Error);
   EXPECT_FALSE(std::filesystem::exists(path));
   set = MakeVariedSet();
-  set.Find(13)->points[0].flags = 8;
+  set.Find(13)->points[0].flags = 16;  // no flag has this bit
   EXPECT_THROW(WriteTracksCsv(path, set), Error);
   set = MakeVariedSet();
   set.Find(12)->points[1].right_index = 2;  // right position is unknown

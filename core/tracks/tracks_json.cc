@@ -51,9 +51,9 @@ json OptionalVector(const Eigen::Matrix<double, N, 1>& v) {
 
 json FlagWords(uint8_t flags) {
   json words = json::array();
-  if (flags & kFlagManual) words.push_back("manual");
-  if (flags & kFlagInterpolated) words.push_back("interpolated");
-  if (flags & kFlagVerified) words.push_back("verified");
+  for (const PointFlagWord& word : kPointFlagWords) {
+    if (flags & word.flag) words.push_back(word.word);
+  }
   return words;
 }
 
@@ -172,14 +172,10 @@ class Reader {
     uint8_t flags = 0;
     for (const json& word : *it) {
       const std::string text = String(word, key);
-      if (text == "manual") {
-        flags |= kFlagManual;
-      } else if (text == "interpolated") {
-        flags |= kFlagInterpolated;
-      } else if (text == "verified") {
-        flags |= kFlagVerified;
+      if (const std::optional<PointFlag> flag = ParsePointFlag(text)) {
+        flags |= *flag;
       } else {
-        Fail(key, "unknown flag '" + text + "'; expected manual, interpolated or verified");
+        Fail(key, "unknown flag '" + text + "'; expected " + PointFlagWordList());
       }
     }
     return flags;
