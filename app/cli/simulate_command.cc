@@ -1,6 +1,5 @@
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
-#include "core/base/error.h"
 #include "core/calibration/rig_io.h"
 #include "core/simulation/board_images.h"
 #include "core/simulation/simulation_folder.h"
@@ -74,13 +73,9 @@ int RunSimulateCommand(int argc, char** argv) {
     return kExitUsage;
   }
 
-  SimulationResult result;
-  try {
-    result = rig_path.empty() ? Simulate(options) : Simulate(options, ReadRig(rig_path));
-  } catch (const Error& error) {
-    std::cerr << "swarmtrack simulate: " << error.what() << "\n";
-    return error.code() == ErrorCode::kInvalidArgument ? kExitUsage : kExitFailure;
-  }
+  // A rig that cannot be read, or is not metric, is reported by the command runner.
+  const SimulationResult result =
+      rig_path.empty() ? Simulate(options) : Simulate(options, ReadRig(rig_path));
   bool rendering = false;
   const RunStatus status =
       WriteSimulationFolder(out_dir, result, options, [&](const Progress& progress) {

@@ -1,6 +1,6 @@
 #include "core/io/detections.h"
-#include "tests/cli/cli_test_support.h"
 #include "core/tracks/tracks_csv.h"
+#include "tests/cli/cli_test_support.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -92,6 +92,38 @@ TEST(SimulateCommand, BadOptionsExitWithTwo) {
   EXPECT_EQ(RunSwarmtrack("simulate --objects 10", &err), 2);  // --out is required
   EXPECT_EQ(RunSwarmtrack("simulate --bogus 1 " + out, &err), 2);
   EXPECT_FALSE(fs::exists(TempDir("bad")));
+}
+
+TEST(SimulateCommand, ScenarioFamilyKnobsAreRecordedAndChecked) {
+  const fs::path dir = TempDir("family");
+  ASSERT_EQ(RunSwarmtrack("simulate --objects 40 --frames 30 --seed 3 --hide-rate 0.05 "
+                          "--hide-min-frames 2 --hide-max-frames 4 --saccade-rate 0.1 "
+                          "--saccade-min-frames 1 --saccade-max-frames 3 --speed-spread 0.3 "
+                          "--border-miss 10 --blob-diameter 6 --out \"" +
+                          dir.string() + "\""),
+            0);
+  std::ifstream in(dir / "scenario.json");
+  const nlohmann::json scenario = nlohmann::json::parse(in);
+  const nlohmann::json& parameters = scenario["parameters"];
+  EXPECT_EQ(parameters["hide_rate"], 0.05);
+  EXPECT_EQ(parameters["hide_max_frames"], 4);
+  EXPECT_EQ(parameters["saccade_rate"], 0.1);
+  EXPECT_EQ(parameters["saccade_max_frames"], 3);
+  EXPECT_EQ(parameters["speed_spread"], 0.3);
+  EXPECT_EQ(parameters["border_miss_px"], 10);
+  EXPECT_EQ(parameters["blob_diameter_px"], 6);
+  EXPECT_GT(scenario["counts"]["left"]["hidden"].get<int64_t>(), 0);
+
+  // A bad value names its flag, and nothing is written.
+  const std::string out = "--out \"" + TempDir("bad-family").string() + "\"";
+  std::string err;
+  EXPECT_EQ(RunSwarmtrack("simulate --saccade-rate 2 " + out, &err), 2);
+  EXPECT_NE(err.find("--saccade-rate: saccade rate must be in [0, 1]"), std::string::npos) << err;
+  EXPECT_EQ(RunSwarmtrack("simulate --hide-min-frames 9 --hide-max-frames 3 " + out, &err), 2);
+  EXPECT_NE(err.find("hidden spells must last"), std::string::npos) << err;
+  EXPECT_EQ(RunSwarmtrack("simulate --rig /nonexistent/rig.yml " + out, &err), 2);
+  EXPECT_NE(err.find("/nonexistent/rig.yml"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(TempDir("bad-family")));
 }
 
 }  // namespace
