@@ -313,6 +313,14 @@ TEST_F(ProofreadingDisplay, EvaluationSpeaksPlainWordsWithThePapersTermsInToolti
   EXPECT_EQ(model->headerData(TrackDiagnosisModel::kMeanDistance, Qt::Horizontal).toString(),
             "Mean dist. (mm)");
 
+  // Every column is in view in a dock 640 px wide; the long words are elided.
+  window_->resizeDocks({actions->evaluationDock()}, {640}, Qt::Horizontal);
+  QTest::qWait(50);
+  QTableView* view = evaluation->tableView();
+  const QHeaderView* columns = view->horizontalHeader();
+  EXPECT_LE(columns->length(), view->viewport()->width() + 1);
+  EXPECT_EQ(columns->sectionResizeMode(TrackDiagnosisModel::kOutcome), QHeaderView::Stretch);
+
   // A click on the switching track goes to its switch.
   QTableView* table = evaluation->tableView();
   const QModelIndex index = evaluation->proxy()->mapFromSource(

@@ -7,18 +7,24 @@
 #include "widgets/image_views/image_view.h"
 #include "widgets/image_views/point_edit_tool.h"
 #include "widgets/image_views/stereo_view_panel.h"
+#include "widgets/panels/track_table_model.h"
+#include "widgets/panels/track_table_panel.h"
 
 #include <QAction>
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QSplitter>
+#include <QStringList>
+#include <QTableView>
 #include <QTimer>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace swarmtrack {
@@ -29,7 +35,8 @@ constexpr int kContext = 12;  // frames both tracks must exist on each side of t
 QCommandLineOption StageOption() {
   return QCommandLineOption(
       "stage",
-      "With --open-demo, stage a proofreading screenshot: swap-before, swap-after or add-point.",
+      "With --open-demo, stage a proofreading screenshot: swap-before, swap-after, add-point or "
+      "selected-3d (a selected track, the others dimmed in 3D, some tracks verified).",
       "name");
 }
 
@@ -144,6 +151,70 @@ void StageAddPoint(MainWindow* window) {
       ->matchView(1.5, QPointF(point.right.x(), point.right.y()));
 }
 
+// A selected track among the others, dimmed, in the 3D view; the tracks
+// nearest to it in the left image verified (one only up to this frame), so the
+// table's check column, the ticks in the zoomed images and the rings in 3D show.
+void StageSelected3d(MainWindow* window) {
+  Document* document = window->document();
+  const FrameIndex frame = document->currentFrame();
+  const Track* longest = nullptr;
+  for (const Track& track : document->tracks().tracks()) {
+    const TrackPoint* point = track.At(frame);
+    if (!point || !point->HasLeft() || track.FirstFrame() >= frame) continue;
+    if (!longest || track.size() > longest->size()) longest = &track;
+  }
+  if (!longest) return;
+  const TrackId selected = longest->id;
+  const Eigen::Vector2d at = longest->At(frame)->left;
+  std::vector<std::pair<double, TrackId>> near;
+  for (const Track& track : document->tracks().tracks()) {
+    const TrackPoint* point = track.At(frame);
+    if (track.id == selected || !point || !point->HasLeft() || track.FirstFrame() >= frame) {
+      continue;
+    }
+    near.emplace_back((point->left - at).norm(), track.id);
+  }
+  std::sort(near.begin(), near.end());
+  std::vector<TrackId> verified{selected};
+  for (size_t i = 0; i < near.size() && verified.size() < 6; i += 2) {
+    verified.push_back(near[i].second);
+  }
+  QStringList ids;
+  for (TrackId id : verified) ids << QString::number(id);
+  const QString text =
+      QCoreApplication::translate("swarmtrack::ProofreadingStage", "Verify tracks %1 (staged)")
+          .arg(ids.join(", "));
+  document->editTracks(
+      [&] {
+        TrackEdit edit = SetVerified(document->tracks(), verified[0], true);
+        for (size_t i = 1; i < verified.size(); ++i) {
+          edit = ComposeEdits(edit, SetVerified(document->tracks(), verified[i], true));
+        }
+        return edit;
+      },
+      text);
+  // One more track checked only up to the frame before: the partial mark.
+  if (near.size() > 1) {
+    const TrackId partial = near[1].second;
+    const FrameIndex first = document->tracks().Find(partial)->FirstFrame();
+    document->editTracks(
+        [&] { return SetVerified(document->tracks(), partial, true, first, frame - 1); },
+        QCoreApplication::translate("swarmtrack::ProofreadingStage",
+                                    "Verify track %1 up to frame %2 (staged)")
+            .arg(partial)
+            .arg(frame - 1));
+  }
+  document->setSelection({selected});
+  // Verified first, as a click on the check column's header sorts them.
+  window->trackTable()->tableView()->sortByColumn(TrackTableModel::kVerified, Qt::DescendingOrder);
+  if (auto* splitter = window->findChild<QSplitter*>("CentralSplitter")) {
+    splitter->setSizes({820, 780});
+  }
+  window->stereoViews()->imageView(View::kLeft)->matchView(2.5, QPointF(at.x(), at.y()));
+  const Eigen::Vector2d right = longest->At(frame)->right;
+  window->stereoViews()->imageView(View::kRight)->matchView(2.5, QPointF(right.x(), right.y()));
+}
+
 }  // namespace
 
 void AddProofreadingOptions(QCommandLineParser* parser) { parser->addOption(StageOption()); }
@@ -151,8 +222,10 @@ void AddProofreadingOptions(QCommandLineParser* parser) { parser->addOption(Stag
 bool ApplyProofreadingOptions(const QCommandLineParser& parser, MainWindow* window) {
   if (!parser.isSet("stage")) return true;
   const QString stage = parser.value("stage");
-  if (stage != "swap-before" && stage != "swap-after" && stage != "add-point") {
-    std::cerr << "swarmtrack: --stage expects swap-before, swap-after or add-point, got '"
+  if (stage != "swap-before" && stage != "swap-after" && stage != "add-point" &&
+      stage != "selected-3d") {
+    std::cerr << "swarmtrack: --stage expects swap-before, swap-after, add-point or "
+                 "selected-3d, got '"
               << stage.toStdString() << "'\n";
     return false;
   }
@@ -162,6 +235,8 @@ bool ApplyProofreadingOptions(const QCommandLineParser& parser, MainWindow* wind
     QTimer::singleShot(0, window, [window, stage] {
       if (stage == "add-point") {
         StageAddPoint(window);
+      } else if (stage == "selected-3d") {
+        StageSelected3d(window);
       } else {
         StageSwap(window, stage == "swap-after");
       }

@@ -419,8 +419,13 @@ EvaluationPanel::EvaluationPanel(Document* document, QWidget* parent)
   table_->setAlternatingRowColors(true);
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 4);
+  // The figures keep their width; the words take the rest and are elided when
+  // the dock is narrow (the row's tooltip has them in full).
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->horizontalHeader()->setSectionResizeMode(TrackDiagnosisModel::kOutcome,
+                                                   QHeaderView::Stretch);
+  table_->horizontalHeader()->setStretchLastSection(false);
+  table_->setTextElideMode(Qt::ElideRight);
   connect(table_, &QAbstractItemView::clicked, this, &EvaluationPanel::jumpTo);
   connect(table_, &QAbstractItemView::activated, this, &EvaluationPanel::jumpTo);
 
