@@ -25,6 +25,8 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QRegularExpression>
+#include <QScreen>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -690,8 +692,16 @@ void EditActions::showKeyboardShortcuts() {
     table->setItem(row, 2, new QTableWidgetItem(keys));
     ++row;
   }
-  table->resizeColumnsToContents();
-  table->horizontalHeader()->setStretchLastSection(true);
+  // Menu and Shortcut as wide as their longest entry, Command takes the rest
+  // and wraps, so the Shortcut column is never cut off or scrolled away.
+  table->setWordWrap(true);
+  table->setTextElideMode(Qt::ElideNone);
+  table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  QHeaderView* header = table->horizontalHeader();
+  header->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  header->setSectionResizeMode(1, QHeaderView::Stretch);
+  header->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+  table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   layout->addWidget(table);
   connect(filter, &QLineEdit::textChanged, table, [table](const QString& text) {
     for (int r = 0; r < table->rowCount(); ++r) {
@@ -705,7 +715,16 @@ void EditActions::showKeyboardShortcuts() {
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
   connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
   layout->addWidget(buttons);
-  dialog->resize(720, 640);
+  // Room for Menu, Shortcut and a readable Command column, within the screen.
+  const int fixed = header->sectionSize(0) + header->sectionSize(2);
+  const int command = table->fontMetrics().averageCharWidth() * 48;
+  int width = fixed + command + table->verticalScrollBar()->sizeHint().width() +
+              2 * table->frameWidth() + layout->contentsMargins().left() +
+              layout->contentsMargins().right();
+  if (const QScreen* screen = window_->screen()) {
+    width = std::min(width, screen->availableGeometry().width() - 40);
+  }
+  dialog->resize(std::max(width, 720), 640);
   dialog->show();
 }
 

@@ -21,6 +21,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QDialog>
+#include <QFontMetrics>
+#include <QHeaderView>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -34,6 +36,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace swarmtrack {
 namespace {
@@ -312,9 +315,17 @@ TEST_F(Proofreading, DraggingAMarkerRetriangulatesLiveAndIsOneUndoStep) {
   QTest::mousePress(view->viewport(), Qt::LeftButton, {}, start);
   // Move in steps, off the epipolar geometry, to where no detection is near
   // (so nothing snaps).
+  // (Any layout: the candidates ring the marker at 40 to 80 screen pixels.)
   QPoint end;
-  for (const QPoint offset : {QPoint(0, 40), QPoint(40, 0), QPoint(0, -40), QPoint(-40, 0),
-                              QPoint(28, 28), QPoint(-28, 28), QPoint(28, -28)}) {
+  std::vector<QPoint> offsets;
+  for (const int radius : {40, 60, 80}) {
+    for (int k = 0; k < 16; ++k) {
+      const double angle = k * M_PI / 8;
+      offsets.emplace_back(static_cast<int>(std::lround(radius * std::cos(angle))),
+                           static_cast<int>(std::lround(radius * std::sin(angle))));
+    }
+  }
+  for (const QPoint& offset : offsets) {
     const QPointF at = view->mapToScene(start + offset);
     double nearest = 1e9;
     for (const Detection& d : document()->detectionsAt(View::kLeft, 10)) {
@@ -356,6 +367,35 @@ TEST_F(Proofreading, DraggingAMarkerRetriangulatesLiveAndIsOneUndoStep) {
   EXPECT_EQ(tracks(), fixture_.tracks);
   stack()->redo();
   EXPECT_EQ(*tracks().Find(id)->At(10), moved);
+}
+
+TEST_F(Proofreading, TheDragLabelStaysInsideTheViewAtItsEdge) {
+  // Zoom in with track 4's left marker 24 px from the bottom right corner.
+  ImageView* view = imageView(View::kLeft);
+  const TrackPoint original = *tracks().Find(4)->At(10);
+  const double zoom = 2.0;
+  const QSize size = view->viewport()->size();
+  view->matchView(zoom, QPointF(original.left.x() - (size.width() / 2.0 - 24) / zoom,
+                                original.left.y() - (size.height() / 2.0 - 24) / zoom));
+  QTest::qWait(50);
+  const QPoint start = screenOf(View::kLeft, original.left);
+  ASSERT_GT(start.x(), size.width() - 40) << "the marker is not at the right edge";
+  ASSERT_GT(start.y(), size.height() - 40) << "the marker is not at the bottom edge";
+  QTest::mousePress(view->viewport(), Qt::LeftButton, Qt::ShiftModifier, start);
+  for (int step = 1; step <= 4; ++step) {
+    QTest::mouseMove(view->viewport(), start + QPoint(-4 * step, -2 * step));
+    QTest::qWait(5);
+  }
+  ASSERT_TRUE(tool()->isDragging());
+  view->viewport()->repaint();
+  const QRectF box = tool()->dragLabelBox(View::kLeft);
+  EXPECT_FALSE(box.isEmpty()) << "the label is drawn";
+  EXPECT_TRUE(QRectF(view->viewport()->rect()).contains(box))
+      << box.x() << "," << box.y() << " " << box.width() << "x" << box.height() << " in "
+      << size.width() << "x" << size.height();
+  QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::ShiftModifier, start + QPoint(-16, -8));
+  stack()->undo();
+  EXPECT_EQ(tracks(), fixture_.tracks);
 }
 
 TEST_F(Proofreading, DragSnapsToANearbyDetectionUnlessShiftIsHeld) {
@@ -494,7 +534,47 @@ TEST_F(Proofreading, KeyboardShortcutsListEveryActionOfTheWindow) {
   auto* table = dialog->findChild<QTableWidget*>("ShortcutTable");
   ASSERT_NE(table, nullptr);
   EXPECT_GE(table->rowCount(), static_cast<int>(rows.size()));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(dialog));
+  QTest::qWait(50);
+  // Every column lies inside the table's viewport, and every shortcut fits
+  // its cell on one line: nothing is cut off at the right or scrolled away.
+  const int viewport_width = table->viewport()->width();
+  EXPECT_LE(table->horizontalHeader()->length(), viewport_width);
+  EXPECT_LE(table->columnViewportPosition(2) + table->columnWidth(2), viewport_width);
+  const QFontMetrics metrics(table->font());
+  for (int r = 0; r < table->rowCount(); ++r) {
+    const QString keys = table->item(r, 2)->text();
+    EXPECT_GE(table->columnWidth(2), metrics.horizontalAdvance(keys)) << keys.toStdString();
+    // The command wraps instead of being cut: its row is tall enough.
+    const QString command = table->item(r, 1)->text();
+    const QRect needed = metrics.boundingRect(QRect(0, 0, table->columnWidth(1) - 8, 10000),
+                                              Qt::TextWordWrap, command);
+    EXPECT_GE(table->rowHeight(r), needed.height()) << command.toStdString();
+  }
   dialog->close();
+}
+
+TEST_F(Proofreading, UndoAndRedoOfAnEditGoToTheFrameOfTheEdit) {
+  document()->setSelection({2, 3});
+  document()->setCurrentFrame(25);
+  action("SwapTracksAction")->trigger();
+  ASSERT_EQ(stack()->count(), 1);
+  document()->setCurrentFrame(50);
+  stack()->undo();
+  EXPECT_EQ(document()->currentFrame(), 25) << "undoing the swap shows the frame it was made at";
+  EXPECT_EQ(tracks(), fixture_.tracks);
+  document()->setCurrentFrame(3);
+  stack()->redo();
+  EXPECT_EQ(document()->currentFrame(), 25) << "redo too";
+  // Another kind of edit: a split at frame 40, undone from frame 12.
+  document()->setSelection({5});
+  document()->setCurrentFrame(40);
+  action("SplitTrackAction")->trigger();
+  document()->setCurrentFrame(12);
+  stack()->undo();
+  EXPECT_EQ(document()->currentFrame(), 40);
+  stack()->undo();
+  EXPECT_EQ(document()->currentFrame(), 25);
 }
 
 }  // namespace

@@ -37,17 +37,20 @@ TrackEditCommand::TrackEditCommand(Document* document, TrackEdit edit, const QSt
     : QUndoCommand(text, parent),
       document_(document),
       edit_(std::move(edit)),
+      frame_(document->currentFrame()),
       selection_before_(document->selection()),
       selection_after_(std::move(selection_after)) {}
 
 void TrackEditCommand::redo() {
   document_->applyTrackEdit(edit_, false);
   if (selection_after_) document_->setSelection(*selection_after_);
+  document_->setCurrentFrame(frame_);  // a no-op when the edit is first made
 }
 
 void TrackEditCommand::undo() {
   document_->applyTrackEdit(edit_, true);
   document_->setSelection(selection_before_);
+  document_->setCurrentFrame(frame_);
 }
 
 int TrackEditCommand::id() const {

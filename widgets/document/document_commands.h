@@ -61,7 +61,9 @@ class SetRigCommand : public QUndoCommand {
 // One user edit of the tracks (split, merge, swap, move a point, ...): the
 // TrackEdit is computed once by the caller; redo applies it and undo reverts
 // it, touching only the tracks it names. The selection before the edit comes
-// back on undo; `selection_after` (if given) is set on redo.
+// back on undo; `selection_after` (if given) is set on redo. Undo and redo go
+// to the frame the edit was made at (the current frame when the command is
+// made), so the change is in view, as in CVAT and DLTdv.
 class TrackEditCommand : public QUndoCommand {
  public:
   TrackEditCommand(Document* document, TrackEdit edit, const QString& text,
@@ -78,10 +80,13 @@ class TrackEditCommand : public QUndoCommand {
   // Commands with the same key >= 0 merge; a drag takes a fresh key.
   void setMergeKey(qint64 key) { merge_key_ = key; }
   const TrackEdit& edit() const { return edit_; }
+  // The frame that undo and redo show.
+  FrameIndex frame() const { return frame_; }
 
  private:
   Document* document_;
   TrackEdit edit_;
+  FrameIndex frame_;
   QSet<TrackId> selection_before_;
   std::optional<QSet<TrackId>> selection_after_;
   qint64 merge_key_ = -1;

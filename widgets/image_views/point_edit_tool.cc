@@ -15,6 +15,7 @@
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 #include <QUndoStack>
+#include <QWidget>
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +59,10 @@ class PointEditMarks : public QGraphicsItem {
     update();
   }
 
-  void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+  // In viewport coordinates, as last painted.
+  QRectF labelBox() const { return label_box_; }
+
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget* widget) override {
     const QTransform transform = painter->worldTransform();
     painter->save();
     painter->resetTransform();
@@ -71,17 +75,19 @@ class PointEditMarks : public QGraphicsItem {
       painter->drawLine(c + QPointF(0, -10), c + QPointF(0, -3));
       painter->drawLine(c + QPointF(0, 3), c + QPointF(0, 10));
     }
+    label_box_ = QRectF();
     if (!label_.isEmpty()) {
-      const QPointF at = transform.map(label_pixel_) + QPointF(12, 16);
       QFont font = painter->font();
       font.setBold(true);
       painter->setFont(font);
-      const QRectF box = painter->fontMetrics().boundingRect(label_).adjusted(-4, -2, 4, 2);
+      const QSizeF text = painter->fontMetrics().size(Qt::TextSingleLine, label_);
+      const QRectF bounds = widget ? QRectF(widget->rect()) : QRectF(painter->viewport());
+      label_box_ = PlaceBesideMarker(text + QSizeF(8, 4), transform.map(label_pixel_), bounds);
       painter->setPen(Qt::NoPen);
       painter->setBrush(QColor(0, 0, 0, 170));
-      painter->drawRoundedRect(box.translated(at), 3, 3);
+      painter->drawRoundedRect(label_box_, 3, 3);
       painter->setPen(SelectionColor());
-      painter->drawText(at, label_);
+      painter->drawText(label_box_, Qt::AlignCenter, label_);
     }
     painter->restore();
   }
@@ -91,7 +97,18 @@ class PointEditMarks : public QGraphicsItem {
   std::optional<QPointF> cross_;
   QString label_;
   QPointF label_pixel_;
+  QRectF label_box_;
 };
+
+QRectF PlaceBesideMarker(const QSizeF& size, const QPointF& marker, const QRectF& bounds) {
+  constexpr double kGap = 12;
+  QRectF box(marker + QPointF(kGap, kGap / 2), size);
+  if (box.right() > bounds.right()) box.moveRight(marker.x() - kGap);
+  if (box.bottom() > bounds.bottom()) box.moveBottom(marker.y() - kGap / 2);
+  if (box.left() < bounds.left()) box.moveLeft(bounds.left());
+  if (box.top() < bounds.top()) box.moveTop(bounds.top());
+  return box;
+}
 
 PointEditTool::PointEditTool(Document* document, StereoViewPanel* views, QObject* parent)
     : QObject(parent), document_(document), views_(views) {
@@ -426,6 +443,8 @@ void PointEditTool::clickToAdd(View which, const QPointF& pixel, bool snap) {
   }
   emit message(done);
 }
+
+QRectF PointEditTool::dragLabelBox(View view) const { return marks_[ViewIndex(view)]->labelBox(); }
 
 void PointEditTool::updateMarks() {
   for (View view : {View::kLeft, View::kRight}) {

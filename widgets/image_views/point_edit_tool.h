@@ -5,6 +5,7 @@
 
 #include <QObject>
 #include <QPointF>
+#include <QRectF>
 #include <QString>
 
 #include <array>
@@ -18,6 +19,12 @@ class Document;
 class ImageView;
 class PointEditMarks;
 class StereoViewPanel;
+
+// Where a label of `size` goes beside a marker at `marker` (viewport
+// coordinates): below right of it, flipped to the left or above where it would
+// leave `bounds`, and moved inside them as a last resort, so that a marker at
+// the view's edge keeps its whole label in view.
+QRectF PlaceBesideMarker(const QSizeF& size, const QPointF& marker, const QRectF& bounds);
 
 // Hand editing of track points in the two image views, through the
 // Document's undo stack:
@@ -48,6 +55,8 @@ class PointEditTool : public QObject {
   double snapRadius(const ImageView* view) const;
   // The text shown beside the dragged marker (empty when not dragging).
   QString dragLabel() const { return drag_label_; }
+  // Where that text was last drawn in the view's viewport (empty when none).
+  QRectF dragLabelBox(View view) const;
 
   // One click of the add flow at an image position of a view, as a mouse
   // click there does (for scripted screenshots and tools).
