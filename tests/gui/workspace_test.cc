@@ -22,6 +22,8 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSortFilterProxyModel>
@@ -306,6 +308,40 @@ TEST_F(Workspace, FrameSteppingUpdatesAllViews) {
   EXPECT_EQ(document()->currentFrame(), 0);
   window_->timeline()->frameSpinBox()->setValue(33);
   EXPECT_EQ(document()->currentFrame(), 33);
+}
+
+// How many of the first `lanes` lanes lie wholly inside the timeline's scroll area.
+int VisibleLanes(TimelinePanel* timeline, int lanes) {
+  QWidget* viewport = timeline->lanesScrollArea()->viewport();
+  const QPoint offset = timeline->lanes()->mapTo(viewport, QPoint(0, 0));
+  int visible = 0;
+  for (int lane = 0; lane < lanes; ++lane) {
+    visible += viewport->rect().contains(timeline->lanes()->laneRect(lane).translated(offset));
+  }
+  return visible;
+}
+
+TEST_F(Workspace, TheTimelineShowsALanePerSelectedTrackAndScrollsBeyondFour) {
+  TimelinePanel* timeline = window_->timeline();
+  document()->setSelection({2, 5, 9});
+  QTest::qWait(100);
+  ASSERT_EQ(timeline->lanes()->laneCount(), 3);
+  EXPECT_EQ(VisibleLanes(timeline, 3), 3) << "the dock grows to show every selected track";
+  // Ten tracks: the first four in view, all of them drawn, a scroll bar for the rest.
+  document()->setSelection({1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
+  QTest::qWait(100);
+  ASSERT_EQ(timeline->lanes()->laneCount(), 10);
+  EXPECT_GE(VisibleLanes(timeline, 10), TimelinePanel::kVisibleLanes);
+  EXPECT_GE(timeline->lanes()->height(), TrackLanesWidget::heightForLanes(10));
+  EXPECT_TRUE(timeline->lanesScrollArea()->verticalScrollBar()->isVisible());
+  timeline->lanesScrollArea()->verticalScrollBar()->setValue(
+      timeline->lanesScrollArea()->verticalScrollBar()->maximum());
+  QTest::qWait(20);
+  const QPoint offset =
+      timeline->lanes()->mapTo(timeline->lanesScrollArea()->viewport(), QPoint(0, 0));
+  EXPECT_TRUE(timeline->lanesScrollArea()->viewport()->rect().contains(
+      timeline->lanes()->laneRect(9).translated(offset)))
+      << "the last lane can be scrolled into view";
 }
 
 TEST_F(Workspace, PlaybackAdvancesFrames) {

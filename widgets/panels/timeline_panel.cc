@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
@@ -25,6 +26,14 @@ namespace {
 constexpr int kLaneHeight = 12;
 constexpr int kLaneGap = 3;
 constexpr int kLaneMargin = 6;
+
+// As tall as the lanes it is asked to show (its minimum height), no taller,
+// so the timeline dock takes no more room than the selection needs.
+class LanesScrollArea : public QScrollArea {
+ public:
+  using QScrollArea::QScrollArea;
+  QSize sizeHint() const override { return {QScrollArea::sizeHint().width(), minimumHeight()}; }
+};
 }  // namespace
 
 TrackLanesWidget::TrackLanesWidget(Document* document, QWidget* parent)
@@ -46,12 +55,19 @@ int TrackLanesWidget::laneCount() const {
   return std::min(static_cast<int>(document_->selection().size()), kMaxLanes);
 }
 
-QSize TrackLanesWidget::sizeHint() const {
-  const int lanes = std::max(1, laneCount());
-  return {400, 2 * kLaneMargin + lanes * (kLaneHeight + kLaneGap)};
+int TrackLanesWidget::heightForLanes(int lanes) {
+  lanes = std::max(1, lanes);
+  return 2 * kLaneMargin + lanes * kLaneHeight + (lanes - 1) * kLaneGap;
 }
 
-QSize TrackLanesWidget::minimumSizeHint() const { return {100, 2 * kLaneMargin + kLaneHeight}; }
+QRect TrackLanesWidget::laneRect(int lane) const {
+  return {0, kLaneMargin + lane * (kLaneHeight + kLaneGap), width(), kLaneHeight};
+}
+
+QSize TrackLanesWidget::sizeHint() const { return {400, heightForLanes(laneCount())}; }
+
+// Every lane: in the scroll area the widget is never squeezed below them.
+QSize TrackLanesWidget::minimumSizeHint() const { return {100, heightForLanes(laneCount())}; }
 
 double TrackLanesWidget::frameToX(double frame) const {
   const int count = document_->frameCount();
@@ -171,6 +187,13 @@ TimelinePanel::TimelinePanel(Document* document, QWidget* parent)
            [this] { document_->setCurrentFrame(document_->frameCount() - 1); });
 
   lanes_ = new TrackLanesWidget(document_, this);
+  lanes_scroll_ = new LanesScrollArea(this);
+  lanes_scroll_->setObjectName("TrackLanesScroll");
+  lanes_scroll_->setWidget(lanes_);
+  lanes_scroll_->setWidgetResizable(true);
+  lanes_scroll_->setFrameShape(QFrame::NoFrame);
+  lanes_scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  lanes_scroll_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
 
   auto* controls = new QHBoxLayout;
   controls->addWidget(play_button_);
@@ -182,7 +205,9 @@ TimelinePanel::TimelinePanel(Document* document, QWidget* parent)
   layout->setContentsMargins(4, 2, 4, 2);
   layout->setSpacing(2);
   layout->addLayout(controls);
-  layout->addWidget(lanes_);
+  layout->addWidget(lanes_scroll_, 1);
+  connect(document_, &Document::selectionChanged, this, &TimelinePanel::updateLanesHeight);
+  updateLanesHeight();
 
   connect(slider_, &QSlider::valueChanged, document_, &Document::setCurrentFrame);
   connect(frame_spin_, &QSpinBox::valueChanged, document_, &Document::setCurrentFrame);
@@ -207,6 +232,13 @@ void TimelinePanel::showFrame(int frame) {
   const QSignalBlocker block_spin(frame_spin_);
   slider_->setValue(frame);
   frame_spin_->setValue(frame);
+}
+
+void TimelinePanel::updateLanesHeight() {
+  // Room for each selected track up to kVisibleLanes (the dock grows with
+  // it), a scroll bar beyond; a user may still make the dock taller.
+  const int lanes = std::min(lanes_->laneCount(), kVisibleLanes);
+  lanes_scroll_->setMinimumHeight(TrackLanesWidget::heightForLanes(lanes));
 }
 
 bool TimelinePanel::isPlaying() const { return play_timer_->isActive(); }

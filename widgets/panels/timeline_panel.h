@@ -5,6 +5,7 @@
 class QAction;
 class QDoubleSpinBox;
 class QLabel;
+class QScrollArea;
 class QSlider;
 class QSpinBox;
 class QTimer;
@@ -15,16 +16,23 @@ namespace swarmtrack {
 class Document;
 
 // When each selected track is present: one lane per track, bars where it has
-// points, a line at the current frame. A click or drag sets the frame.
+// points, a line at the current frame. A click or drag sets the frame. As
+// tall as its lanes; the timeline scrolls it when they do not fit.
 class TrackLanesWidget : public QWidget {
   Q_OBJECT
 
  public:
   explicit TrackLanesWidget(Document* document, QWidget* parent = nullptr);
 
-  static constexpr int kMaxLanes = 8;
+  // Beyond this many selected tracks the last lane says "+N more".
+  static constexpr int kMaxLanes = 64;
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
+  int laneCount() const;
+  // Where lane `lane` (0 = the smallest selected id) is drawn.
+  QRect laneRect(int lane) const;
+  // The height of `lanes` lanes with the margins.
+  static int heightForLanes(int lanes);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -34,7 +42,6 @@ class TrackLanesWidget : public QWidget {
  private:
   double frameToX(double frame) const;
   int xToFrame(double x) const;
-  int laneCount() const;
 
   Document* document_;
 };
@@ -54,7 +61,12 @@ class TimelinePanel : public QWidget {
   QAction* playAction() const { return play_action_; }
   // Previous/next frame, ten back/forward, first, last; in menu order.
   QList<QAction*> navigationActions() const { return navigation_actions_; }
+  TrackLanesWidget* lanes() const { return lanes_; }
+  QScrollArea* lanesScrollArea() const { return lanes_scroll_; }
   bool isPlaying() const;
+
+  // The timeline grows to show this many lanes, then scrolls.
+  static constexpr int kVisibleLanes = 4;
 
  public slots:
   void setPlaying(bool playing);
@@ -64,6 +76,7 @@ class TimelinePanel : public QWidget {
   void updateRange(int frame_count);
   void showFrame(int frame);
   void advancePlayback();
+  void updateLanesHeight();
 
   Document* document_;
   QSlider* slider_;
@@ -74,6 +87,7 @@ class TimelinePanel : public QWidget {
   QAction* play_action_;
   QList<QAction*> navigation_actions_;
   TrackLanesWidget* lanes_;
+  QScrollArea* lanes_scroll_;
   QTimer* play_timer_;
 };
 
