@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -10,6 +11,7 @@
 #include <QPushButton>
 #include <QScopedValueRollback>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -19,6 +21,37 @@
 
 namespace swarmtrack {
 namespace {
+
+// A vertical-only scroll area that is never narrower than its form: the
+// dock grows to show every field instead of cutting them off at the right.
+class FormScrollArea : public QScrollArea {
+ public:
+  using QScrollArea::QScrollArea;
+
+  QSize minimumSizeHint() const override {
+    QSize size = QScrollArea::minimumSizeHint();
+    if (widget()) size.setWidth(neededWidth());
+    return size;
+  }
+  QSize sizeHint() const override {
+    QSize size = QScrollArea::sizeHint();
+    if (widget()) size.setWidth(std::max(neededWidth(), widget()->sizeHint().width()));
+    return size;
+  }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    // The form's size hints changed (fields added, a language): the dock follows.
+    if (watched == widget() && event->type() == QEvent::LayoutRequest) updateGeometry();
+    return QScrollArea::eventFilter(watched, event);
+  }
+
+ private:
+  int neededWidth() const {
+    return widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() +
+           2 * frameWidth();
+  }
+};
 
 constexpr const char* kInvalidStyle = "background-color: #ffd0d0; border: 1px solid #d02020;";
 
@@ -37,6 +70,9 @@ QString FormatDouble(double value) { return QString::number(value, 'g', 12); }
 OptionsForm::OptionsForm(QWidget* parent) : QWidget(parent) {
   layout_ = new QFormLayout(this);
   layout_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  // A field that does not fit beside its label goes below it, so long
+  // (German) labels narrow the panel's minimum instead of cutting fields off.
+  layout_->setRowWrapPolicy(QFormLayout::WrapLongRows);
   general_problems_ = new QLabel(this);
   general_problems_->setObjectName("ProblemsLabel");
   general_problems_->setWordWrap(true);
@@ -282,9 +318,11 @@ void OptionsForm::markField(Field& field) {
 }
 
 OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
-  auto* scroll = new QScrollArea(this);
+  auto* scroll = new FormScrollArea(this);
+  scroll->setObjectName("OptionsScroll");
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   form_ = new OptionsForm(scroll);
   scroll->setWidget(form_);
   auto* defaults = new QPushButton(tr("&Defaults"), this);
