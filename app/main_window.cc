@@ -39,6 +39,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -146,6 +147,9 @@ void MainWindow::createCentralWidgets() {
   splitter->setStretchFactor(0, 2);
   splitter->setStretchFactor(1, 1);
   splitter->setChildrenCollapsible(false);
+  // Small enough for a 1280x800 screen, big enough to rotate the swarm.
+  scene_view_->setMinimumSize(240, 160);
+  central_splitter_ = splitter;
 
   read_only_banner_ = new QLabel(this);
   read_only_banner_->setObjectName("ReadOnlyBanner");
@@ -161,6 +165,24 @@ void MainWindow::createCentralWidgets() {
   layout->addWidget(read_only_banner_);
   layout->addWidget(splitter, 1);
   setCentralWidget(central);
+  central->installEventFilter(this);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == centralWidget() && event->type() == QEvent::Resize) updateCentralOrientation();
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::updateCentralOrientation() {
+  const QSize size = centralWidget()->size();
+  const Qt::Orientation wanted = size.width() >= kSideBySideWidth ? Qt::Horizontal : Qt::Vertical;
+  if (central_splitter_->orientation() == wanted) return;
+  central_splitter_->setOrientation(wanted);
+  // The image views get most of the room; after a switch the user's sizes
+  // of the other orientation mean nothing.
+  const int length = wanted == Qt::Horizontal ? size.width() : size.height();
+  const int images = wanted == Qt::Horizontal ? length * 2 / 3 : length * 3 / 5;
+  central_splitter_->setSizes({images, length - images});
 }
 
 void MainWindow::updateReadOnlyBanner() {

@@ -18,6 +18,7 @@ class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QSplitter;
 class QUndoStack;
 
 namespace swarmtrack {
@@ -39,7 +40,10 @@ class TrackTablePanel;
 
 // The SwarmTrack workspace: the stereo image views and the 3D view in the
 // centre, the timeline and the track table in docks. One Document holds the
-// data; every view watches it.
+// data; every view watches it. The 3D view sits beside the image views when
+// the centre is wide enough for both at a working size, and below them when
+// it is not (the default 1280x800 window), so the image views never shrink
+// to slivers.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -119,6 +123,11 @@ class MainWindow : public QMainWindow {
   // Shown above the views while the project is read-only (its rig does not
   // fit its images).
   QLabel* readOnlyBanner() const { return read_only_banner_; }
+  // The splitter between the image views and the 3D view.
+  QSplitter* centralSplitter() const { return central_splitter_; }
+  // Below this central width the 3D view goes under the image views: two
+  // image views of 400 px and a 3D view of 400 px side by side.
+  static constexpr int kSideBySideWidth = 3 * 400 + 12;
 
   // The name in the title ("Untitled" when empty); the [*] mark follows
   // ProjectActions::isModified().
@@ -135,6 +144,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void createCentralWidgets();
@@ -146,6 +156,8 @@ class MainWindow : public QMainWindow {
   void updateVolume();
   void updateStatus();
   void updateReadOnlyBanner();
+  // Side by side or stacked, from the central widget's width.
+  void updateCentralOrientation();
   // The folder a new rig is best saved in: the project's, else its images'.
   QString projectFolder() const;
   // Runs a loader; on an exception shows the error and returns false.
@@ -161,6 +173,7 @@ class MainWindow : public QMainWindow {
   SceneView* scene_view_ = nullptr;
   StereoViewPanel* stereo_views_ = nullptr;
   QLabel* read_only_banner_ = nullptr;
+  QSplitter* central_splitter_ = nullptr;
   TrackDisplay* track_display_ = nullptr;
   RigDisplay* rig_display_ = nullptr;
   TimelinePanel* timeline_ = nullptr;

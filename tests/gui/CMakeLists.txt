@@ -44,3 +44,7 @@ vtk_module_autoinit(TARGETS gui_project_test MODULES ${VTK_LIBRARIES})
 target_compile_definitions(gui_project_test PRIVATE
   SWARMTRACK_EXECUTABLE="$<TARGET_FILE:swarmtrack>")
 add_dependencies(gui_project_test swarmtrack)
+
+# The default window at 1280x800 in each language (issue 22).
+swarmtrack_add_test(layout_test.cc GL LIBS swarmtrack_app swarmtrack_gui_fixture)
+vtk_module_autoinit(TARGETS gui_layout_test MODULES ${VTK_LIBRARIES})
