@@ -6,6 +6,9 @@
 // switch and jumps to a track's first error.
 #include "app/main_window.h"
 #include "core/geometry/protocol_rig.h"
+#include "core/pipeline/reconstruction_run.h"
+#include "core/simulation/demo_dataset.h"
+#include "core/simulation/simulator.h"
 #include "widgets/document/document.h"
 #include "widgets/panels/evaluation_panel.h"
 #include "widgets/panels/review_actions.h"
@@ -20,9 +23,12 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFontMetrics>
+#include <QHeaderView>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
+#include <QStyle>
 #include <QTableView>
 #include <QTest>
 #include <QTimer>
@@ -32,8 +38,10 @@
 #include <atomic>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <thread>
 #include <tuple>
+#include <utility>
 
 namespace swarmtrack {
 namespace {
@@ -67,7 +75,8 @@ Track MakeTrack(const StereoRig& rig, TrackId id, FrameIndex first, FrameIndex l
 
 // Tracks 1 and 2 span the volume [0.2, 0.8]^3 for the whole sequence. Track 5
 // breaks off inside the volume at frame 29 and track 6 picks it up at frame
-// 31; tracks 7 and 8 pass 0.005 apart at frame 45 (closer than 0.02).
+// 31 (one broken track); tracks 7 and 8 pass 0.005 apart at frame 45 (closer
+// than 0.02); track 9 appears from nowhere at frame 20.
 TrackSet MakePlantedTracks(const StereoRig& rig) {
   const double s = 0.6 / (kFrames - 1);
   TrackSet tracks;
@@ -84,6 +93,8 @@ TrackSet MakePlantedTracks(const StereoRig& rig) {
   tracks.Add(MakeTrack(rig, 8, 0, kFrames - 1, [](FrameIndex f) {
     return Eigen::Vector3d(0.305, 0.5 - 0.005 * (f - 45), 0.65);
   }));
+  tracks.Add(MakeTrack(rig, 9, 20, kFrames - 1,
+                       [](FrameIndex f) { return Eigen::Vector3d(0.62, 0.35 + 0.002 * f, 0.4); }));
   return tracks;
 }
 
@@ -151,9 +162,9 @@ TEST_F(ReviewTest, QueueListsTheBreakAndTheCloseApproach) {
   actions()->showReview();
   loadAndBuild(MakePlantedTracks(rig_));
   std::vector<ItemKey> expected = {
-      {ReviewKind::kTrackStart, 31, {6}},
-      {ReviewKind::kTrackEnd, 29, {5}},
+      {ReviewKind::kBrokenTrack, 29, {5, 6}},
       {ReviewKind::kCloseApproach, 45, {7, 8}},
+      {ReviewKind::kTrackStart, 20, {9}},
   };
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(Keys(queue()->model()->items()), expected);
@@ -175,7 +186,7 @@ TEST_F(ReviewTest, QueueListsTheBreakAndTheCloseApproach) {
   EXPECT_TRUE(close_listed);
   EXPECT_EQ(queue()->remainingCount(), 3);
   EXPECT_EQ(queue()->verifiedTrackCount(), 0);
-  EXPECT_TRUE(queue()->progressLabel()->text().contains("0 of 6"));
+  EXPECT_TRUE(queue()->progressLabel()->text().contains("0 of 7"));
 }
 
 TEST_F(ReviewTest, NextAndPreviousJumpSelectAndSkipReviewedItems) {
@@ -204,8 +215,11 @@ TEST_F(ReviewTest, NextAndPreviousJumpSelectAndSkipReviewedItems) {
   EXPECT_EQ(document()->currentFrame(), items[2].frame);
 
   // Verifying tracks 7 and 8 reviews the close approach: Next skips it.
-  const int close_rank =
-      queue()->model()->rankOf({ReviewKind::kCloseApproach, 45, {7, 8}, 0, std::string()});
+  ReviewItem close;
+  close.kind = ReviewKind::kCloseApproach;
+  close.frame = 45;
+  close.track_ids = {7, 8};
+  const int close_rank = queue()->model()->rankOf(close);
   ASSERT_GE(close_rank, 0);
   loadAndBuild(WithVerified(document()->tracks(), {7, 8}));
   EXPECT_EQ(queue()->verifiedTrackCount(), 2);
@@ -216,7 +230,7 @@ TEST_F(ReviewTest, NextAndPreviousJumpSelectAndSkipReviewedItems) {
     EXPECT_NE(document()->currentFrame(), 45);
   }
   // All verified: nothing is left.
-  loadAndBuild(WithVerified(document()->tracks(), {5, 6}));
+  loadAndBuild(WithVerified(document()->tracks(), {5, 6, 9}));
   EXPECT_EQ(queue()->remainingCount(), 0);
   EXPECT_FALSE(queue()->next());
 }
@@ -322,6 +336,94 @@ TEST_F(ReviewTest, GuiStaysResponsiveAndStaleBuildsAreDropped) {
   QTest::qWait(100);
   EXPECT_EQ(built.count(), 1);
   EXPECT_EQ(queue()->model()->items().size(), 3u);
+}
+
+// The demo's swarm (its simulation, without the rendering and detection),
+// smaller so that a Debug build reconstructs it in seconds, through the
+// reconstruction the GUI runs.
+TrackSet ReconstructDemoLikeSwarm(StereoRig* rig) {
+  DemoDatasetOptions demo;
+  demo.num_objects = 60;
+  demo.frames = 100;
+  SimulationOptions options = demo.Simulation();
+  options.render = false;
+  const SimulationResult simulation = Simulate(options);
+  *rig = simulation.rig;
+  TrackSet tracks;
+  EXPECT_EQ(ReconstructDetections(simulation.rig, simulation.left, simulation.right,
+                                  ReconstructionRunOptions(), &tracks),
+            RunStatus::kSuccess);
+  return tracks;
+}
+
+TEST_F(ReviewTest, OnTheDemoTheQueueIsGroupedShortAndReadable) {
+  StereoRig rig;
+  const TrackSet tracks = ReconstructDemoLikeSwarm(&rig);
+  ASSERT_GT(tracks.size(), 50u);
+  document()->setRig(rig, "demo-rig.yml");
+  window_->resize(1280, 800);
+  actions()->showReview();
+  loadAndBuild(tracks);
+  const std::vector<ReviewItem>& items = queue()->model()->items();
+  // Short: fewer places than tracks (it used to list several per track).
+  EXPECT_LE(items.size(), tracks.size());
+  EXPECT_GT(items.size(), 0u);
+
+  FrameIndex first = std::numeric_limits<FrameIndex>::max(), last = 0;
+  for (const Track& track : tracks.tracks()) {
+    first = std::min(first, track.FirstFrame());
+    last = std::max(last, track.LastFrame());
+  }
+  const ReviewOptions options = queue()->options();
+  std::vector<const ReviewItem*> ends, starts;
+  for (const ReviewItem& item : items) {
+    if (item.kind != ReviewKind::kTrackStart && item.kind != ReviewKind::kTrackEnd) continue;
+    // Nothing at the recording's first or last frame, nor at an image border.
+    EXPECT_NE(item.frame, item.kind == ReviewKind::kTrackStart ? first : last);
+    const Track* track = tracks.Find(item.track_ids.front());
+    ASSERT_NE(track, nullptr);
+    const TrackPoint& point =
+        item.kind == ReviewKind::kTrackStart ? track->points.front() : track->points.back();
+    for (const auto& [camera, pixel] :
+         {std::pair(&rig.left, point.left), std::pair(&rig.right, point.right)}) {
+      const double border =
+          std::min({pixel.x(), pixel.y(), camera->width - pixel.x(), camera->height - pixel.y()});
+      EXPECT_GT(border, options.border_margin_px - 1) << item.description;
+    }
+    (item.kind == ReviewKind::kTrackEnd ? ends : starts).push_back(&item);
+  }
+  // Grouped: no end listed apart from a start that continues it.
+  for (const ReviewItem* end : ends) {
+    const TrackPoint& e = tracks.Find(end->track_ids.front())->points.back();
+    for (const ReviewItem* start : starts) {
+      const TrackPoint& s = tracks.Find(start->track_ids.front())->points.front();
+      const int gap = s.frame - e.frame;
+      if (gap < -options.link_max_overlap || gap > options.link_max_gap) continue;
+      EXPECT_GE((s.position - e.position).norm(), options.link_distance)
+          << end->description << " / " << start->description;
+    }
+  }
+
+  // Readable: each reason shows whole in its cell (wrapped as needed), and its tooltip holds it.
+  QTableView* table = queue()->tableView();
+  QTest::qWait(50);
+  const QFontMetrics metrics(table->font());
+  const int rows = std::min(table->model()->rowCount(), 8);
+  for (int row = 0; row < rows; ++row) {
+    const QModelIndex index = table->model()->index(row, ReviewQueueModel::kReason);
+    const QString reason = index.data().toString();
+    EXPECT_FALSE(reason.contains("margins")) << reason.toStdString();
+    EXPECT_EQ(index.data(Qt::ToolTipRole).toString(), reason);
+    const QRect cell = table->visualRect(index);
+    // As the item view lays out its text: inside a margin on either side.
+    const int margin =
+        table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1;
+    const QRect needed = metrics.boundingRect(QRect(0, 0, cell.width() - 2 * margin, 10000),
+                                              Qt::TextWordWrap, reason);
+    EXPECT_LE(needed.height(), cell.height())
+        << reason.toStdString() << " in a " << cell.width() << "x" << cell.height() << " cell";
+  }
+  window_->resize(1400, 900);
 }
 
 // Truth 1, 2, 3 over 40 frames, far apart; tracks 11 and 12 follow truths 1

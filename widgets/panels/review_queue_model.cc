@@ -5,6 +5,7 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <cmath>
 
 namespace swarmtrack {
 
@@ -28,8 +29,91 @@ QString ReviewKindText(ReviewKind kind) {
       return ReviewQueueModel::tr("Close approach");
     case ReviewKind::kShortTrack:
       return ReviewQueueModel::tr("Short track");
+    case ReviewKind::kBrokenTrack:
+      return ReviewQueueModel::tr("Broken track");
   }
   return {};
+}
+
+QString ReviewReasonText(const ReviewItem& item) {
+  if (item.track_ids.empty()) return QString::fromStdString(item.description);
+  const QString value =
+      (item.unit.empty()           ? QString::number(item.value, 'g', 3)
+       : std::abs(item.value) < 10 ? QString::number(item.value, 'f', 1)
+                                   : QString::number(item.value, 'f', 0)) +
+      (item.unit.empty() ? QString() : QString(" ") + QString::fromStdString(item.unit));
+  const TrackId first = item.track_ids.front();
+  switch (item.kind) {
+    case ReviewKind::kTrackStart:
+      return item.unit == "px" ? ReviewQueueModel::tr(
+                                     "track %1 starts at frame %2, %3 from the image border, "
+                                     "with no track ending just before")
+                                     .arg(first)
+                                     .arg(item.frame)
+                                     .arg(value)
+                               : ReviewQueueModel::tr(
+                                     "track %1 starts at frame %2, %3 inside the volume, "
+                                     "with no track ending just before")
+                                     .arg(first)
+                                     .arg(item.frame)
+                                     .arg(value);
+    case ReviewKind::kTrackEnd:
+      return item.unit == "px" ? ReviewQueueModel::tr(
+                                     "track %1 ends at frame %2, %3 from the image border, "
+                                     "with no track starting just after")
+                                     .arg(first)
+                                     .arg(item.frame)
+                                     .arg(value)
+                               : ReviewQueueModel::tr(
+                                     "track %1 ends at frame %2, %3 inside the volume, "
+                                     "with no track starting just after")
+                                     .arg(first)
+                                     .arg(item.frame)
+                                     .arg(value);
+    case ReviewKind::kKineticOutlier:
+      return ReviewQueueModel::tr("track %1 jumps %2 at frame %3 (%4 times the jump limit)")
+          .arg(first)
+          .arg(value)
+          .arg(item.frame)
+          .arg(item.measure, 0, 'f', 1);
+    case ReviewKind::kReprojectionError:
+      return ReviewQueueModel::tr("track %1 reprojects %2 from its image positions at frame %3")
+          .arg(first)
+          .arg(value)
+          .arg(item.frame);
+    case ReviewKind::kCloseApproach:
+      if (item.track_ids.size() < 2) break;
+      return ReviewQueueModel::tr("tracks %1 and %2 come within %3 at frame %4")
+          .arg(item.track_ids[0])
+          .arg(item.track_ids[1])
+          .arg(value)
+          .arg(item.frame);
+    case ReviewKind::kShortTrack:
+      return ReviewQueueModel::tr("track %1 has only %n point(s)", nullptr,
+                                  static_cast<int>(item.value))
+          .arg(first);
+    case ReviewKind::kBrokenTrack: {
+      const int gap = item.last_frame - item.frame;
+      const QString ends =
+          ReviewQueueModel::tr("track %1 ends at frame %2").arg(item.ended).arg(item.frame);
+      QString starts;
+      if (gap == 0) {
+        starts = ReviewQueueModel::tr("track %1 starts in the same frame %2 away")
+                     .arg(item.started)
+                     .arg(value);
+      } else if (gap > 0) {
+        starts = ReviewQueueModel::tr("track %1 starts %n frame(s) later %2 away", nullptr, gap)
+                     .arg(item.started)
+                     .arg(value);
+      } else {
+        starts = ReviewQueueModel::tr("track %1 starts %n frame(s) earlier %2 away", nullptr, -gap)
+                     .arg(item.started)
+                     .arg(value);
+      }
+      return ReviewQueueModel::tr("%1; %2").arg(ends, starts);
+    }
+  }
+  return QString::fromStdString(item.description);
 }
 
 ReviewQueueModel::ReviewQueueModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -72,9 +156,9 @@ QVariant ReviewQueueModel::data(const QModelIndex& index, int role) const {
         }
         case kScore:
           if (role == kSortRole) return item.score;
-          return QString::number(item.score, 'f', 2);
+          return tr("%1 %").arg(item.score * 100, 0, 'f', 0);
         case kReason:
-          return QString::fromStdString(item.description);
+          return ReviewReasonText(item);
       }
       return {};
     case Qt::TextAlignmentRole:
@@ -86,9 +170,10 @@ QVariant ReviewQueueModel::data(const QModelIndex& index, int role) const {
       if (reviewed) return QGuiApplication::palette().color(QPalette::Disabled, QPalette::Text);
       return {};
     case Qt::ToolTipRole:
-      return reviewed ? tr("%1\nReviewed: every track involved is verified.")
-                            .arg(QString::fromStdString(item.description))
-                      : QString::fromStdString(item.description);
+      // The whole reason, however narrow its column.
+      return reviewed
+                 ? tr("%1\nReviewed: every track involved is verified.").arg(ReviewReasonText(item))
+                 : ReviewReasonText(item);
   }
   return {};
 }
@@ -110,7 +195,10 @@ QVariant ReviewQueueModel::headerData(int section, Qt::Orientation orientation, 
     }
   }
   if (role == Qt::ToolTipRole && section == kScore) {
-    return tr("How far beyond its threshold (1 = at it); the queue's rank");
+    return tr(
+        "The estimated chance that this place holds a tracking error: the share of such "
+        "places that were errors on simulated recordings with a known truth. The queue's "
+        "rank.");
   }
   return {};
 }

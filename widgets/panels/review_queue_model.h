@@ -17,6 +17,9 @@ bool IsTrackVerified(const Track& track);
 
 // Translated name of a review kind, for the GUI.
 QString ReviewKindText(ReviewKind kind);
+// The item's reason in translated words, with its units and plurals (the
+// core's ReviewItem::description says the same in English).
+QString ReviewReasonText(const ReviewItem& item);
 
 // The review queue as a table, rows in rank order. An item is reviewed when
 // every track it involves is verified; reviewed rows are greyed out.

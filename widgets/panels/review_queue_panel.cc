@@ -84,9 +84,13 @@ ReviewQueuePanel::ReviewQueuePanel(Document* document, QWidget* parent)
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setAlternatingRowColors(true);
-  table_->setWordWrap(false);
+  // The reason wraps onto as many lines as it needs, so that a narrow dock
+  // still shows all of it (its tooltip holds it too).
+  table_->setWordWrap(true);
+  table_->setTextElideMode(Qt::ElideRight);
   table_->verticalHeader()->hide();
-  table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 4);
+  table_->verticalHeader()->setMinimumSectionSize(fontMetrics().height() + 4);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   QHeaderView* header = table_->horizontalHeader();
   header->setSectionResizeMode(QHeaderView::ResizeToContents);
   header->setSectionResizeMode(ReviewQueueModel::kReason, QHeaderView::Stretch);
@@ -187,6 +191,8 @@ QWidget* ReviewQueuePanel::createOptionsBox() {
   close_distance_ = MakeSpinBox(box, 1e6, 4, 0.005);
   close_distance_->setObjectName("ReviewCloseDistance");
   close_distance_px_ = MakeSpinBox(box, 1e5, 1, 0.5);
+  link_distance_ = MakeSpinBox(box, 1e6, 4, 0.01);
+  link_distance_->setObjectName("ReviewLinkDistance");
   max_reprojection_px_ = MakeSpinBox(box, 1e5, 2, 0.5);
   border_margin_px_ = MakeSpinBox(box, 1e5, 1, 5);
   volume_margin_ = MakeSpinBox(box, 1e6, 4, 0.01);
@@ -203,6 +209,7 @@ QWidget* ReviewQueuePanel::createOptionsBox() {
   form->addRow(tr("Jump in images:"), eps_k_px_);
   form->addRow(tr("Close approach within:"), close_distance_);
   form->addRow(tr("Close in images:"), close_distance_px_);
+  form->addRow(tr("Broken track within:"), link_distance_);
   form->addRow(tr("Reprojection error over:"), max_reprojection_px_);
   form->addRow(tr("Expected near image border:"), border_margin_px_);
   form->addRow(tr("Expected near volume face:"), volume_margin_);
@@ -210,13 +217,17 @@ QWidget* ReviewQueuePanel::createOptionsBox() {
   eps_k_->setToolTip(tr("A 3D deviation from the motion model larger than this is a jump"));
   close_distance_->setToolTip(
       tr("Two tracks closer than this in 3D at the same frame may have swapped"));
+  link_distance_->setToolTip(
+      tr("A track that starts soon after another ended, this close to where the ended one "
+         "would be, continues it: one place for both"));
   border_margin_px_->setToolTip(
       tr("Tracks that start or end this close to an image border are expected"));
   volume_margin_->setToolTip(
       tr("Tracks that start or end this close to a face of the tracks' volume are expected"));
   optionsToEditors();
-  for (QDoubleSpinBox* editor : {eps_k_, eps_k_px_, close_distance_, close_distance_px_,
-                                 max_reprojection_px_, border_margin_px_, volume_margin_}) {
+  for (QDoubleSpinBox* editor :
+       {eps_k_, eps_k_px_, close_distance_, close_distance_px_, link_distance_,
+        max_reprojection_px_, border_margin_px_, volume_margin_}) {
     connect(editor, &QDoubleSpinBox::valueChanged, this, &ReviewQueuePanel::optionsFromEditors);
   }
   connect(min_track_length_, &QSpinBox::valueChanged, this, &ReviewQueuePanel::optionsFromEditors);
@@ -230,13 +241,16 @@ void ReviewQueuePanel::optionsToEditors() {
   QScopedValueRollback<bool> guard(editing_options_, true);
   const QString units =
       document_->rig() ? QString(" ") + QString::fromStdString(document_->rig()->units) : QString();
-  for (QDoubleSpinBox* world : {eps_k_, close_distance_, volume_margin_}) world->setSuffix(units);
+  for (QDoubleSpinBox* world : {eps_k_, close_distance_, link_distance_, volume_margin_}) {
+    world->setSuffix(units);
+  }
   kinetic_model_->setCurrentIndex(
       kinetic_model_->findData(static_cast<int>(options_.kinetic_model)));
   eps_k_->setValue(options_.eps_k);
   eps_k_px_->setValue(options_.eps_k_px);
   close_distance_->setValue(options_.close_distance);
   close_distance_px_->setValue(options_.close_distance_px);
+  link_distance_->setValue(options_.link_distance);
   max_reprojection_px_->setValue(options_.max_reprojection_px);
   border_margin_px_->setValue(options_.border_margin_px);
   volume_margin_->setValue(options_.volume_margin);
@@ -251,6 +265,7 @@ void ReviewQueuePanel::optionsFromEditors() {
   options.eps_k_px = eps_k_px_->value();
   options.close_distance = close_distance_->value();
   options.close_distance_px = close_distance_px_->value();
+  options.link_distance = link_distance_->value();
   options.max_reprojection_px = max_reprojection_px_->value();
   options.border_margin_px = border_margin_px_->value();
   options.volume_margin = volume_margin_->value();
@@ -387,7 +402,7 @@ void ReviewQueuePanel::jumpTo(const QModelIndex& index) {
   status_label_->setText(tr("Place %1 of %2: %3")
                              .arg(first.row() + 1)
                              .arg(proxy_->rowCount())
-                             .arg(QString::fromStdString(item.description)));
+                             .arg(ReviewReasonText(item)));
 }
 
 }  // namespace swarmtrack

@@ -99,6 +99,7 @@ class ReviewQueuePanel : public QWidget {
   QDoubleSpinBox* eps_k_px_ = nullptr;
   QDoubleSpinBox* close_distance_ = nullptr;
   QDoubleSpinBox* close_distance_px_ = nullptr;
+  QDoubleSpinBox* link_distance_ = nullptr;
   QDoubleSpinBox* max_reprojection_px_ = nullptr;
   QDoubleSpinBox* border_margin_px_ = nullptr;
   QDoubleSpinBox* volume_margin_ = nullptr;
