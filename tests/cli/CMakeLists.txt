@@ -15,6 +15,7 @@ endfunction()
 swarmtrack_add_cli_test(simulate_command_test.cc
   LIBS swarmtrack_tracks swarmtrack_io ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 swarmtrack_add_cli_test(evaluate_command_test.cc LIBS nlohmann_json::nlohmann_json)
+swarmtrack_add_cli_test(review_command_test.cc)
 swarmtrack_add_cli_test(detect_command_test.cc LIBS swarmtrack_detection swarmtrack_io)
 swarmtrack_add_cli_test(reconstruct_command_test.cc
   LIBS swarmtrack_simulation swarmtrack_calibration swarmtrack_tracks swarmtrack_io)
