@@ -78,7 +78,9 @@ TEST_F(ReviewQueueTest, FindsThePlantedSituationsRankedByProbability) {
     EXPECT_GT(items[i].score, 0);
     EXPECT_LT(items[i].score, 1);
     EXPECT_DOUBLE_EQ(items[i].score, ReviewErrorProbability(items[i].kind, items[i].measure));
-    if (i > 0) EXPECT_GE(items[i - 1].score, items[i].score);
+    if (i > 0) {
+      EXPECT_GE(items[i - 1].score, items[i].score);
+    }
     EXPECT_FALSE(items[i].description.empty());
   }
   const ReviewItem* start = FindItem(items, ReviewKind::kTrackStart);
