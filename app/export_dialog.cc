@@ -1,5 +1,7 @@
 #include "app/export_dialog.h"
 
+#include "core/tracks/dltdv_io.h"
+#include "widgets/document/local_path.h"
 #include "widgets/panels/form_row.h"
 
 #include <QButtonGroup>
@@ -9,6 +11,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
@@ -80,6 +83,12 @@ ExportDialog::ExportDialog(bool has_rig, bool has_selection, QWidget* parent) : 
   file_row->addWidget(path_, 1);
   file_row->addWidget(browse);
   AddFormRow(form, tr("F&ile:"), file_row, path_);
+  // DLTdv8 reads a set of files named by one prefix: say which.
+  files_ = new QLabel(this);
+  files_->setObjectName("ExportFiles");
+  files_->setWordWrap(true);
+  files_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  form->addRow(QString(), files_);
 
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   ok_ = buttons->button(QDialogButtonBox::Ok);
@@ -90,9 +99,12 @@ ExportDialog::ExportDialog(bool has_rig, bool has_selection, QWidget* parent) : 
 
   connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
   connect(path_, &QLineEdit::textChanged, this, &ExportDialog::updateOk);
+  connect(path_, &QLineEdit::textChanged, this, &ExportDialog::updateFiles);
+  connect(format_, &QComboBox::currentIndexChanged, this, &ExportDialog::updateFiles);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   updateOk();
+  updateFiles();
 }
 
 TracksFormat ExportDialog::format() const {
@@ -114,6 +126,26 @@ void ExportDialog::browse() {
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += suffix;
   path_->setText(path);
+}
+
+void ExportDialog::updateFiles() {
+  const TracksFormat current = format();
+  const QString path = path_->text().trimmed();
+  if (path.isEmpty() || (current != TracksFormat::kXypts && current != TracksFormat::kXyzpts)) {
+    files_->hide();
+    return;
+  }
+  const DltdvFiles files = DltdvFileNames(DltdvPrefix(LocalPath(path)));
+  std::vector<std::string> names = {files.xyzpts, files.track_ids};
+  if (current == TracksFormat::kXypts) {
+    names = {files.xypts, files.xyzpts, files.xyzres, files.offsets, files.track_ids};
+  }
+  QStringList shown;
+  for (const std::string& name : names) {
+    shown << QFileInfo(QFile::decodeName(name.c_str())).fileName();
+  }
+  files_->setText(tr("Writes %1").arg(shown.join(", ")));
+  files_->show();
 }
 
 void ExportDialog::updateOk() { ok_->setEnabled(!path_->text().trimmed().isEmpty()); }

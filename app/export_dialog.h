@@ -6,6 +6,7 @@
 #include <QDialog>
 
 class QComboBox;
+class QLabel;
 class QLineEdit;
 class QPushButton;
 class QRadioButton;
@@ -27,16 +28,20 @@ class ExportDialog : public QDialog {
 
   QComboBox* formatCombo() const { return format_; }
   QLineEdit* pathEdit() const { return path_; }
+  // The files the export writes (DLTdv8: the set named by the path's prefix).
+  QLabel* filesLabel() const { return files_; }
 
  private:
   void browse();
   void updateOk();
+  void updateFiles();
 
   QComboBox* format_ = nullptr;
   QRadioButton* all_ = nullptr;
   QRadioButton* selected_ = nullptr;
   QRadioButton* verified_ = nullptr;
   QLineEdit* path_ = nullptr;
+  QLabel* files_ = nullptr;
   QPushButton* ok_ = nullptr;
 };
 

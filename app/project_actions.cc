@@ -15,6 +15,7 @@
 #include <QApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QIcon>
@@ -375,15 +376,21 @@ bool ProjectActions::exportTracks(const QString& path, TracksFormat format,
   }
   metadata.parameters =
       RunParametersJson(document_->detectionOptions(), document_->reconstructionOptions());
+  QStringList written;
   try {
-    ExportTracks(LocalPath(path), format, document_->tracks(), selection, metadata);
+    for (const std::string& file :
+         ExportTracks(LocalPath(path), format, document_->tracks(), selection, metadata)) {
+      written << QFile::decodeName(file.c_str());
+    }
   } catch (const std::exception& error) {
     showError(tr("Could not export the tracks"),
               tr("Could not export the tracks to %1:\n\n%2").arg(path, ErrorMessage(error)));
     return false;
   }
   window_->statusBar()->showMessage(
-      tr("Exported to %1 (%2).").arg(path, QString::fromLatin1(TracksFormatName(format))), 5000);
+      tr("Exported to %1 (%2).")
+          .arg(written.join(", "), QString::fromLatin1(TracksFormatName(format))),
+      5000);
   return true;
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace swarmtrack::cli {
 
@@ -38,7 +39,11 @@ int RunExportCommand(int argc, char** argv) {
            "or project imported DLTdv points");
   args.Add("--selection", &selection_text, "WHICH",
            "all, verified (verified points only) or ids:1,2,3");
-  args.Required("--out", &out_path, "FILE", "output file (written atomically)");
+  args.Required("--out", &out_path, "FILE",
+                "output file (written atomically); for xypts and xyzpts the prefix of DLTdv8's "
+                "files: --out run1 (or run1_xypts.csv) writes run1_xypts.csv, run1_xyzpts.csv, "
+                "run1_xyzres.csv, run1_offsets.csv and run1_track_ids.csv (xyzpts: "
+                "run1_xyzpts.csv and run1_track_ids.csv)");
   args.SetEpilog(
       "DLTdv files: one row per frame from frame 0, NaN where missing, y counted up from the "
       "bottom edge (y_dlt = image_height - y), as in docs/calibration-formats.md.");
@@ -85,10 +90,13 @@ int RunExportCommand(int argc, char** argv) {
   } else {
     tracks = ImportTracks(tracks_path, input, metadata.rig ? &*metadata.rig : nullptr);
   }
-  ExportTracks(out_path, output, tracks, selection, metadata);
+  const std::vector<std::string> files =
+      ExportTracks(out_path, output, tracks, selection, metadata);
   const TrackSet written = SelectTracks(tracks, selection);
-  std::cout << "wrote " << written.size() << " tracks (" << written.PointCount() << " points) to "
-            << out_path << " as " << format << "\n";
+  std::cout << "wrote " << written.size() << " tracks (" << written.PointCount() << " points) as "
+            << format << " to";
+  for (const std::string& file : files) std::cout << " " << file;
+  std::cout << "\n";
   return kExitSuccess;
 }
 

@@ -82,9 +82,10 @@ TEST_F(ExportCommandTest, WritesEachFormat) {
   EXPECT_LT((xy.Find(1)->points[0].left - tracks_.Find(5)->points[0].left).norm(), 1e-9);
   EXPECT_EQ(ReadFile(Out("xypts.csv")).substr(0, 11), "pt1_cam1_X,");
 
+  // DLTdv8's name: the typed ".csv" becomes "_xyzpts.csv".
   output = RunExport("--tracks " + tracks_path_ + " --format xyzpts --out " + Out("xyz.csv"));
   ASSERT_EQ(output.exit_code, 0) << output.err;
-  EXPECT_EQ(ReadDltdvXyzpts(Out("xyz.csv")).Find(2)->points[3].position,
+  EXPECT_EQ(ReadDltdvXyzpts(Out("xyz_xyzpts.csv")).Find(2)->points[3].position,
             tracks_.Find(9)->points[3].position);
 
   output = RunExport("--tracks " + tracks_path_ + " --format json --rig " + rig_path_ + " --out " +
@@ -101,6 +102,31 @@ TEST_F(ExportCommandTest, WritesEachFormat) {
                      Out("back.csv"));
   ASSERT_EQ(output.exit_code, 0) << output.err;
   EXPECT_EQ(ReadTracksCsv(Out("back.csv")), tracks_);
+}
+
+TEST_F(ExportCommandTest, DltdvExportWritesDltdvsNamesAndTheTrackIds) {
+  for (const char* name : {"trial1_xypts.csv", "trial1_xyzpts.csv", "trial1_xyzres.csv",
+                           "trial1_offsets.csv", "trial1_track_ids.csv"}) {
+    fs::remove(Out(name));
+  }
+  // The user typed DLTdv8's own suffix: it is not doubled.
+  const Output output =
+      RunExport("--tracks " + tracks_path_ + " --format xypts --rig " + rig_path_ +
+                " --selection ids:5,9 --out " + Out("trial1_xypts.csv"));
+  ASSERT_EQ(output.exit_code, 0) << output.err;
+  for (const char* name : {"trial1_xypts.csv", "trial1_xyzpts.csv", "trial1_xyzres.csv",
+                           "trial1_offsets.csv", "trial1_track_ids.csv"}) {
+    EXPECT_TRUE(fs::exists(Out(name))) << name;
+    EXPECT_NE(output.out.find(Out(name)), std::string::npos) << output.out;
+  }
+  EXPECT_FALSE(fs::exists(Out("trial1_xypts_xypts.csv")));
+  // pt1 and pt2 are tracks 5 and 9; the xypts columns follow that order.
+  EXPECT_EQ(ReadFile(Out("trial1_track_ids.csv")), "point,track_id,label\npt1,5,queen\npt2,9,\n");
+  const TrackSet xy = ReadDltdvXypts(Out("trial1_xypts.csv"), rig_);
+  ASSERT_EQ(xy.size(), 2u);
+  EXPECT_LT((xy.Find(1)->points[0].left - tracks_.Find(9)->points[0].left).norm(), 1e-9);
+  EXPECT_EQ(ReadFile(Out("trial1_offsets.csv")).substr(0, 24), "cam1_offset,cam2_offset\n");
+  EXPECT_EQ(ReadFile(Out("trial1_xyzres.csv")).substr(0, 22), "pt1_dltres,pt2_dltres\n");
 }
 
 TEST_F(ExportCommandTest, BadInputExitsWithTwo) {

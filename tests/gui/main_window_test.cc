@@ -15,10 +15,12 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDialog>
 #include <QDockWidget>
 #include <QImage>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QTest>
@@ -119,6 +121,22 @@ TEST(MainWindow, NoLabelShowsALiteralAmpersand) {
   });
   window.findChild<QAction*>("NewProjectAction")->trigger();
   EXPECT_EQ(in_new_project, QStringList());
+}
+
+TEST(MainWindow, TheExportDialogSaysWhichDltdvFilesItWrites) {
+  ExportDialog dialog(true, false);
+  QComboBox* format = dialog.formatCombo();
+  format->setCurrentIndex(format->findData(static_cast<int>(TracksFormat::kXypts)));
+  dialog.pathEdit()->setText("/data/trial7_xypts.csv");
+  EXPECT_FALSE(dialog.filesLabel()->isHidden());
+  const QString text = dialog.filesLabel()->text();
+  for (const char* name : {"trial7_xypts.csv", "trial7_xyzpts.csv", "trial7_xyzres.csv",
+                           "trial7_offsets.csv", "trial7_track_ids.csv"}) {
+    EXPECT_TRUE(text.contains(name)) << name << " in " << text.toStdString();
+  }
+  EXPECT_FALSE(text.contains("xypts_xypts")) << text.toStdString();
+  format->setCurrentIndex(format->findData(static_cast<int>(TracksFormat::kCsv)));
+  EXPECT_TRUE(dialog.filesLabel()->isHidden());
 }
 
 TEST(MainWindow, HasTheStandardMenus) {
