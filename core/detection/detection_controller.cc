@@ -52,9 +52,18 @@ RunStatus DetectionController::Run(FrameSource& source) {
   return RunCameras({&source}, source.FrameCount());
 }
 
-bool DetectionController::PrepareCamera(FrameSource& source, CameraDetectionSummary* summary) {
-  const ProgressCallback forward = [this](const Progress& progress) {
-    if (progress_) progress_(progress);
+bool DetectionController::PrepareCamera(FrameSource& source, CameraDetectionSummary* summary,
+                                        int camera, int cameras) {
+  // One "background" stage over all cameras: done and total count the
+  // samples of every camera, so the progress does not restart per camera.
+  const ProgressCallback forward = [this, camera, cameras](const Progress& progress) {
+    if (!progress_) return;
+    Progress all = progress;
+    if (all.stage == "background") {
+      all.done += camera * progress.total;
+      all.total *= cameras;
+    }
+    progress_(all);
   };
   // Unreadable samples are left out of the background; the detection pass
   // lists each unreadable frame of the range once.
@@ -120,7 +129,8 @@ RunStatus DetectionController::RunCameras(const std::vector<FrameSource*>& sourc
 
     std::vector<BlobDetector> detectors;
     for (size_t camera = 0; camera < sources.size(); ++camera) {
-      if (!PrepareCamera(*sources[camera], &summaries_[camera])) {
+      if (!PrepareCamera(*sources[camera], &summaries_[camera], static_cast<int>(camera),
+                         static_cast<int>(sources.size()))) {
         status_ = RunStatus::kCancelled;
         return status_;
       }

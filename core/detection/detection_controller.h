@@ -63,7 +63,8 @@ class DetectionController {
  private:
   RunStatus RunCameras(const std::vector<FrameSource*>& sources, int frame_count);
   // Background, noise and threshold of one camera; false when stopped.
-  bool PrepareCamera(FrameSource& source, CameraDetectionSummary* summary);
+  // Camera `camera` of `cameras`: its background progress is part of one stage.
+  bool PrepareCamera(FrameSource& source, CameraDetectionSummary* summary, int camera, int cameras);
 
   DetectionOptions options_;
   ProgressCallback progress_;

@@ -131,6 +131,9 @@ RunStatus RunJoint(const StereoRig& rig, StereoDetectionSource* source,
   controller.SetStopToken(stop);
   controller.SetTrackCallback(sink);
   if (progress) {
+    // Before the read-ahead and the reverse start, which take a while: the
+    // status must not go on showing the end of the previous stage.
+    progress({"reconstruct", 0, frames, "starting"});
     controller.SetProgressCallback([&](const ReconstructionProgress& step) {
       progress({"reconstruct", step.frame, frames,
                 std::to_string(step.live_configurations) + " configurations, " +

@@ -57,12 +57,29 @@ TEST(StereoPipeline, DetectsThenReconstructsAsTheStepsDoAlone) {
   input.rig = &s.rig;
   input.images = &images;
   std::vector<std::string> stages;
+  std::vector<Progress> reports;
   PipelineResult result;
   ASSERT_EQ(RunPipeline(request, input, &result,
                         [&](const Progress& p) {
                           if (stages.empty() || stages.back() != p.stage) stages.push_back(p.stage);
+                          reports.push_back(p);
                         }),
             RunStatus::kSuccess);
+  // What the status bar shows: each stage once, its count rising to its one
+  // total (both cameras' background samples are one stage), and the
+  // reconstruction announced at frame 0, before its read-ahead.
+  EXPECT_EQ(stages, (std::vector<std::string>{"background", "detect", "reconstruct"}));
+  for (size_t i = 1; i < reports.size(); ++i) {
+    if (reports[i].stage != reports[i - 1].stage) continue;
+    EXPECT_GE(reports[i].done, reports[i - 1].done) << reports[i].stage << " report " << i;
+    EXPECT_EQ(reports[i].total, reports[i - 1].total) << reports[i].stage << " report " << i;
+    EXPECT_LE(reports[i].done, reports[i].total) << reports[i].stage << " report " << i;
+  }
+  const auto first_reconstruct = std::find_if(
+      reports.begin(), reports.end(), [](const Progress& p) { return p.stage == "reconstruct"; });
+  ASSERT_NE(first_reconstruct, reports.end());
+  EXPECT_EQ(first_reconstruct->done, 0);
+  EXPECT_EQ(reports.back().done, reports.back().total);
   ASSERT_TRUE(result.detected);
   ASSERT_TRUE(result.reconstructed);
   EXPECT_EQ(result.left.frames.size(), 20u);
@@ -76,9 +93,9 @@ TEST(StereoPipeline, DetectsThenReconstructsAsTheStepsDoAlone) {
   PipelineResult detected;
   ASSERT_EQ(DetectStereo(again, request.detection, &detected), RunStatus::kSuccess);
   TrackSet tracks;
-  ASSERT_EQ(ReconstructDetections(s.rig, detected.left, detected.right, request.reconstruction,
-                                  &tracks),
-            RunStatus::kSuccess);
+  ASSERT_EQ(
+      ReconstructDetections(s.rig, detected.left, detected.right, request.reconstruction, &tracks),
+      RunStatus::kSuccess);
   EXPECT_EQ(result.tracks, tracks);
 }
 
