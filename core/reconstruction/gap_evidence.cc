@@ -1,6 +1,7 @@
 #include "core/reconstruction/gap_evidence.h"
 
 #include "core/geometry/triangulation.h"
+#include "core/reconstruction/cost_terms.h"
 
 #include <Eigen/Geometry>
 
@@ -16,7 +17,8 @@ GapEvidence::GapEvidence(const StereoRig& rig, double radius_px, double max_dist
       max_distance_(max_distance),
       frames_kept_(static_cast<size_t>(std::max(frames_kept, 1))) {}
 
-void GapEvidence::AddFrame(const FramePairings& frame, const SlotPairings& slots) {
+void GapEvidence::AddFrame(const FramePairings& frame,
+                           const std::vector<int32_t>& pairing_of_slot) {
   if (frames_.size() == frames_kept_) frames_.pop_front();
   Seen& seen = frames_.emplace_back();
   seen.frame = frame.frame;
@@ -26,7 +28,7 @@ void GapEvidence::AddFrame(const FramePairings& frame, const SlotPairings& slots
   seen.ideal[1] = frame.right_ideal;
   seen.uses[0].assign(frame.left.size(), 0);
   seen.uses[1].assign(frame.right.size(), 0);
-  for (const int32_t p : slots) {
+  for (const int32_t p : pairing_of_slot) {
     if (p == kDummy) continue;
     ++seen.uses[0][frame.pairings[p].left];
     ++seen.uses[1][frame.pairings[p].right];

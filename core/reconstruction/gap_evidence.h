@@ -24,8 +24,9 @@ class GapEvidence {
  public:
   GapEvidence(const StereoRig& rig, double radius_px, double max_distance, int frames_kept);
 
-  // The next emitted frame and its slots (pairing per slot, kDummy for none).
-  void AddFrame(const FramePairings& frame, const SlotPairings& slots);
+  // The next emitted frame and the pairing of each slot there (kDummy for
+  // none). Not SlotPairings: this header reaches Qt code, where `slots` is a macro.
+  void AddFrame(const FramePairings& frame, const std::vector<int32_t>& pairing_of_slot);
   // Moves `point` (interpolated, at a frame still kept) onto what the
   // cameras saw; `trimmed` is the point a join removed from that frame, whose
   // blobs are free again. True when the point was moved.
