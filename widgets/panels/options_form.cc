@@ -94,6 +94,10 @@ void OptionsForm::addSection(const QString& title) {
 }
 
 void OptionsForm::addField(Field field, const QString& label) {
+  if (auto* edit = qobject_cast<QLineEdit*>(field.editor)) {
+    // Room for a value such as 0.000125: a row too narrow for it wraps instead.
+    edit->setMinimumWidth(edit->fontMetrics().horizontalAdvance(QString(9, '0')) + 12);
+  }
   field.editor->setObjectName(field.key);
   field.editor->setToolTip(field.tooltip);
   auto* label_widget = new QLabel(label, this);
