@@ -195,7 +195,7 @@
     </message>
     <message>
         <location line="+8"/>
-        <location line="+387"/>
+        <location line="+404"/>
         <location line="+8"/>
         <source>Method</source>
         <translation>Methode</translation>
@@ -331,7 +331,7 @@
         <translation>TRS: verfolgen, rekonstruieren, zusammenfügen</translation>
     </message>
     <message>
-        <location line="-399"/>
+        <location line="-416"/>
         <source>Motion model</source>
         <translation>Bewegungsmodell</translation>
     </message>
@@ -631,7 +631,27 @@
         <translation>Kurze Stücke sind meist Geister, und ihre Geschwindigkeit ist unzuverlässig.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
+        <source>Join may drop end points</source>
+        <translation>Verbindung darf Endpunkte verwerfen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>When an animal is lost in one camera, its last point before the gap is often a wrong pairing. A join may drop this many points at each end and fill them like the gap.</source>
+        <translation>Verliert eine Kamera ein Tier, ist sein letzter Punkt vor der Lücke oft eine falsche Zuordnung. Eine Verbindung darf an jedem Ende so viele Punkte verwerfen und sie wie die Lücke füllen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Join only when unambiguous (ratio)</source>
+        <translation>Nur eindeutig verbinden (Verhältnis)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A join is made only when it fits this many times better than any other track that could continue there.</source>
+        <translation>Eine Verbindung wird nur gemacht, wenn sie so viel Mal besser passt als jede andere Spur, die dort fortsetzen könnte.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Shared blobs</source>
         <translation>Geteilte Blobs</translation>
     </message>
@@ -1264,7 +1284,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
 <context>
     <name>swarmtrack::EditActions</name>
     <message>
-        <location filename="../app/edit_actions.cc" line="+115"/>
+        <location filename="../app/edit_actions.cc" line="+117"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
@@ -1463,7 +1483,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         </translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+24"/>
         <source>Split needs one selected track that goes on at the current frame.</source>
         <translation>Teilen braucht eine ausgewählte Spur, die beim aktuellen Bild weitergeht.</translation>
     </message>
@@ -1538,7 +1558,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         <translation> „%1“</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+15"/>
         <source>Delete Verified Tracks</source>
         <translation>Geprüfte Spuren löschen</translation>
     </message>
@@ -1878,7 +1898,7 @@ Wo beide einen Punkt haben:</translation>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/panels/evaluation_panel.cc" line="+202"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="+349"/>
         <source>Load Ground Truth...</source>
         <translation>Ground Truth laden...</translation>
     </message>
@@ -1933,7 +1953,7 @@ Wo beide einen Punkt haben:</translation>
         <translation>Nur Spuren mit Fehlern</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+57"/>
         <source>No ground truth: load one to evaluate the tracks.</source>
         <translation>Keine Ground Truth: Laden Sie eine, um die Spuren zu bewerten.</translation>
     </message>
@@ -1958,59 +1978,97 @@ Wo beide einen Punkt haben:</translation>
         <translation>CT</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Correctness: frames of correct tracks / frames of ground truth</source>
-        <translation>Korrektheit: Frames korrekter Spuren / Frames der Ground Truth</translation>
+        <location line="+1"/>
+        <source>Correctness (CT): the share of the ground truth&apos;s frames that correct tracks hold (L_c / L_g). A track is correct when it stays within kappa of one object on every frame.</source>
+        <translation>Korrektheit (CT): der Anteil der Frames der Ground Truth, die korrekte Spuren abdecken (L_c / L_g). Eine Spur ist korrekt, wenn sie in jedem Frame innerhalb von kappa eines Objekts bleibt.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Completeness (CP): the share of objects followed by one complete track, that is a correct track on exactly the object&apos;s frames (n_c / n_g).</source>
+        <translation>Vollständigkeit (CP): der Anteil der Objekte, denen eine vollständige Spur folgt, also eine korrekte Spur genau in den Frames des Objekts (n_c / n_g).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Precision (PR): the share of all track frames that belong to correct tracks (L_c / L_r). Switches, stray points, duplicates and ghosts lower it.</source>
+        <translation>Präzision (PR): der Anteil aller Spur-Frames, die zu korrekten Spuren gehören (L_c / L_r). Wechsel, abweichende Punkte, Duplikate und Phantome senken sie.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Multiple-object tracking accuracy (CLEAR-MOT): 1 - (missed object points + track points on no object + identity switches) / object points. 100 % is perfect; it can drop below 0.</source>
+        <translation>Mehrobjekt-Tracking-Genauigkeit (CLEAR-MOT): 1 - (verpasste Objektpunkte + Spurpunkte ohne Objekt + Identitätswechsel) / Objektpunkte. 100 % ist perfekt; sie kann unter 0 fallen.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Identity F1: how much of the time each object keeps one track, after the best one-to-one pairing of tracks and objects (2 IDTP / (L_g + L_r)).</source>
+        <translation>Identitäts-F1: wie lange jedes Objekt eine Spur behält, nach der besten Eins-zu-eins-Zuordnung von Spuren und Objekten (2 IDTP / (L_g + L_r)).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Identity switches: an object followed by another track than at its last match</source>
+        <translation>Identitätswechsel: einem Objekt folgt eine andere Spur als bei seiner letzten Zuordnung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fragmentations: an object that was followed, lost, then followed again</source>
+        <translation>Fragmentierungen: ein Objekt, dem gefolgt wurde, das verloren und dann wieder verfolgt wurde</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>False positives: track points near no object</source>
+        <translation>Falsch-Positive: Spurpunkte bei keinem Objekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Misses (false negatives): object points near no track</source>
+        <translation>Verpasste (Falsch-Negative): Objektpunkte bei keiner Spur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Multiple-object tracking precision (CLEAR-MOT): the mean distance between the matched track points and their objects; lower is better, at most kappa.</source>
+        <translation>Mehrobjekt-Tracking-Präzision (CLEAR-MOT): der mittlere Abstand der zugeordneten Spurpunkte zu ihren Objekten; kleiner ist besser, höchstens kappa.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+163"/>
+        <source>%n track(s). On one object throughout: %1 · on part of one: %2 · duplicates: %3 · switches or stray points: %4 · ghosts: %5. Objects in the ground truth: %6.</source>
+        <translation>
+            <numerusform>%n Spur. Durchgehend auf einem Objekt: %1 · auf einem Teil eines Objekts: %2 · Duplikate: %3 · Wechsel oder abweichende Punkte: %4 · Phantome: %5. Objekte in der Ground Truth: %6.</numerusform>
+            <numerusform>%n Spuren. Durchgehend auf einem Objekt: %1 · auf einem Teil eines Objekts: %2 · Duplikate: %3 · Wechsel oder abweichende Punkte: %4 · Phantome: %5. Objekte in der Ground Truth: %6.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>In the paper&apos;s terms: %1 complete, %2 correct but not complete, %3 duplicate and %4 false tracks.</source>
+        <translation>In den Begriffen des Artikels: %1 vollständige, %2 korrekte, aber nicht vollständige, %3 doppelte und %4 falsche Spuren.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Evaluated in %1 s, kappa %2 (%3). Click a track to see where it goes wrong.</source>
+        <translation>In %1 s ausgewertet, kappa %2 (%3). Eine Spur anklicken, um zu sehen, wo sie falsch wird.</translation>
+    </message>
+    <message>
+        <location line="-205"/>
         <source>CP</source>
         <translation>CP</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Completeness: complete tracks / ground-truth tracks</source>
-        <translation>Vollständigkeit: vollständige Spuren / Ground-Truth-Spuren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>PR</source>
         <translation>PR</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Precision: frames of correct tracks / frames of all tracks</source>
-        <translation>Präzision: Frames korrekter Spuren / Frames aller Spuren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>MOTA</source>
         <translation>MOTA</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>CLEAR-MOT accuracy: 1 - (misses + false positives + ID switches) / ground-truth points</source>
-        <translation>CLEAR-MOT-Genauigkeit: 1 − (Verfehlte + Falsch-Positive + ID-Wechsel) / Ground-Truth-Punkte</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>IDF1</source>
         <translation>IDF1</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Identity F1 score of the best one-to-one track matching</source>
-        <translation>Identitäts-F1-Wert der besten Eins-zu-eins-Zuordnung der Spuren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>ID switches</source>
         <translation>ID-Wechsel</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>A truth matched to another track than at its last match</source>
-        <translation>Eine Ground Truth, die einer anderen Spur zugeordnet wird als beim letzten Treffer</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2018,19 +2076,9 @@ Wo beide einen Punkt haben:</translation>
         <translation>Fragmente</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>A truth that was tracked, lost, then tracked again</source>
-        <translation>Eine Ground Truth, die verfolgt, verloren und wieder verfolgt wurde</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>False pos.</source>
         <translation>Falsch-pos.</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Track points without a ground-truth match</source>
-        <translation>Spurpunkte ohne Ground-Truth-Treffer</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2038,22 +2086,12 @@ Wo beide einen Punkt haben:</translation>
         <translation>Verfehlt</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Ground-truth points without a track match</source>
-        <translation>Ground-Truth-Punkte ohne Spurtreffer</translation>
-    </message>
-    <message>
         <location line="+1"/>
         <source>MOTP</source>
         <translation>MOTP</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Mean distance of the matched points</source>
-        <translation>Mittlerer Abstand der zugeordneten Punkte</translation>
-    </message>
-    <message>
-        <location line="+50"/>
+        <location line="+53"/>
         <source>The figures keep the last valid options: %1</source>
         <translation>Die Werte beruhen auf den letzten gültigen Optionen: %1</translation>
     </message>
@@ -2114,30 +2152,12 @@ Es wurde nichts geändert.</translation>
         </translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>units</source>
-        <translation>Einheiten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+31"/>
         <source>px</source>
         <translation>px</translation>
     </message>
-    <message numerus="yes">
-        <location line="+3"/>
-        <source>%n track(s): %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</source>
-        <translation>
-            <numerusform>%n Spur: %1 vollständig, %2 korrekt, %3 doppelt, %4 falsch; %5 Ground-Truth-Spuren</numerusform>
-            <numerusform>%n Spuren: %1 vollständig, %2 korrekt, %3 doppelt, %4 falsch; %5 Ground-Truth-Spuren</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+8"/>
-        <source>Evaluated in %1 s, kappa %2 %3 (%4). Click a track to see its first error.</source>
-        <translation>Bewertet in %1 s, kappa %2 %3 (%4). Klicken Sie auf eine Spur, um ihren ersten Fehler zu sehen.</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+30"/>
         <source>3D</source>
         <translation>3D</translation>
     </message>
@@ -2150,13 +2170,13 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ExportDialog</name>
     <message>
-        <location filename="../app/export_dialog.cc" line="+40"/>
-        <location line="+72"/>
+        <location filename="../app/export_dialog.cc" line="+43"/>
+        <location line="+81"/>
         <source>Export Tracks</source>
         <translation>Spuren exportieren</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-76"/>
         <source>Tracks CSV</source>
         <translation>Spuren-CSV</translation>
     </message>
@@ -2216,14 +2236,19 @@ Es wurde nichts geändert.</translation>
         <translation>&amp;Datei:</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+10"/>
         <source>Export</source>
         <translation>Exportieren</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+30"/>
         <source>Export (*%1)</source>
         <translation>Export (*%1)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Writes %1</source>
+        <translation>Schreibt %1</translation>
     </message>
 </context>
 <context>
@@ -2269,7 +2294,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+170"/>
+        <location filename="../app/main_window.cc" line="+193"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>Schreibgeschützt, weil die Kalibrierung nicht zu den Bildern passt (%1). Öffnen Sie eine passende Kalibrierung (Datei &gt; Kalibrierung öffnen), um zu bearbeiten, zu importieren oder zu rechnen.</translation>
     </message>
@@ -2310,12 +2335,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+526"/>
+        <location line="+538"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>Kalibrierung (*.yml *.yaml *.xml *.json);;Alle (*)</translation>
     </message>
     <message>
-        <location line="-523"/>
+        <location line="-535"/>
         <source>Open &amp;Tracks...</source>
         <translation>S&amp;puren öffnen...</translation>
     </message>
@@ -2552,6 +2577,16 @@ Es wurde nichts geändert.</translation>
         <location line="+9"/>
         <source>Colour by &amp;Speed</source>
         <translation>Nach &amp;Geschwindigkeit färben</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Dim Unselected Tracks</source>
+        <translation>Nicht ausgewählte Spuren &amp;abblenden</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>While tracks are selected, draw the other tracks faint, so the selection stands out</source>
+        <translation>Solange Spuren ausgewählt sind, die übrigen blass zeichnen, damit die Auswahl hervortritt</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -2980,7 +3015,7 @@ OpenCV %5</translation>
         <translation>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;3D-Trajektorien von Schwärmen aus zwei synchronisierten, kalibrierten Kameras, durch gemeinsames Stereo-Matching und Tracking.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/main_window.h" line="+193"/>
+        <location filename="../app/main_window.h" line="+206"/>
         <source>Stopped reading %1; nothing was changed.</source>
         <translation>Lesen von %1 abgebrochen; nichts wurde geändert.</translation>
     </message>
@@ -2988,7 +3023,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsForm</name>
     <message>
-        <location filename="../widgets/panels/options_form.cc" line="+81"/>
+        <location filename="../widgets/panels/options_form.cc" line="+117"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>„%1“ ist keine Zahl</translation>
     </message>
@@ -3001,7 +3036,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+188"/>
+        <location line="+190"/>
         <source>&amp;Defaults</source>
         <translation>&amp;Standardwerte</translation>
     </message>
@@ -3031,7 +3066,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PointEditTool</name>
     <message>
-        <location filename="../widgets/image_views/point_edit_tool.cc" line="+29"/>
+        <location filename="../widgets/image_views/point_edit_tool.cc" line="+30"/>
         <source>no 3D</source>
         <translation>kein 3D</translation>
     </message>
@@ -3041,7 +3076,7 @@ OpenCV %5</translation>
         <translation>%1 / %2 px</translation>
     </message>
     <message>
-        <location line="+170"/>
+        <location line="+186"/>
         <source>Open a calibration first: points are moved in both views.</source>
         <translation>Öffnen Sie zuerst eine Kalibrierung: Punkte werden in beiden Ansichten verschoben.</translation>
     </message>
@@ -3157,7 +3192,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message>
-        <location filename="../app/project_actions.cc" line="+75"/>
+        <location filename="../app/project_actions.cc" line="+76"/>
         <source>&amp;Open Project...</source>
         <translation>Projekt ö&amp;ffnen...</translation>
     </message>
@@ -3351,7 +3386,7 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
         <translation>Vor dem Fortfahren speichern?</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+44"/>
         <source>Could not export the tracks</source>
         <translation>Spuren konnten nicht exportiert werden</translation>
     </message>
@@ -3370,7 +3405,7 @@ Die Dateien auf der Festplatte wurden nicht ersetzt.</translation>
         <translation>Nach %1 exportiert (%2).</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <location line="+36"/>
         <source>Import Tracks</source>
         <translation>Spuren importieren</translation>
@@ -3475,7 +3510,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ProofreadingStage</name>
     <message>
-        <location filename="../tools/docshots/proofreading_stage.cc" line="+93"/>
+        <location filename="../tools/docshots/proofreading_stage.cc" line="+100"/>
         <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
         <translation>Identitätswechsel der Spuren %1 und %2 an Frame %3 (vorgemerkt)</translation>
     </message>
@@ -3483,6 +3518,16 @@ Es wurde nichts geändert.</translation>
         <location line="+37"/>
         <source>Delete frame %1 of track %2 (staged)</source>
         <translation>Frame %1 von Spur %2 löschen (vorgemerkt)</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Verify tracks %1 (staged)</source>
+        <translation>Spuren %1 prüfen (vorgemerkt)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Verify track %1 up to frame %2 (staged)</source>
+        <translation>Spur %1 bis Frame %2 prüfen (vorgemerkt)</translation>
     </message>
 </context>
 <context>
@@ -3604,7 +3649,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::ReviewQueueModel</name>
     <message>
-        <location filename="../widgets/panels/review_queue_model.cc" line="+20"/>
+        <location filename="../widgets/panels/review_queue_model.cc" line="+21"/>
         <source>Start</source>
         <translation>Anfang</translation>
     </message>
@@ -3634,19 +3679,103 @@ Es wurde nichts geändert.</translation>
         <translation>Kurze Spur</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+2"/>
+        <source>Broken track</source>
+        <translation>Unterbrochene Spur</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>track %1 starts at frame %2, %3 from the image border, with no track ending just before</source>
+        <translation>Spur %1 beginnt bei Frame %2, %3 vom Bildrand entfernt, ohne dass kurz davor eine Spur endet</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 starts at frame %2, %3 inside the volume, with no track ending just before</source>
+        <translation>Spur %1 beginnt bei Frame %2, %3 innerhalb des Volumens, ohne dass kurz davor eine Spur endet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>track %1 ends at frame %2, %3 from the image border, with no track starting just after</source>
+        <translation>Spur %1 endet bei Frame %2, %3 vom Bildrand entfernt, ohne dass kurz danach eine Spur beginnt</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 ends at frame %2, %3 inside the volume, with no track starting just after</source>
+        <translation>Spur %1 endet bei Frame %2, %3 innerhalb des Volumens, ohne dass kurz danach eine Spur beginnt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>track %1 jumps %2 at frame %3 (%4 times the jump limit)</source>
+        <translation>Spur %1 springt bei Frame %3 um %2 (das %4-Fache der Sprunggrenze)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 reprojects %2 from its image positions at frame %3</source>
+        <translation>Spur %1 wird bei Frame %3 %2 neben ihre Bildpositionen zurückprojiziert</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>tracks %1 and %2 come within %3 at frame %4</source>
+        <translation>Spuren %1 und %2 kommen sich bei Frame %4 bis auf %3 nahe</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>track %1 has only %n point(s)</source>
+        <translation>
+            <numerusform>Spur %1 hat nur %n Punkt</numerusform>
+            <numerusform>Spur %1 hat nur %n Punkte</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 ends at frame %2</source>
+        <translation>Spur %1 endet bei Frame %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>track %1 starts in the same frame %2 away</source>
+        <translation>Spur %1 beginnt im selben Frame, %2 entfernt</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>track %1 starts %n frame(s) later %2 away</source>
+        <translation>
+            <numerusform>Spur %1 beginnt %n Frame später, %2 entfernt</numerusform>
+            <numerusform>Spur %1 beginnt %n Frames später, %2 entfernt</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>track %1 starts %n frame(s) earlier %2 away</source>
+        <translation>
+            <numerusform>Spur %1 beginnt %n Frame früher, %2 entfernt</numerusform>
+            <numerusform>Spur %1 beginnt %n Frames früher, %2 entfernt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>✓ %1</source>
         <translation>✓ %1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+15"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>%1
 Reviewed: every track involved is verified.</source>
         <translation>%1
 Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
@@ -3672,8 +3801,8 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>How far beyond its threshold (1 = at it); the queue&apos;s rank</source>
-        <translation>Wie weit über der Schwelle (1 = genau auf ihr); der Rang in der Liste</translation>
+        <source>The estimated chance that this place holds a tracking error: the share of such places that were errors on simulated recordings with a known truth. The queue&apos;s rank.</source>
+        <translation>Die geschätzte Wahrscheinlichkeit, dass diese Stelle einen Tracking-Fehler enthält: der Anteil solcher Stellen, die in simulierten Aufnahmen mit bekannter Ground Truth Fehler waren. Danach ist die Liste geordnet.</translation>
     </message>
 </context>
 <context>
@@ -3709,7 +3838,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Was als verdächtig gilt</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+47"/>
         <source>No tracks to review.</source>
         <translation>Keine Spuren zu prüfen.</translation>
     </message>
@@ -3734,7 +3863,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Nächster Nachbar</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source> px</source>
         <translation> px</translation>
     </message>
@@ -3762,6 +3891,11 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <location line="+1"/>
         <source>Close in images:</source>
         <translation>Nah in Bildern:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Broken track within:</source>
+        <translation>Unterbrochene Spur innerhalb von:</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3795,6 +3929,11 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>A track that starts soon after another ended, this close to where the ended one would be, continues it: one place for both</source>
+        <translation>Eine Spur, die kurz nach dem Ende einer anderen so nah an deren erwarteter Position beginnt, setzt sie fort: eine Stelle für beide</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Tracks that start or end this close to an image border are expected</source>
         <translation>Spuren, die so nah an einem Bildrand beginnen oder enden, sind zu erwarten</translation>
     </message>
@@ -3804,7 +3943,7 @@ Geprüft: Alle beteiligten Spuren sind geprüft.</translation>
         <translation>Spuren, die so nah an einer Seite des Spurvolumens beginnen oder enden, sind zu erwarten</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+55"/>
         <source>The queue keeps its last thresholds: %1</source>
         <translation>Die Liste behält ihre letzten Schwellen: %1</translation>
     </message>
@@ -4290,7 +4429,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TimelinePanel</name>
     <message>
-        <location filename="../widgets/panels/timeline_panel.cc" line="+128"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="+144"/>
         <source>Current frame</source>
         <translation>Aktueller Frame</translation>
     </message>
@@ -4306,12 +4445,12 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+79"/>
+        <location line="+95"/>
         <source>&amp;Play</source>
         <translation>&amp;Abspielen</translation>
     </message>
     <message>
-        <location line="-76"/>
+        <location line="-92"/>
         <source>Play or pause (Space)</source>
         <translation>Abspielen oder anhalten (Leertaste)</translation>
     </message>
@@ -4346,12 +4485,12 @@ Es wurde nichts geändert.</translation>
         <translation>Letzter Frame</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+40"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+31"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
@@ -4359,7 +4498,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/panels/evaluation_panel.cc" line="-495"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="-654"/>
         <source>Complete</source>
         <translation>Vollständig</translation>
     </message>
@@ -4379,7 +4518,101 @@ Es wurde nichts geändert.</translation>
         <translation>Falsch</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+9"/>
+        <source>Follows one object throughout</source>
+        <translation>Folgt durchgehend einem Objekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Incomplete: covers %1 of %2 frames</source>
+        <translation>Unvollständig: deckt %1 von %2 Frames ab</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Duplicate of track %1</source>
+        <translation>Doppelt zu Spur %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Switches objects at frame %1</source>
+        <translation>Wechselt bei Frame %1 das Objekt</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>Strays from its object on %n frame(s), first at frame %1</source>
+        <translation>
+            <numerusform>Weicht in %n Frame von ihrem Objekt ab, zuerst bei Frame %1</numerusform>
+            <numerusform>Weicht in %n Frames von ihrem Objekt ab, zuerst bei Frame %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Ghost: no object</source>
+        <translation>Phantom: kein Objekt</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Track %1 follows object %2 on every frame, from the object&apos;s first frame to its last.</source>
+        <translation>Spur %1 folgt Objekt %2 in jedem Frame, vom ersten bis zum letzten Frame des Objekts.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Track %1 follows object %2 on every frame it has, but has only %3 of the object&apos;s %4 frames: the rest is missing or in other tracks.</source>
+        <translation>Spur %1 folgt Objekt %2 in jedem ihrer Frames, hat aber nur %3 der %4 Frames des Objekts: Der Rest fehlt oder steckt in anderen Spuren.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Track %1 follows object %2, but from frame %3 on, those frames of the object already belong to track %4.</source>
+        <translation>Spur %1 folgt Objekt %2, aber ab Frame %3 gehören diese Frames des Objekts schon zu Spur %4.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+9"/>
+        <source>Track %1 follows object %2, then object %3 from frame %4 (%n change(s) of object in all).</source>
+        <translation>
+            <numerusform>Spur %1 folgt Objekt %2, ab Frame %4 dann Objekt %3 (insgesamt %n Objektwechsel).</numerusform>
+            <numerusform>Spur %1 folgt Objekt %2, ab Frame %4 dann Objekt %3 (insgesamt %n Objektwechsel).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Track %1 is on object %2 on %3 of its %4 frames. On %n frame(s), first at frame %5, it is near no object: a wrong point there, often a wrong stereo pairing.</source>
+        <translation>
+            <numerusform>Spur %1 liegt in %3 ihrer %4 Frames auf Objekt %2. In %n Frame, zuerst bei Frame %5, ist sie bei keinem Objekt: dort ein falscher Punkt, oft eine falsche Stereo-Zuordnung.</numerusform>
+            <numerusform>Spur %1 liegt in %3 ihrer %4 Frames auf Objekt %2. In %n Frames, zuerst bei Frame %5, ist sie bei keinem Objekt: dort ein falscher Punkt, oft eine falsche Stereo-Zuordnung.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Track %1 is near no object of the ground truth on any of its frames: it follows something that is not there.</source>
+        <translation>Spur %1 ist in keinem ihrer Frames bei einem Objekt der Ground Truth: Sie folgt etwas, das es nicht gibt.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Paper&apos;s verdict: Complete (correct, and on exactly its object&apos;s frames).</source>
+        <translation>Urteil im Artikel: Vollständig (korrekt und genau in den Frames ihres Objekts).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paper&apos;s verdict: Correct (within kappa of one object on every frame), not complete.</source>
+        <translation>Urteil im Artikel: Korrekt (in jedem Frame innerhalb von kappa eines Objekts), nicht vollständig.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paper&apos;s verdict: Duplicate (each frame of an object counts for one track only), scored as false.</source>
+        <translation>Urteil im Artikel: Duplikat (jeder Frame eines Objekts zählt nur für eine Spur), gewertet als falsch.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Paper&apos;s verdict: False (not within kappa of one object on every frame), however many frames are right.</source>
+        <translation>Urteil im Artikel: Falsch (nicht in jedem Frame innerhalb von kappa eines Objekts), wie viele Frames auch stimmen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Click to go to frame %1.</source>
+        <translation>Klicken, um zu Frame %1 zu gehen.</translation>
+    </message>
+    <message>
+        <location line="+48"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -4389,32 +4622,47 @@ Es wurde nichts geändert.</translation>
         <translation>%1 / %2</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>Track %1 is first wrong at frame %2: click to go there</source>
-        <translation>Spur %1 ist ab Frame %2 falsch: Klicken, um dorthin zu springen</translation>
+        <location line="+32"/>
+        <source>What it does</source>
+        <translation>Was sie tut</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Object</source>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>What the track does against the ground truth, whose tracks are the objects. Hover over a row for details and the paper&apos;s verdict: Correct means within kappa of one object on every frame, Complete also on exactly that object&apos;s frames; any other track is False, or Duplicate when another track already holds those frames.</source>
+        <translation>Was die Spur gegenüber der Ground Truth tut, deren Spuren die Objekte sind. Mit der Maus über einer Zeile: Details und das Urteil im Artikel. Korrekt heißt in jedem Frame innerhalb von kappa eines Objekts, Vollständig zudem genau in den Frames dieses Objekts; jede andere Spur ist Falsch, oder Duplikat, wenn eine andere Spur diese Frames schon hat.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The ground-truth object (track) it follows; for a track with errors, the one it is close to on most frames</source>
+        <translation>Das Objekt (die Ground-Truth-Spur), dem sie folgt; bei einer Spur mit Fehlern das, dem sie in den meisten Frames nahe ist</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>Track %1 follows its ground truth on every frame</source>
-        <translation>Spur %1 folgt ihrer Ground Truth in jedem Frame</translation>
+        <source>Frames within kappa of that object / frames of the track</source>
+        <translation>Frames innerhalb von kappa dieses Objekts / Frames der Spur</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+2"/>
+        <source>Mean distance to the object over the matched frames</source>
+        <translation>Mittlerer Abstand zum Objekt über die passenden Frames</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Where the track goes wrong: the frame of its first switch, its first point near no object, or the first frame another track already holds</source>
+        <translation>Wo die Spur falsch wird: der Frame ihres ersten Wechsels, ihr erster Punkt bei keinem Objekt oder der erste Frame, den schon eine andere Spur hat</translation>
+    </message>
+    <message>
+        <location line="-31"/>
         <source>Track</source>
         <translation>Spur</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Verdict</source>
-        <translation>Urteil</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Truth</source>
-        <translation>Ground Truth</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>Matched</source>
         <translation>Getroffen</translation>
     </message>
@@ -4433,26 +4681,11 @@ Es wurde nichts geändert.</translation>
         <source>Mean dist. (%1)</source>
         <translation>Mittl. Abst. (%1)</translation>
     </message>
-    <message>
-        <location line="+6"/>
-        <source>The ground-truth track it follows (for false tracks: the one it is most often close to)</source>
-        <translation>Die Ground-Truth-Spur, der sie folgt (bei falschen Spuren: die, der sie am häufigsten nahe ist)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Frames within kappa of that truth / frames of the track</source>
-        <translation>Frames innerhalb von kappa zu dieser Ground Truth / Frames der Spur</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>First frame where the track is not credited: too far from its truth, the truth absent, or already credited to another track</source>
-        <translation>Erster Frame, in dem die Spur nicht angerechnet wird: zu weit von ihrer Ground Truth, Ground Truth fehlt oder bereits einer anderen Spur angerechnet</translation>
-    </message>
 </context>
 <context>
     <name>swarmtrack::TrackDisplay</name>
     <message>
-        <location filename="../widgets/scene/track_display.cc" line="+233"/>
+        <location filename="../widgets/scene/track_display.cc" line="+261"/>
         <source>units</source>
         <translation>Einheiten</translation>
     </message>
@@ -4467,7 +4700,7 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackLanesWidget</name>
     <message>
-        <location filename="../widgets/panels/timeline_panel.cc" line="-147"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="-163"/>
         <source>Select tracks to see when they are present</source>
         <translation>Spuren auswählen, um zu sehen, wann sie vorhanden sind</translation>
     </message>
@@ -4480,12 +4713,27 @@ Es wurde nichts geändert.</translation>
 <context>
     <name>swarmtrack::TrackTableModel</name>
     <message>
-        <location filename="../widgets/panels/track_table_model.cc" line="+206"/>
+        <location filename="../widgets/panels/track_table_model.cc" line="+235"/>
+        <source>Track %1 is verified: a person checked all of its points.</source>
+        <translation>Spur %1 ist geprüft: Eine Person hat alle ihre Punkte geprüft.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Track %1 is partly verified: %2 of its %3 points are checked.</source>
+        <translation>Spur %1 ist teilweise geprüft: %2 ihrer %3 Punkte sind geprüft.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Track %1 is not verified yet.</source>
+        <translation>Spur %1 ist noch nicht geprüft.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Id</source>
         <translation>ID</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Label</source>
         <translation>Name</translation>
     </message>
@@ -4526,6 +4774,11 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>Verified: ✓ when a person checked every point (Tracks &gt; Mark Verified, V), a faint (✓) when only some points are checked. Re-runs keep verified tracks.</source>
+        <translation>Geprüft: ✓, wenn eine Person jeden Punkt geprüft hat (Spuren &gt; Als geprüft markieren, V), ein blasses (✓), wenn nur einige Punkte geprüft sind. Neuläufe behalten geprüfte Spuren.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>First frame in which the track is present</source>
         <translation>Erster Frame, in dem die Spur vorhanden ist</translation>
     </message>

@@ -15,7 +15,7 @@
 <context>
     <name>swarmtrack::EditActions</name>
     <message numerus="yes">
-        <location filename="../app/edit_actions.cc" line="+300"/>
+        <location filename="../app/edit_actions.cc" line="+302"/>
         <source>&amp;Delete %n Tracks</source>
         <translation>
             <numerusform>&amp;Delete %n Track</numerusform>
@@ -23,7 +23,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+135"/>
+        <location line="+125"/>
         <source>%n of the selected tracks are verified: a person checked them.</source>
         <translation>
             <numerusform>%n of the selected tracks is verified: a person checked it.</numerusform>
@@ -50,7 +50,7 @@
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/panels/evaluation_panel.cc" line="+502"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="+672"/>
         <source>Ground truth: %n track(s)</source>
         <translation>
             <numerusform>Ground truth: %n track</numerusform>
@@ -66,18 +66,18 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
-        <source>%n track(s): %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</source>
+        <location line="+39"/>
+        <source>%n track(s). On one object throughout: %1 · on part of one: %2 · duplicates: %3 · switches or stray points: %4 · ghosts: %5. Objects in the ground truth: %6.</source>
         <translation>
-            <numerusform>%n track: %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</numerusform>
-            <numerusform>%n tracks: %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</numerusform>
+            <numerusform>%n track. On one object throughout: %1 · on part of one: %2 · duplicates: %3 · switches or stray points: %4 · ghosts: %5. Objects in the ground truth: %6.</numerusform>
+            <numerusform>%n tracks. On one object throughout: %1 · on part of one: %2 · duplicates: %3 · switches or stray points: %4 · ghosts: %5. Objects in the ground truth: %6.</numerusform>
         </translation>
     </message>
 </context>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/main_window.cc" line="+322"/>
+        <location filename="../app/main_window.cc" line="+345"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n frame</numerusform>
@@ -85,7 +85,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+37"/>
+        <location line="+49"/>
         <source>±%n Frames</source>
         <translation>
             <numerusform>±%n Frame</numerusform>
@@ -152,7 +152,7 @@
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message numerus="yes">
-        <location filename="../app/project_actions.cc" line="+443"/>
+        <location filename="../app/project_actions.cc" line="+450"/>
         <source>Imported %n track(s) from %1.</source>
         <translation>
             <numerusform>Imported %n track from %1.</numerusform>
@@ -161,9 +161,36 @@
     </message>
 </context>
 <context>
+    <name>swarmtrack::ReviewQueueModel</name>
+    <message numerus="yes">
+        <location filename="../widgets/panels/review_queue_model.cc" line="+92"/>
+        <source>track %1 has only %n point(s)</source>
+        <translation>
+            <numerusform>track %1 has only %n point</numerusform>
+            <numerusform>track %1 has only %n points</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+13"/>
+        <source>track %1 starts %n frame(s) later %2 away</source>
+        <translation>
+            <numerusform>track %1 starts %n frame later %2 away</numerusform>
+            <numerusform>track %1 starts %n frames later %2 away</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>track %1 starts %n frame(s) earlier %2 away</source>
+        <translation>
+            <numerusform>track %1 starts %n frame earlier %2 away</numerusform>
+            <numerusform>track %1 starts %n frames earlier %2 away</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>swarmtrack::ReviewQueuePanel</name>
     <message numerus="yes">
-        <location filename="../widgets/panels/review_queue_panel.cc" line="+311"/>
+        <location filename="../widgets/panels/review_queue_panel.cc" line="+326"/>
         <source>Verified %1 of %n track(s)  ·  %2 of %3 place(s) left</source>
         <translation>
             <numerusform>Verified %1 of %n track  ·  %2 of %3 place(s) left</numerusform>
@@ -219,6 +246,33 @@
         <translation>
             <numerusform>%n frame could not be read and has no detections:</numerusform>
             <numerusform>%n frames could not be read and have no detections:</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>swarmtrack::TrackDiagnosisModel</name>
+    <message numerus="yes">
+        <location filename="../widgets/panels/evaluation_panel.cc" line="-608"/>
+        <source>Strays from its object on %n frame(s), first at frame %1</source>
+        <translation>
+            <numerusform>Strays from its object on %n frame, first at frame %1</numerusform>
+            <numerusform>Strays from its object on %n frames, first at frame %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+37"/>
+        <source>Track %1 follows object %2, then object %3 from frame %4 (%n change(s) of object in all).</source>
+        <translation>
+            <numerusform>Track %1 follows object %2, then object %3 from frame %4 (%n change of object in all).</numerusform>
+            <numerusform>Track %1 follows object %2, then object %3 from frame %4 (%n changes of object in all).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Track %1 is on object %2 on %3 of its %4 frames. On %n frame(s), first at frame %5, it is near no object: a wrong point there, often a wrong stereo pairing.</source>
+        <translation>
+            <numerusform>Track %1 is on object %2 on %3 of its %4 frames. On %n frame, first at frame %5, it is near no object: a wrong point there, often a wrong stereo pairing.</numerusform>
+            <numerusform>Track %1 is on object %2 on %3 of its %4 frames. On %n frames, first at frame %5, it is near no object: a wrong point there, often a wrong stereo pairing.</numerusform>
         </translation>
     </message>
 </context>

@@ -195,7 +195,7 @@
     </message>
     <message>
         <location line="+8"/>
-        <location line="+387"/>
+        <location line="+404"/>
         <location line="+8"/>
         <source>Method</source>
         <translation>方法</translation>
@@ -331,7 +331,7 @@
         <translation>TRS：跟踪、重建、拼接</translation>
     </message>
     <message>
-        <location line="-399"/>
+        <location line="-416"/>
         <source>Motion model</source>
         <translation>运动模型</translation>
     </message>
@@ -631,7 +631,27 @@
         <translation>短片段大多是虚假轨迹，其速度也不可靠。</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
+        <source>Join may drop end points</source>
+        <translation>连接时可丢弃端点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>When an animal is lost in one camera, its last point before the gap is often a wrong pairing. A join may drop this many points at each end and fill them like the gap.</source>
+        <translation>当动物在一台相机中丢失时，缺口前的最后一个点常常是错误配对。连接时可在每一端丢弃这么多点，并像缺口一样填补它们。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Join only when unambiguous (ratio)</source>
+        <translation>仅在无歧义时连接（比值）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A join is made only when it fits this many times better than any other track that could continue there.</source>
+        <translation>仅当连接的匹配程度比任何其他可能在此延续的轨迹好这么多倍时才进行连接。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Shared blobs</source>
         <translation>共享斑点</translation>
     </message>
@@ -1263,7 +1283,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
 <context>
     <name>swarmtrack::EditActions</name>
     <message>
-        <location filename="../app/edit_actions.cc" line="+115"/>
+        <location filename="../app/edit_actions.cc" line="+117"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
@@ -1461,7 +1481,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         </translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+24"/>
         <source>Split needs one selected track that goes on at the current frame.</source>
         <translation>拆分需要选中一条在当前帧仍在继续的轨迹。</translation>
     </message>
@@ -1536,7 +1556,7 @@ Open a calibration that fits (File &gt; Open Calibration) to edit, import or run
         <translation> “%1”</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+15"/>
         <source>Delete Verified Tracks</source>
         <translation>删除已核验的轨迹</translation>
     </message>
@@ -1873,7 +1893,7 @@ Where both have a point:</source>
 <context>
     <name>swarmtrack::EvaluationPanel</name>
     <message>
-        <location filename="../widgets/panels/evaluation_panel.cc" line="+202"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="+349"/>
         <source>Load Ground Truth...</source>
         <translation>加载真值...</translation>
     </message>
@@ -1928,7 +1948,7 @@ Where both have a point:</source>
         <translation>仅显示有误的轨迹</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+57"/>
         <source>No ground truth: load one to evaluate the tracks.</source>
         <translation>没有真值：请加载真值以评估轨迹。</translation>
     </message>
@@ -1953,59 +1973,96 @@ Where both have a point:</source>
         <translation>CT</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Correctness: frames of correct tracks / frames of ground truth</source>
-        <translation>正确率：正确轨迹的帧数 / 真值帧数</translation>
+        <location line="+1"/>
+        <source>Correctness (CT): the share of the ground truth&apos;s frames that correct tracks hold (L_c / L_g). A track is correct when it stays within kappa of one object on every frame.</source>
+        <translation>正确率 (CT)：真值各帧中由正确轨迹覆盖的比例 (L_c / L_g)。轨迹在每一帧都处于同一目标的 kappa 范围内即为正确。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Completeness (CP): the share of objects followed by one complete track, that is a correct track on exactly the object&apos;s frames (n_c / n_g).</source>
+        <translation>完整率 (CP)：由一条完整轨迹跟随的目标所占比例；完整轨迹即恰好覆盖该目标所有帧的正确轨迹 (n_c / n_g)。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Precision (PR): the share of all track frames that belong to correct tracks (L_c / L_r). Switches, stray points, duplicates and ghosts lower it.</source>
+        <translation>精确率 (PR)：所有轨迹帧中属于正确轨迹的比例 (L_c / L_r)。切换、偏离点、重复和幽灵轨迹都会降低它。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Multiple-object tracking accuracy (CLEAR-MOT): 1 - (missed object points + track points on no object + identity switches) / object points. 100 % is perfect; it can drop below 0.</source>
+        <translation>多目标跟踪准确度 (CLEAR-MOT)：1 -（漏检的目标点 + 不在任何目标上的轨迹点 + 身份切换）/ 目标点数。100 % 为完美，可能低于 0。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Identity F1: how much of the time each object keeps one track, after the best one-to-one pairing of tracks and objects (2 IDTP / (L_g + L_r)).</source>
+        <translation>身份 F1：在轨迹与目标的最佳一一配对下，每个目标保持同一轨迹的时间比例 (2 IDTP / (L_g + L_r))。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Identity switches: an object followed by another track than at its last match</source>
+        <translation>身份切换：跟随某目标的轨迹与其上次匹配时不同</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fragmentations: an object that was followed, lost, then followed again</source>
+        <translation>碎片化：目标被跟随、丢失后又被重新跟随</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>False positives: track points near no object</source>
+        <translation>误检：不靠近任何目标的轨迹点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Misses (false negatives): object points near no track</source>
+        <translation>漏检：不靠近任何轨迹的目标点</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Multiple-object tracking precision (CLEAR-MOT): the mean distance between the matched track points and their objects; lower is better, at most kappa.</source>
+        <translation>多目标跟踪精度 (CLEAR-MOT)：匹配的轨迹点与其目标之间的平均距离；越小越好，最大为 kappa。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+163"/>
+        <source>%n track(s). On one object throughout: %1 · on part of one: %2 · duplicates: %3 · switches or stray points: %4 · ghosts: %5. Objects in the ground truth: %6.</source>
+        <translation>
+            <numerusform>%n 条轨迹。全程跟随同一目标：%1 · 跟随目标的一部分：%2 · 重复：%3 · 切换或偏离点：%4 · 幽灵轨迹：%5。真值中的目标：%6。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>In the paper&apos;s terms: %1 complete, %2 correct but not complete, %3 duplicate and %4 false tracks.</source>
+        <translation>按论文的术语：%1 条完整、%2 条正确但不完整、%3 条重复、%4 条错误轨迹。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Evaluated in %1 s, kappa %2 (%3). Click a track to see where it goes wrong.</source>
+        <translation>评估用时 %1 秒，kappa %2（%3）。点击轨迹查看其出错位置。</translation>
+    </message>
+    <message>
+        <location line="-205"/>
         <source>CP</source>
         <translation>CP</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Completeness: complete tracks / ground-truth tracks</source>
-        <translation>完整率：完整轨迹数 / 真值轨迹数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>PR</source>
         <translation>PR</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Precision: frames of correct tracks / frames of all tracks</source>
-        <translation>精确率：正确轨迹的帧数 / 所有轨迹的帧数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>MOTA</source>
         <translation>MOTA</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>CLEAR-MOT accuracy: 1 - (misses + false positives + ID switches) / ground-truth points</source>
-        <translation>CLEAR-MOT 准确度：1 - (漏检 + 误检 + 身份切换) / 真值点数</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>IDF1</source>
         <translation>IDF1</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Identity F1 score of the best one-to-one track matching</source>
-        <translation>最佳一对一轨迹匹配的身份 F1 分数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>ID switches</source>
         <translation>身份切换</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>A truth matched to another track than at its last match</source>
-        <translation>真值轨迹匹配到的轨迹与上次不同</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2013,19 +2070,9 @@ Where both have a point:</source>
         <translation>碎片</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>A truth that was tracked, lost, then tracked again</source>
-        <translation>真值轨迹被跟踪、丢失后又被重新跟踪</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>False pos.</source>
         <translation>误检</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Track points without a ground-truth match</source>
-        <translation>没有匹配真值的轨迹点</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2033,22 +2080,12 @@ Where both have a point:</source>
         <translation>漏检</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Ground-truth points without a track match</source>
-        <translation>没有匹配轨迹的真值点</translation>
-    </message>
-    <message>
         <location line="+1"/>
         <source>MOTP</source>
         <translation>MOTP</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Mean distance of the matched points</source>
-        <translation>匹配点的平均距离</translation>
-    </message>
-    <message>
-        <location line="+50"/>
+        <location line="+53"/>
         <source>The figures keep the last valid options: %1</source>
         <translation>数值沿用上次有效的选项：%1</translation>
     </message>
@@ -2107,29 +2144,12 @@ Nothing was changed.</source>
         </translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>units</source>
-        <translation>单位</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+31"/>
         <source>px</source>
         <translation>像素</translation>
     </message>
-    <message numerus="yes">
-        <location line="+3"/>
-        <source>%n track(s): %1 complete, %2 correct, %3 duplicate, %4 false; %5 ground-truth tracks</source>
-        <translation>
-            <numerusform>%n 条轨迹：%1 条完整，%2 条正确，%3 条重复，%4 条错误；真值轨迹 %5 条</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+8"/>
-        <source>Evaluated in %1 s, kappa %2 %3 (%4). Click a track to see its first error.</source>
-        <translation>评估用时 %1 秒，kappa %2 %3（%4）。点击轨迹可查看其第一个错误。</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+30"/>
         <source>3D</source>
         <translation>三维</translation>
     </message>
@@ -2142,13 +2162,13 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ExportDialog</name>
     <message>
-        <location filename="../app/export_dialog.cc" line="+40"/>
-        <location line="+72"/>
+        <location filename="../app/export_dialog.cc" line="+43"/>
+        <location line="+81"/>
         <source>Export Tracks</source>
         <translation>导出轨迹</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-76"/>
         <source>Tracks CSV</source>
         <translation>轨迹 CSV</translation>
     </message>
@@ -2208,14 +2228,19 @@ Nothing was changed.</source>
         <translation>文件(&amp;I)：</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+10"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+30"/>
         <source>Export (*%1)</source>
         <translation>导出 (*%1)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Writes %1</source>
+        <translation>写入 %1</translation>
     </message>
 </context>
 <context>
@@ -2261,7 +2286,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cc" line="+170"/>
+        <location filename="../app/main_window.cc" line="+193"/>
         <source>Read-only, because the calibration does not fit the images (%1). Open a calibration that fits (File &gt; Open Calibration) to edit, import or run.</source>
         <translation>只读：标定与图像不匹配（%1）。请打开一个匹配的标定（文件 &gt; 打开标定）后再编辑、导入或运行。</translation>
     </message>
@@ -2302,12 +2327,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+526"/>
+        <location line="+538"/>
         <source>Calibration (*.yml *.yaml *.xml *.json);;All (*)</source>
         <translation>标定文件 (*.yml *.yaml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="-523"/>
+        <location line="-535"/>
         <source>Open &amp;Tracks...</source>
         <translation>打开轨迹(&amp;T)...</translation>
     </message>
@@ -2543,6 +2568,16 @@ Nothing was changed.</source>
         <location line="+9"/>
         <source>Colour by &amp;Speed</source>
         <translation>按速度着色(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Dim Unselected Tracks</source>
+        <translation>淡化未选中的轨迹(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>While tracks are selected, draw the other tracks faint, so the selection stands out</source>
+        <translation>选中轨迹时，将其他轨迹绘制为淡色，使选中的轨迹更突出</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -2963,7 +2998,7 @@ OpenCV %5</translation>
         <translation>&lt;h3&gt;SwarmTrack&lt;/h3&gt;&lt;p&gt;通过联合立体匹配与跟踪，从两台同步且已标定的相机重建群体的三维轨迹。&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/main_window.h" line="+193"/>
+        <location filename="../app/main_window.h" line="+206"/>
         <source>Stopped reading %1; nothing was changed.</source>
         <translation>已停止读取 %1；未做任何更改。</translation>
     </message>
@@ -2971,7 +3006,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsForm</name>
     <message>
-        <location filename="../widgets/panels/options_form.cc" line="+81"/>
+        <location filename="../widgets/panels/options_form.cc" line="+117"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>“%1”不是数字</translation>
     </message>
@@ -2984,7 +3019,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsPanel</name>
     <message>
-        <location line="+188"/>
+        <location line="+190"/>
         <source>&amp;Defaults</source>
         <translation>默认值(&amp;D)</translation>
     </message>
@@ -3014,7 +3049,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::PointEditTool</name>
     <message>
-        <location filename="../widgets/image_views/point_edit_tool.cc" line="+29"/>
+        <location filename="../widgets/image_views/point_edit_tool.cc" line="+30"/>
         <source>no 3D</source>
         <translation>无三维点</translation>
     </message>
@@ -3024,7 +3059,7 @@ OpenCV %5</translation>
         <translation>%1 / %2 像素</translation>
     </message>
     <message>
-        <location line="+170"/>
+        <location line="+186"/>
         <source>Open a calibration first: points are moved in both views.</source>
         <translation>请先打开标定：点会在两个视图中同时移动。</translation>
     </message>
@@ -3140,7 +3175,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::ProjectActions</name>
     <message>
-        <location filename="../app/project_actions.cc" line="+75"/>
+        <location filename="../app/project_actions.cc" line="+76"/>
         <source>&amp;Open Project...</source>
         <translation>打开项目(&amp;O)...</translation>
     </message>
@@ -3334,7 +3369,7 @@ The files on disk were not replaced.</source>
         <translation>继续之前是否保存？</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+44"/>
         <source>Could not export the tracks</source>
         <translation>无法导出轨迹</translation>
     </message>
@@ -3353,7 +3388,7 @@ The files on disk were not replaced.</source>
         <translation>已导出到 %1（%2）。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <location line="+36"/>
         <source>Import Tracks</source>
         <translation>导入轨迹</translation>
@@ -3457,7 +3492,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ProofreadingStage</name>
     <message>
-        <location filename="../tools/docshots/proofreading_stage.cc" line="+93"/>
+        <location filename="../tools/docshots/proofreading_stage.cc" line="+100"/>
         <source>Identity switch of tracks %1 and %2 at frame %3 (staged)</source>
         <translation>轨迹 %1 与 %2 在第 %3 帧的身份互换（暂存）</translation>
     </message>
@@ -3465,6 +3500,16 @@ Nothing was changed.</source>
         <location line="+37"/>
         <source>Delete frame %1 of track %2 (staged)</source>
         <translation>删除轨迹 %2 的第 %1 帧（暂存）</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Verify tracks %1 (staged)</source>
+        <translation>核验轨迹 %1（暂存）</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Verify track %1 up to frame %2 (staged)</source>
+        <translation>核验轨迹 %1 至第 %2 帧（暂存）</translation>
     </message>
 </context>
 <context>
@@ -3586,7 +3631,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::ReviewQueueModel</name>
     <message>
-        <location filename="../widgets/panels/review_queue_model.cc" line="+20"/>
+        <location filename="../widgets/panels/review_queue_model.cc" line="+21"/>
         <source>Start</source>
         <translation>起点</translation>
     </message>
@@ -3616,19 +3661,100 @@ Nothing was changed.</source>
         <translation>短轨迹</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+2"/>
+        <source>Broken track</source>
+        <translation>断开的轨迹</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>track %1 starts at frame %2, %3 from the image border, with no track ending just before</source>
+        <translation>轨迹 %1 在第 %2 帧开始，距图像边缘 %3，之前不久没有轨迹结束</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 starts at frame %2, %3 inside the volume, with no track ending just before</source>
+        <translation>轨迹 %1 在第 %2 帧开始，位于体积内 %3 处，之前不久没有轨迹结束</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>track %1 ends at frame %2, %3 from the image border, with no track starting just after</source>
+        <translation>轨迹 %1 在第 %2 帧结束，距图像边缘 %3，之后不久没有轨迹开始</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 ends at frame %2, %3 inside the volume, with no track starting just after</source>
+        <translation>轨迹 %1 在第 %2 帧结束，位于体积内 %3 处，之后不久没有轨迹开始</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>track %1 jumps %2 at frame %3 (%4 times the jump limit)</source>
+        <translation>轨迹 %1 在第 %3 帧跳跃 %2（跳跃上限的 %4 倍）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 reprojects %2 from its image positions at frame %3</source>
+        <translation>轨迹 %1 在第 %3 帧的重投影与其图像位置相差 %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>tracks %1 and %2 come within %3 at frame %4</source>
+        <translation>轨迹 %1 与 %2 在第 %4 帧相距 %3 以内</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>track %1 has only %n point(s)</source>
+        <translation>
+            <numerusform>轨迹 %1 只有 %n 个点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>track %1 ends at frame %2</source>
+        <translation>轨迹 %1 在第 %2 帧结束</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>track %1 starts in the same frame %2 away</source>
+        <translation>轨迹 %1 在同一帧开始，相距 %2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>track %1 starts %n frame(s) later %2 away</source>
+        <translation>
+            <numerusform>轨迹 %1 在 %n 帧后开始，相距 %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>track %1 starts %n frame(s) earlier %2 away</source>
+        <translation>
+            <numerusform>轨迹 %1 提前 %n 帧开始，相距 %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1; %2</source>
+        <translation>%1；%2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>✓ %1</source>
         <translation>✓ %1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+15"/>
+        <source>%1 %</source>
+        <translation>%1%</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>%1
 Reviewed: every track involved is verified.</source>
         <translation>%1
 已审查：涉及的所有轨迹均已核验。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
@@ -3654,8 +3780,8 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+4"/>
-        <source>How far beyond its threshold (1 = at it); the queue&apos;s rank</source>
-        <translation>超出阈值的程度（1 = 恰好等于阈值）；即队列中的排序依据</translation>
+        <source>The estimated chance that this place holds a tracking error: the share of such places that were errors on simulated recordings with a known truth. The queue&apos;s rank.</source>
+        <translation>此处存在跟踪错误的估计概率：在已知真值的模拟录像中，此类位置为错误的比例。队列按此排序。</translation>
     </message>
 </context>
 <context>
@@ -3691,7 +3817,7 @@ Reviewed: every track involved is verified.</source>
         <translation>判定为可疑的条件</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+47"/>
         <source>No tracks to review.</source>
         <translation>没有需要审查的轨迹。</translation>
     </message>
@@ -3716,7 +3842,7 @@ Reviewed: every track involved is verified.</source>
         <translation>最近邻</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source> px</source>
         <translation> 像素</translation>
     </message>
@@ -3744,6 +3870,11 @@ Reviewed: every track involved is verified.</source>
         <location line="+1"/>
         <source>Close in images:</source>
         <translation>图像中的接近：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Broken track within:</source>
+        <translation>断开轨迹的范围：</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3777,6 +3908,11 @@ Reviewed: every track involved is verified.</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>A track that starts soon after another ended, this close to where the ended one would be, continues it: one place for both</source>
+        <translation>若一条轨迹在另一条结束后不久、在其应在位置的这一距离内开始，则视为其延续：两者合为一处</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Tracks that start or end this close to an image border are expected</source>
         <translation>在距图像边缘此距离内开始或结束的轨迹视为正常</translation>
     </message>
@@ -3786,7 +3922,7 @@ Reviewed: every track involved is verified.</source>
         <translation>在距轨迹体积边界此距离内开始或结束的轨迹视为正常</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+55"/>
         <source>The queue keeps its last thresholds: %1</source>
         <translation>队列沿用上次的阈值：%1</translation>
     </message>
@@ -4265,7 +4401,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TimelinePanel</name>
     <message>
-        <location filename="../widgets/panels/timeline_panel.cc" line="+128"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="+144"/>
         <source>Current frame</source>
         <translation>当前帧</translation>
     </message>
@@ -4281,12 +4417,12 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+79"/>
+        <location line="+95"/>
         <source>&amp;Play</source>
         <translation>播放(&amp;P)</translation>
     </message>
     <message>
-        <location line="-76"/>
+        <location line="-92"/>
         <source>Play or pause (Space)</source>
         <translation>播放或暂停（空格键）</translation>
     </message>
@@ -4321,12 +4457,12 @@ Nothing was changed.</source>
         <translation>最后一帧</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+40"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+31"/>
         <source>&amp;Pause</source>
         <translation>暂停(&amp;P)</translation>
     </message>
@@ -4334,7 +4470,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackDiagnosisModel</name>
     <message>
-        <location filename="../widgets/panels/evaluation_panel.cc" line="-495"/>
+        <location filename="../widgets/panels/evaluation_panel.cc" line="-654"/>
         <source>Complete</source>
         <translation>完整</translation>
     </message>
@@ -4354,7 +4490,98 @@ Nothing was changed.</source>
         <translation>错误</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+9"/>
+        <source>Follows one object throughout</source>
+        <translation>全程跟随同一目标</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Incomplete: covers %1 of %2 frames</source>
+        <translation>不完整：覆盖 %2 帧中的 %1 帧</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Duplicate of track %1</source>
+        <translation>与轨迹 %1 重复</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Switches objects at frame %1</source>
+        <translation>在第 %1 帧切换到另一目标</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>Strays from its object on %n frame(s), first at frame %1</source>
+        <translation>
+            <numerusform>有 %n 帧偏离其目标，首次在第 %1 帧</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Ghost: no object</source>
+        <translation>幽灵轨迹：无对应目标</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Track %1 follows object %2 on every frame, from the object&apos;s first frame to its last.</source>
+        <translation>轨迹 %1 在每一帧都跟随目标 %2，从该目标的第一帧到最后一帧。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Track %1 follows object %2 on every frame it has, but has only %3 of the object&apos;s %4 frames: the rest is missing or in other tracks.</source>
+        <translation>轨迹 %1 在其每一帧都跟随目标 %2，但只有该目标 %4 帧中的 %3 帧：其余缺失或在其他轨迹中。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Track %1 follows object %2, but from frame %3 on, those frames of the object already belong to track %4.</source>
+        <translation>轨迹 %1 跟随目标 %2，但从第 %3 帧起，该目标的这些帧已属于轨迹 %4。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+9"/>
+        <source>Track %1 follows object %2, then object %3 from frame %4 (%n change(s) of object in all).</source>
+        <translation>
+            <numerusform>轨迹 %1 先跟随目标 %2，从第 %4 帧起跟随目标 %3（共切换目标 %n 次）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Track %1 is on object %2 on %3 of its %4 frames. On %n frame(s), first at frame %5, it is near no object: a wrong point there, often a wrong stereo pairing.</source>
+        <translation>
+            <numerusform>轨迹 %1 在其 %4 帧中有 %3 帧位于目标 %2 上。有 %n 帧（首次在第 %5 帧）不靠近任何目标：该处的点有误，常见原因是立体配对错误。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Track %1 is near no object of the ground truth on any of its frames: it follows something that is not there.</source>
+        <translation>轨迹 %1 在任何一帧都不靠近真值中的目标：它跟随的东西并不存在。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Paper&apos;s verdict: Complete (correct, and on exactly its object&apos;s frames).</source>
+        <translation>论文判定：完整（正确，且恰好覆盖其目标的所有帧）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paper&apos;s verdict: Correct (within kappa of one object on every frame), not complete.</source>
+        <translation>论文判定：正确（每一帧都在同一目标的 kappa 范围内），但不完整。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paper&apos;s verdict: Duplicate (each frame of an object counts for one track only), scored as false.</source>
+        <translation>论文判定：重复（目标的每一帧只计入一条轨迹），按错误计分。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Paper&apos;s verdict: False (not within kappa of one object on every frame), however many frames are right.</source>
+        <translation>论文判定：错误（并非每一帧都在同一目标的 kappa 范围内），无论有多少帧是对的。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Click to go to frame %1.</source>
+        <translation>点击跳转到第 %1 帧。</translation>
+    </message>
+    <message>
+        <location line="+48"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -4364,32 +4591,47 @@ Nothing was changed.</source>
         <translation>%1 / %2</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>Track %1 is first wrong at frame %2: click to go there</source>
-        <translation>轨迹 %1 在第 %2 帧首次出错：点击跳转</translation>
+        <location line="+32"/>
+        <source>What it does</source>
+        <translation>轨迹表现</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Object</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>What the track does against the ground truth, whose tracks are the objects. Hover over a row for details and the paper&apos;s verdict: Correct means within kappa of one object on every frame, Complete also on exactly that object&apos;s frames; any other track is False, or Duplicate when another track already holds those frames.</source>
+        <translation>轨迹相对真值的表现，真值中的轨迹即目标。将鼠标悬停在某行上可查看详情和论文判定：正确表示每一帧都在同一目标的 kappa 范围内，完整表示还恰好覆盖该目标的所有帧；其他轨迹为错误，若这些帧已属于另一条轨迹则为重复。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The ground-truth object (track) it follows; for a track with errors, the one it is close to on most frames</source>
+        <translation>它跟随的真值目标（轨迹）；对有错误的轨迹，是它在最多帧中靠近的那个目标</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>Track %1 follows its ground truth on every frame</source>
-        <translation>轨迹 %1 在每一帧都与其真值一致</translation>
+        <source>Frames within kappa of that object / frames of the track</source>
+        <translation>在该目标 kappa 范围内的帧数 / 轨迹帧数</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+2"/>
+        <source>Mean distance to the object over the matched frames</source>
+        <translation>匹配帧上到目标的平均距离</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Where the track goes wrong: the frame of its first switch, its first point near no object, or the first frame another track already holds</source>
+        <translation>轨迹出错的位置：首次切换目标的帧、首个不靠近任何目标的点，或首个已属于另一条轨迹的帧</translation>
+    </message>
+    <message>
+        <location line="-31"/>
         <source>Track</source>
         <translation>轨迹</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Verdict</source>
-        <translation>判定</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Truth</source>
-        <translation>真值</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>Matched</source>
         <translation>匹配</translation>
     </message>
@@ -4408,26 +4650,11 @@ Nothing was changed.</source>
         <source>Mean dist. (%1)</source>
         <translation>平均距离（%1）</translation>
     </message>
-    <message>
-        <location line="+6"/>
-        <source>The ground-truth track it follows (for false tracks: the one it is most often close to)</source>
-        <translation>其跟随的真值轨迹（对错误轨迹：最常与之接近的真值轨迹）</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Frames within kappa of that truth / frames of the track</source>
-        <translation>与该真值距离在 kappa 以内的帧数 / 轨迹帧数</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>First frame where the track is not credited: too far from its truth, the truth absent, or already credited to another track</source>
-        <translation>轨迹首次未被计入的帧：距真值过远、真值缺失，或已计入另一条轨迹</translation>
-    </message>
 </context>
 <context>
     <name>swarmtrack::TrackDisplay</name>
     <message>
-        <location filename="../widgets/scene/track_display.cc" line="+233"/>
+        <location filename="../widgets/scene/track_display.cc" line="+261"/>
         <source>units</source>
         <translation>单位</translation>
     </message>
@@ -4442,7 +4669,7 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackLanesWidget</name>
     <message>
-        <location filename="../widgets/panels/timeline_panel.cc" line="-147"/>
+        <location filename="../widgets/panels/timeline_panel.cc" line="-163"/>
         <source>Select tracks to see when they are present</source>
         <translation>选择轨迹以查看其出现的时间段</translation>
     </message>
@@ -4455,12 +4682,27 @@ Nothing was changed.</source>
 <context>
     <name>swarmtrack::TrackTableModel</name>
     <message>
-        <location filename="../widgets/panels/track_table_model.cc" line="+206"/>
+        <location filename="../widgets/panels/track_table_model.cc" line="+235"/>
+        <source>Track %1 is verified: a person checked all of its points.</source>
+        <translation>轨迹 %1 已核验：其所有点都经人工核验。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Track %1 is partly verified: %2 of its %3 points are checked.</source>
+        <translation>轨迹 %1 部分已核验：%3 个点中有 %2 个已核验。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Track %1 is not verified yet.</source>
+        <translation>轨迹 %1 尚未核验。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Id</source>
         <translation>编号</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Label</source>
         <translation>标签</translation>
     </message>
@@ -4501,6 +4743,11 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>Verified: ✓ when a person checked every point (Tracks &gt; Mark Verified, V), a faint (✓) when only some points are checked. Re-runs keep verified tracks.</source>
+        <translation>已核验：✓ 表示每个点都经人工核验（轨迹 &gt; 标记为已核验，V），浅色 (✓) 表示只有部分点已核验。重新运行会保留已核验的轨迹。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>First frame in which the track is present</source>
         <translation>轨迹出现的第一帧</translation>
     </message>
