@@ -3006,7 +3006,7 @@ OpenCV %5</translation>
 <context>
     <name>swarmtrack::OptionsForm</name>
     <message>
-        <location filename="../widgets/panels/options_form.cc" line="+117"/>
+        <location filename="../widgets/panels/options_form.cc" line="+121"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>“%1”不是数字</translation>
     </message>
