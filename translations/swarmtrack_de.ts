@@ -4804,8 +4804,8 @@ Es wurde nichts geändert.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>Flags of any point: manual, interpolated, verified</source>
-        <translation>Flags der Punkte: manuell, interpoliert, geprüft</translation>
+        <source>Flags of any point: manual, interpolated, one_view (seen by one camera), verified</source>
+        <translation>Markierungen eines Punkts: manual (von Hand), interpolated (interpoliert), one_view (von einer Kamera gesehen), verified (geprüft)</translation>
     </message>
 </context>
 <context>

@@ -4773,8 +4773,8 @@ Nothing was changed.</source>
     </message>
     <message>
         <location line="+4"/>
-        <source>Flags of any point: manual, interpolated, verified</source>
-        <translation>各点的标记：手动、插值、已核验</translation>
+        <source>Flags of any point: manual, interpolated, one_view (seen by one camera), verified</source>
+        <translation>任一点的标记：manual（手动）、interpolated（插值）、one_view（仅一台相机可见）、verified（已核实）</translation>
     </message>
 </context>
 <context>

@@ -15,8 +15,9 @@ namespace swarmtrack {
 constexpr int32_t kDummy = -1;
 using SlotPairings = std::vector<int32_t>;
 
-inline int32_t SlotAt(const SlotPairings& slots, size_t slot) {
-  return slot < slots.size() ? slots[slot] : kDummy;
+// (Not named `slots`: Qt defines that word away, and this header reaches Qt code.)
+inline int32_t SlotAt(const SlotPairings& configuration, size_t slot) {
+  return slot < configuration.size() ? configuration[slot] : kDummy;
 }
 
 // The absolute weights and thresholds of the cost function, after the

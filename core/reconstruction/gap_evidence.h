@@ -1,7 +1,6 @@
 #pragma once
 
 #include "core/geometry/stereo_rig.h"
-#include "core/reconstruction/cost_terms.h"
 #include "core/reconstruction/frame_pairings.h"
 #include "core/tracks/track_set.h"
 
@@ -24,8 +23,7 @@ class GapEvidence {
  public:
   GapEvidence(const StereoRig& rig, double radius_px, double max_distance, int frames_kept);
 
-  // The next emitted frame and the pairing of each slot there (kDummy for
-  // none). Not SlotPairings: this header reaches Qt code, where `slots` is a macro.
+  // The next emitted frame and the pairing of each slot there (kDummy for none).
   void AddFrame(const FramePairings& frame, const std::vector<int32_t>& pairing_of_slot);
   // Moves `point` (interpolated, at a frame still kept) onto what the
   // cameras saw; `trimmed` is the point a join removed from that frame, whose

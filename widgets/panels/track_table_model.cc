@@ -294,7 +294,8 @@ QVariant TrackTableModel::headerData(int section, Qt::Orientation orientation, i
             "Mean distance in pixels between the 3D point's projections and the "
             "image positions it was made from");
       case kFlags:
-        return tr("Flags of any point: manual, interpolated, verified");
+        return tr(
+            "Flags of any point: manual, interpolated, one_view (seen by one camera), verified");
       default:
         return {};
     }
