@@ -130,7 +130,10 @@ TEST_F(FaultInjectionTest, ExportOnAFullDiskKeepsThePreviousFile) {
                        Quote(dir_ / "rig.yml") + " --format " + format + " --out " + Quote(out),
                    2048);
     EXPECT_EQ(output.exit_code, 1) << format << ": " << output.err;
-    EXPECT_NE(output.err.find(out.string() + ": writing the file failed: File too large"),
+    // DLTdv8's formats take the name as a prefix of their file set.
+    const fs::path written =
+        format == "xyzpts" || format == "xypts" ? out_dir_ / ("previous_" + format + ".csv") : out;
+    EXPECT_NE(output.err.find(written.string() + ": writing the file failed: File too large"),
               std::string::npos)
         << format << ": " << output.err;
     ExpectPreviousFileIntact();
