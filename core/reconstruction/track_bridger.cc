@@ -136,6 +136,19 @@ bool TrackBridger::Continue(std::vector<TrackPoint>* points) {
   waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(best));
   waiting_points_ -= static_cast<int64_t>(joined.size());
   trimmed_ += static_cast<int64_t>(joined.size() - 1 - best_join.end + best_join.first);
+  // Only the join made consults the evidence: it marks the blobs it takes as used.
+  if (evidence_) {
+    for (TrackPoint& point : best_filled) {
+      const TrackPoint* trimmed = nullptr;
+      for (size_t i = best_join.end + 1; i < joined.size() && trimmed == nullptr; ++i) {
+        if (joined[i].frame == point.frame) trimmed = &joined[i];
+      }
+      for (size_t i = 0; i < best_join.first && trimmed == nullptr; ++i) {
+        if ((*points)[i].frame == point.frame) trimmed = &(*points)[i];
+      }
+      evidence_(&point, trimmed);
+    }
+  }
   joined.resize(best_join.end + 1);
   joined.insert(joined.end(), best_filled.begin(), best_filled.end());
   filled_ += static_cast<int64_t>(best_filled.size());
@@ -173,16 +186,6 @@ bool TrackBridger::Fill(const std::vector<TrackPoint>& piece, const std::vector<
   const auto inside = [](const Eigen::Vector2d& pixel, int width, int height) {
     return width <= 0 || height <= 0 || pixel.hasNaN() || IsInImage(pixel, width, height);
   };
-  // The points a trim drops, by frame: evidence may reuse their blobs.
-  const auto trimmed_at = [&](FrameIndex frame) -> const TrackPoint* {
-    for (size_t i = join.end + 1; i < piece.size(); ++i) {
-      if (piece[i].frame == frame) return &piece[i];
-    }
-    for (size_t i = 0; i < join.first; ++i) {
-      if (points[i].frame == frame) return &points[i];
-    }
-    return nullptr;
-  };
   for (int64_t k = 1; k <= gap; ++k) {
     const double s = static_cast<double>(k) / steps;
     TrackPoint point;
@@ -196,9 +199,6 @@ bool TrackBridger::Fill(const std::vector<TrackPoint>& piece, const std::vector<
       return false;
     }
     filled->push_back(point);
-  }
-  if (evidence_) {
-    for (TrackPoint& point : *filled) evidence_(&point, trimmed_at(point.frame));
   }
   return true;
 }

@@ -19,9 +19,9 @@ struct BridgeSettings {
   // Points a new piece has when it is judged (its caller calls Continue then,
   // or when it ends shorter); its velocity comes from its first three points.
   int judge_length = 2;
-  // A join must be this many times better than the next candidate of the new
-  // piece (another waiting piece, or the same one trimmed otherwise); 1 = take
-  // the best, as long as it passes the gate.
+  // A join must be this many times better than the new piece's next
+  // candidate (another waiting piece); 1 = take the best, as long as it
+  // passes the gate.
   double ambiguity_ratio = 1.0;
   // Points that may be dropped from each side of a join: the last points of
   // the ended piece and the first of the new one are where a ghost pairing
@@ -90,7 +90,8 @@ class TrackBridger {
   // The best join of `piece` into `points` over the allowed trims.
   bool BestJoin(const std::vector<TrackPoint>& piece, const std::vector<TrackPoint>& points,
                 Join* join) const;
-  // The points filling the gap of a join; false when one of them lies outside an image.
+  // The interpolated points filling the gap of a join (before any evidence);
+  // false when one of them lies outside an image.
   bool Fill(const std::vector<TrackPoint>& piece, const std::vector<TrackPoint>& points,
             const Join& join, std::vector<TrackPoint>* filled) const;
   double Distance(const Eigen::Vector4d& a, const Eigen::Vector4d& b) const;

@@ -218,7 +218,8 @@ TEST(TrackBridgerTest, LeavesAnAmbiguousJoinUnmade) {
 }
 
 TEST(TrackBridgerTest, EvidenceMayPlaceAFilledPoint) {
-  // The callback sees every filled point and the point a trim removed there.
+  // The callback sees every filled point of the join made, and only of it
+  // (it marks the blobs it takes), with the point a trim removed there.
   const Eigen::Vector3d velocity(0.02, 0, 0);
   std::vector<FrameIndex> seen;
   BridgeSettings settings = Settings(2, 0.01);
@@ -231,9 +232,11 @@ TEST(TrackBridgerTest, EvidenceMayPlaceAFilledPoint) {
         point->flags = kFlagOneView;
         return true;
       });
+  bridger.Ended(Piece(0, 4, Eigen::Vector3d(0, 0.003, 0), velocity));  // passes the gate too
   bridger.Ended(Piece(0, 4, Eigen::Vector3d::Zero(), velocity));
   std::vector<TrackPoint> born = Piece(7, 9, Eigen::Vector3d::Zero(), velocity);
   ASSERT_TRUE(bridger.Continue(&born));
+  EXPECT_EQ(born.front().position.y(), 0.0);
   EXPECT_EQ(seen, (std::vector<FrameIndex>{5, 6}));
   EXPECT_TRUE(born[5].HasFlag(kFlagOneView));
   EXPECT_EQ(bridger.OneViewFrames(), 2);
